@@ -66,3 +66,29 @@ pb_cc_library(
         "//geometry:heightmap",
     ],
 )
+
+# Vacuum grasps: flat-patch candidates per item, selection at a placement, top-centre mode.
+pb_cc_library(
+    name = "grasps",
+    srcs = ["grasps.cc"],
+    hdrs = ["grasps.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:mesh",
+        "//geometry:raycast",
+        "//third_party/eigen",
+    ],
+)
+
+# Clearance of the vacuum tool on its vertical path, against the pile map and the walls.
+pb_cc_library(
+    name = "gripper_path",
+    srcs = ["gripper_path.cc"],
+    hdrs = ["gripper_path.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        "//geometry:heightmap",
+        "//third_party/eigen",
+    ],
+)

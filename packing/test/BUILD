@@ -41,3 +41,24 @@ pb_cc_test(
         "//packing:heuristics",
     ],
 )
+
+pb_cc_test(
+    name = "grasps_test",
+    srcs = ["grasps_test.cc"],
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:pose",
+        "//geometry:primitives",
+        "//packing:grasps",
+    ],
+)
+
+pb_cc_test(
+    name = "gripper_path_test",
+    srcs = ["gripper_path_test.cc"],
+    deps = [
+        "//geometry:pose",
+        "//packing:grasps",
+        "//packing:gripper_path",
+    ],
+)
