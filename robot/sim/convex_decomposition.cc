@@ -1,0 +1,342 @@
+#include "robot/sim/convex_decomposition.h"
+
+#include <HACD/hacdHACD.h>
+#include <LinearMath/btConvexHullComputer.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "geometry/check.h"
+#include "geometry/mass_properties.h"
+
+namespace packbot::robot::sim {
+namespace {
+
+constexpr char kCacheFormat[] = "packbot-convex-decomposition/1";
+
+// HACD keeps process-wide state (gCancelRequest): one decomposition at a time.
+std::mutex& HacdMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Two independent 64-bit FNV-1a streams (different offset bases) make a 128-bit key.
+class Hasher {
+ public:
+  void Add(const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) {
+      a_ = (a_ ^ bytes[i]) * kPrime;
+      b_ = (b_ ^ bytes[i]) * kPrime;
+      b_ ^= b_ >> 29;
+    }
+  }
+  template <typename T>
+  void AddValue(const T& value) {
+    Add(&value, sizeof(value));
+  }
+  std::string Hex() const {
+    std::ostringstream out;
+    out << std::hex << std::setfill('0') << std::setw(16) << a_ << std::setw(16) << b_;
+    return out.str();
+  }
+
+ private:
+  static constexpr uint64_t kPrime = 1099511628211ULL;
+  uint64_t a_ = 14695981039346656037ULL;
+  uint64_t b_ = 0x84222325cbf29ce4ULL;
+};
+
+void ValidateOptions(const ConvexDecompositionOptions& o) {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("ConvexDecompositionOptions: " + what);
+  };
+  if (!std::isfinite(o.concavity) || o.concavity <= 0.0) {
+    fail("concavity must be finite and > 0 (a fraction of the bounding-box diagonal, e.g. 0.01)");
+  }
+  if (o.min_hulls < 1) fail("min_hulls must be >= 1");
+  if (o.max_hulls < o.min_hulls) fail("max_hulls must be >= min_hulls");
+  if (o.max_vertices_per_hull < 4) fail("max_vertices_per_hull must be >= 4");
+  if (!std::isfinite(o.compacity_weight) || o.compacity_weight < 0.0) {
+    fail("compacity_weight must be finite and >= 0");
+  }
+  if (!std::isfinite(o.volume_weight) || o.volume_weight < 0.0) {
+    fail("volume_weight must be finite and >= 0");
+  }
+  if (!std::isfinite(o.convex_volume_tolerance) || o.convex_volume_tolerance < 0.0) {
+    fail("convex_volume_tolerance must be finite and >= 0");
+  }
+}
+
+struct HullGeometry {
+  std::vector<Eigen::Vector3d> vertices;
+  // Faces as vertex-index polygons, counter-clockwise seen from outside.
+  std::vector<std::vector<int>> faces;
+};
+
+HullGeometry ComputeHull(const std::vector<Eigen::Vector3d>& points) {
+  HullGeometry hull;
+  if (points.size() < 4) return hull;
+  std::vector<double> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  btConvexHullComputer computer;
+  computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), 0, 0);
+  if (computer.faces.size() < 4) return hull;  // flat or degenerate input
+  for (int i = 0; i < computer.vertices.size(); ++i) {
+    // Report the input coordinates (double) rather than Bullet's float copy.
+    hull.vertices.push_back(points[computer.original_vertex_index[i]]);
+  }
+  for (int f = 0; f < computer.faces.size(); ++f) {
+    std::vector<int> face;
+    const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];
+    const btConvexHullComputer::Edge* edge = first;
+    do {
+      face.push_back(edge->getSourceVertex());
+      edge = edge->getNextEdgeOfFace();
+    } while (edge != first && face.size() <= static_cast<size_t>(computer.vertices.size()));
+    hull.faces.push_back(std::move(face));
+  }
+  return hull;
+}
+
+double HullVolume(const HullGeometry& hull) {
+  if (hull.faces.empty()) return 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& v : hull.vertices) centre += v;
+  centre /= static_cast<double>(hull.vertices.size());
+  double volume = 0.0;
+  for (const auto& face : hull.faces) {
+    for (size_t k = 1; k + 1 < face.size(); ++k) {
+      const Eigen::Vector3d a = hull.vertices[face[0]] - centre;
+      const Eigen::Vector3d b = hull.vertices[face[k]] - centre;
+      const Eigen::Vector3d c = hull.vertices[face[k + 1]] - centre;
+      volume += a.dot(b.cross(c)) / 6.0;
+    }
+  }
+  return std::abs(volume);
+}
+
+std::vector<ConvexHull> RunHacd(const geometry::TriangleMesh& mesh,
+                                const ConvexDecompositionOptions& options, double concavity) {
+  std::vector<HACD::Vec3<HACD::Real>> points;
+  points.reserve(mesh.vertices_m.size());
+  for (const auto& v : mesh.vertices_m) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<HACD::Vec3<long>> triangles;
+  triangles.reserve(mesh.faces.size());
+  for (const auto& f : mesh.faces) triangles.emplace_back(f[0], f[1], f[2]);
+
+  std::lock_guard<std::mutex> lock(HacdMutex());
+  HACD::HACD hacd;
+  hacd.SetPoints(points.data());
+  hacd.SetNPoints(points.size());
+  hacd.SetTriangles(triangles.data());
+  hacd.SetNTriangles(triangles.size());
+  hacd.SetNClusters(static_cast<size_t>(options.min_hulls));
+  hacd.SetNVerticesPerCH(static_cast<size_t>(options.max_vertices_per_hull));
+  // HACD normalises the mesh so that its bounding-box diagonal is 2 * scale.
+  hacd.SetConcavity(concavity * 2.0 * hacd.GetScaleFactor());
+  hacd.SetCompacityWeight(options.compacity_weight);
+  hacd.SetVolumeWeight(options.volume_weight);
+  hacd.SetAddExtraDistPoints(options.add_extra_distance_points);
+  hacd.SetAddFacesPoints(true);
+  hacd.SetAddNeighboursDistPoints(false);
+  if (!hacd.Compute(/*fullCH=*/false, /*exportDistPoints=*/false)) {
+    throw std::runtime_error("DecomposeConvex: HACD failed on a mesh with " +
+                             std::to_string(mesh.vertices_m.size()) + " vertices and " +
+                             std::to_string(mesh.faces.size()) + " faces");
+  }
+  std::vector<ConvexHull> hulls;
+  for (size_t c = 0; c < hacd.GetNClusters(); ++c) {
+    const size_t n_points = hacd.GetNPointsCH(c);
+    const size_t n_triangles = hacd.GetNTrianglesCH(c);
+    std::vector<HACD::Vec3<HACD::Real>> ch_points(n_points);
+    std::vector<HACD::Vec3<long>> ch_triangles(n_triangles);
+    hacd.GetCH(c, ch_points.data(), ch_triangles.data());
+    std::vector<Eigen::Vector3d> cluster;
+    cluster.reserve(n_points);
+    for (const auto& p : ch_points) cluster.emplace_back(p.X(), p.Y(), p.Z());
+    // Keep only true hull vertices, in Bullet's deterministic order.
+    HullGeometry hull = ComputeHull(cluster);
+    if (hull.vertices.empty()) continue;  // a flat cluster adds no volume
+    hulls.push_back(ConvexHull{std::move(hull.vertices)});
+  }
+  return hulls;
+}
+
+std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& mesh,
+                                  const ConvexDecompositionOptions& options) {
+  const double mesh_volume = geometry::ComputeVolume_m3(mesh);
+  const HullGeometry whole = ComputeHull(mesh.vertices_m);
+  PB_CHECK_MSG(!whole.vertices.empty(), "a closed mesh with positive volume has a 3D hull");
+  if (HullVolume(whole) <= mesh_volume * (1.0 + options.convex_volume_tolerance)) {
+    return {ConvexHull{whole.vertices}};
+  }
+  double concavity = options.concavity;
+  std::vector<ConvexHull> hulls;
+  for (int attempt = 0; attempt < 9; ++attempt) {
+    hulls = RunHacd(mesh, options, concavity);
+    if (static_cast<int>(hulls.size()) <= options.max_hulls) break;
+    concavity *= 2.0;
+  }
+  if (hulls.empty()) {
+    throw std::runtime_error("DecomposeConvex: HACD returned no 3D hull");
+  }
+  return hulls;
+}
+
+void WriteCacheFile(const std::filesystem::path& path, const std::string& key,
+                    const std::vector<ConvexHull>& hulls) {
+  static std::atomic<uint64_t> counter{0};
+  std::filesystem::path temp = path;
+  temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    if (!out) {
+      throw std::runtime_error("DecomposeConvex: cannot write cache file " + temp.string() +
+                               " (check that the cache directory is writable)");
+    }
+    out << kCacheFormat << "\nkey " << key << "\nhulls " << hulls.size() << "\n";
+    out << std::setprecision(17);
+    for (const auto& hull : hulls) {
+      out << "hull " << hull.vertices_m.size() << "\n";
+      for (const auto& v : hull.vertices_m) out << v.x() << " " << v.y() << " " << v.z() << "\n";
+    }
+    out << "end\n";
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temp);
+      throw std::runtime_error("DecomposeConvex: writing cache file " + temp.string() +
+                               " failed (disk full?)");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) {
+    std::filesystem::remove(temp);
+    throw std::runtime_error("DecomposeConvex: cannot rename " + temp.string() + " to " +
+                             path.string() + ": " + error.message());
+  }
+}
+
+std::vector<ConvexHull> ReadCacheFile(const std::filesystem::path& path, const std::string& key) {
+  auto corrupt = [&](const std::string& why) {
+    return std::runtime_error("DecomposeConvex: cache file " + path.string() + " is unreadable (" +
+                              why + "); delete it to recompute");
+  };
+  std::ifstream in(path);
+  if (!in) throw corrupt("cannot open");
+  std::string line, word, file_key;
+  if (!std::getline(in, line) || line != kCacheFormat) throw corrupt("bad format line");
+  if (!(in >> word >> file_key) || word != "key") throw corrupt("missing key");
+  if (file_key != key) throw corrupt("key mismatch");
+  size_t n_hulls = 0;
+  if (!(in >> word >> n_hulls) || word != "hulls") throw corrupt("missing hull count");
+  std::vector<ConvexHull> hulls(n_hulls);
+  for (auto& hull : hulls) {
+    size_t n = 0;
+    if (!(in >> word >> n) || word != "hull" || n < 4) throw corrupt("bad hull header");
+    hull.vertices_m.resize(n);
+    for (auto& v : hull.vertices_m) {
+      if (!(in >> v.x() >> v.y() >> v.z()) || !v.allFinite()) throw corrupt("bad vertex");
+    }
+  }
+  if (!(in >> word) || word != "end") throw corrupt("truncated");
+  if (hulls.empty()) throw corrupt("no hulls");
+  return hulls;
+}
+
+}  // namespace
+
+std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
+                                        const ConvexDecompositionOptions& options) {
+  Hasher hasher;
+  hasher.Add(kCacheFormat, std::strlen(kCacheFormat));
+  hasher.AddValue(static_cast<uint64_t>(mesh.vertices_m.size()));
+  for (const auto& v : mesh.vertices_m) {
+    for (int k = 0; k < 3; ++k) hasher.AddValue(v[k]);
+  }
+  hasher.AddValue(static_cast<uint64_t>(mesh.faces.size()));
+  for (const auto& f : mesh.faces) {
+    for (int k = 0; k < 3; ++k) hasher.AddValue(static_cast<int32_t>(f[k]));
+  }
+  hasher.AddValue(options.concavity);
+  hasher.AddValue(static_cast<int32_t>(options.min_hulls));
+  hasher.AddValue(static_cast<int32_t>(options.max_hulls));
+  hasher.AddValue(static_cast<int32_t>(options.max_vertices_per_hull));
+  hasher.AddValue(options.compacity_weight);
+  hasher.AddValue(options.volume_weight);
+  hasher.AddValue(options.convex_volume_tolerance);
+  hasher.AddValue(static_cast<uint8_t>(options.add_extra_distance_points));
+  return hasher.Hex();
+}
+
+ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
+                                    const ConvexDecompositionOptions& options,
+                                    const std::filesystem::path& cache_dir) {
+  ValidateOptions(options);
+  const geometry::MeshValidationReport report = geometry::ValidateMesh(mesh);
+  if (!report.IsClosedManifold()) {
+    std::string problems;
+    for (const auto& p : report.Problems()) problems += " " + p;
+    throw std::invalid_argument("DecomposeConvex: the mesh is not a closed, outward-oriented "
+                                "2-manifold:" + problems);
+  }
+  ConvexDecomposition result;
+  if (cache_dir.empty()) {
+    result.hulls = Decompose(mesh, options);
+    return result;
+  }
+  const std::string key = ConvexDecompositionCacheKey(mesh, options);
+  const std::filesystem::path path = cache_dir / (key + ".hulls");
+  if (std::filesystem::exists(path)) {
+    result.hulls = ReadCacheFile(path, key);
+    result.from_cache = true;
+    return result;
+  }
+  std::error_code error;
+  std::filesystem::create_directories(cache_dir, error);
+  if (error) {
+    throw std::runtime_error("DecomposeConvex: cannot create cache directory " +
+                             cache_dir.string() + ": " + error.message());
+  }
+  result.hulls = Decompose(mesh, options);
+  WriteCacheFile(path, key, result.hulls);
+  return result;
+}
+
+double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m) {
+  return HullVolume(ComputeHull(points_m));
+}
+
+std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m) {
+  const HullGeometry hull = ComputeHull(points_m);
+  std::vector<Eigen::Vector4d> planes;
+  for (const auto& face : hull.faces) {
+    // Newell's method: robust normal of a planar polygon.
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (size_t k = 0; k < face.size(); ++k) {
+      const Eigen::Vector3d& a = hull.vertices[face[k]];
+      const Eigen::Vector3d& b = hull.vertices[face[(k + 1) % face.size()]];
+      normal += a.cross(b);
+      centre += a;
+    }
+    if (normal.norm() == 0.0) continue;
+    normal.normalize();
+    centre /= static_cast<double>(face.size());
+    planes.emplace_back(normal.x(), normal.y(), normal.z(), normal.dot(centre));
+  }
+  return planes;
+}
+
+}  // namespace packbot::robot::sim

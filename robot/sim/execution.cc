@@ -1,0 +1,236 @@
+#include "robot/sim/execution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "geometry/check.h"
+#include "geometry/pose.h"
+
+namespace packbot::robot::sim {
+namespace {
+
+bool IsRigid(const Eigen::Isometry3d& T) {
+  if (!T.matrix().allFinite()) return false;
+  const Eigen::Matrix3d R = T.linear();
+  return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 && R.determinant() > 0;
+}
+
+void ValidateOptions(const ExecutionOptions& o) {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("ExecutionOptions: " + what);
+  };
+  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!non_negative(o.approach_height_m)) fail("approach_height_m must be finite and >= 0");
+  if (!non_negative(o.release_height_m) || o.release_height_m > o.approach_height_m) {
+    fail("release_height_m must be in [0, approach_height_m]");
+  }
+  if (!std::isfinite(o.descent_speed_m_s) || o.descent_speed_m_s <= 0.0) {
+    fail("descent_speed_m_s must be finite and > 0");
+  }
+  for (double v : {o.settle_max_time_s, o.settle_linear_m_s, o.settle_angular_rad_s,
+                   o.settle_still_time_s, o.translation_tolerance_m, o.rotation_tolerance_rad,
+                   o.containment_tolerance_m, o.collision_depth_m, o.collision_force_n,
+                   o.displacement_tolerance_m, o.displacement_rotation_rad,
+                   o.guard.max_force_n, o.guard.max_static_penetration_m}) {
+    if (!non_negative(v)) fail("settling, tolerance and guard values must be finite and >= 0");
+  }
+}
+
+std::string Fmt(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+Eigen::Isometry3d DefaultGrasp(const geometry::TriangleMesh& mesh,
+                               const Eigen::Isometry3d& T_container_item) {
+  PB_CHECK_MSG(!mesh.vertices_m.empty(), "DefaultGrasp needs a mesh with vertices");
+  Eigen::AlignedBox3d box;
+  for (const auto& v : mesh.vertices_m) box.extend(T_container_item * v);
+  const Eigen::Vector3d centre = box.center();
+  const Eigen::Isometry3d T_container_gripper(
+      Eigen::Translation3d(centre.x(), centre.y(), box.max().z()));
+  return T_container_item.inverse() * T_container_gripper;
+}
+
+ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
+                                  const std::vector<PlacementToExecute>& placements,
+                                  const ExecutionOptions& options) {
+  ValidateOptions(options);
+  std::set<std::string> names;
+  for (size_t i = 0; i < placements.size(); ++i) {
+    const PlacementToExecute& p = placements[i];
+    const std::string where = "placements[" + std::to_string(i) + "] ('" + p.item.name + "'): ";
+    if (!IsRigid(p.T_container_item)) {
+      throw std::invalid_argument(where + "T_container_item is not a finite rigid transform");
+    }
+    if (p.T_item_gripper && !IsRigid(*p.T_item_gripper)) {
+      throw std::invalid_argument(where + "T_item_gripper is not a finite rigid transform");
+    }
+    if (!IsRigid(p.T_offset)) {
+      throw std::invalid_argument(where + "T_offset is not a finite rigid transform");
+    }
+    if (!names.insert(p.item.name).second) {
+      throw std::invalid_argument(where + "the item name is used twice; names must be unique");
+    }
+  }
+
+  SimWorld world(container_inner_size_m, options.world);
+  const double dt = options.world.time_step_s;
+  ExecutionReport report;
+  report.container_inner_size_m = container_inner_size_m;
+  std::vector<ItemId> ids;
+  auto com_of = [&](size_t k, const Eigen::Isometry3d& T) -> Eigen::Vector3d {
+    return T * placements[k].item.com_mesh_m;
+  };
+
+  for (size_t i = 0; i < placements.size(); ++i) {
+    const PlacementToExecute& p = placements[i];
+    ItemExecutionResult r;
+    r.name = p.item.name;
+    r.shape_mode = p.item.shape_mode;
+    r.T_container_item_planned = p.T_container_item;
+
+    const Eigen::Isometry3d T_item_gripper =
+        p.T_item_gripper.value_or(DefaultGrasp(p.item.mesh, p.T_container_item));
+    const Eigen::Isometry3d T_container_gripper_planned = p.T_container_item * T_item_gripper;
+    const Eigen::Isometry3d T_gripper_item_actual = p.T_offset * T_item_gripper.inverse();
+    const Eigen::Isometry3d T_container_gripper_start =
+        Eigen::Translation3d(0, 0, options.approach_height_m) * T_container_gripper_planned;
+
+    std::vector<Eigen::Isometry3d> before;
+    for (ItemId id : ids) before.push_back(world.ItemPose(id));
+
+    ItemId id = -1;
+    try {
+      id = world.AddItem(p.item, T_container_gripper_start * T_gripper_item_actual);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("placements[" + std::to_string(i) + "]: " + e.what());
+    }
+    ids.push_back(id);
+    world.Attach(id, T_gripper_item_actual.inverse());
+    const Eigen::Vector3d target = T_container_gripper_planned.translation() +
+                                   Eigen::Vector3d(0, 0, options.release_height_m);
+    const GripperMoveResult move =
+        world.MoveGripperStraight(target, options.descent_speed_m_s, options.guard);
+    world.RemoveGripper();  // releases the item if the guard has not
+    const Eigen::Isometry3d T_release = world.ItemPose(id);
+
+    r.guarded_stop = move.guarded_stop;
+    r.guard_reason = move.guard_reason;
+    r.max_loading_force_n = move.max_force_n;
+    for (const ContactPair& c : move.contacts) {
+      const std::string& other = (c.body_a == p.item.name || c.body_a == "gripper") ? c.body_b
+                                                                                     : c.body_a;
+      if (other == "container") {
+        r.loading_container_contact = true;
+      } else if (other != p.item.name && other != "gripper") {
+        if (-c.min_distance_m > options.collision_depth_m ||
+            c.max_impulse_n_s / dt > options.collision_force_n) {
+          if (std::find(r.loading_collisions.begin(), r.loading_collisions.end(), other) ==
+              r.loading_collisions.end()) {
+            r.loading_collisions.push_back(other);
+          }
+        }
+      }
+    }
+
+    const SettleResult settle =
+        world.Settle(options.settle_max_time_s, options.settle_linear_m_s,
+                     options.settle_angular_rad_s, options.settle_still_time_s);
+    r.settle_time_s = settle.simulated_time_s;
+    r.settled = settle.settled;
+    r.T_container_item_placed = world.ItemPose(id);
+
+    const Eigen::Vector3d com_planned = com_of(i, p.T_container_item);
+    const Eigen::Vector3d com_placed = com_of(i, r.T_container_item_placed);
+    const Eigen::Vector3d com_release = com_of(i, T_release);
+    r.translation_error_m = (com_placed - com_planned).norm();
+    r.rotation_error_rad =
+        geometry::RotationAngleBetween(p.T_container_item.linear(), r.T_container_item_placed.linear());
+    r.drop_m = com_planned.z() - com_placed.z();
+    r.drop_from_release_m = com_release.z() - com_placed.z();
+    r.horizontal_shift_m = (com_placed - com_planned).head<2>().norm();
+    r.release_gap_m = com_release.z() - com_planned.z();
+    r.contained_after_placement = world.IsInsideContainer(id, options.containment_tolerance_m);
+
+    for (size_t j = 0; j < before.size(); ++j) {
+      const Eigen::Isometry3d after = world.ItemPose(ids[j]);
+      DisplacedItem d{placements[j].item.name, (com_of(j, after) - com_of(j, before[j])).norm(),
+                      geometry::RotationAngleBetween(before[j].linear(), after.linear())};
+      r.max_earlier_displacement_m = std::max(r.max_earlier_displacement_m, d.translation_m);
+      if (d.translation_m > options.displacement_tolerance_m ||
+          d.rotation_rad > options.displacement_rotation_rad) {
+        r.displaced_earlier.push_back(d);
+      }
+    }
+
+    const std::string who = "'" + r.name + "'";
+    for (const auto& other : r.loading_collisions) {
+      r.failures.push_back(who + " collided with '" + other + "' while loading");
+    }
+    if (r.translation_error_m > options.translation_tolerance_m) {
+      r.failures.push_back(who + " settled " + Fmt(r.translation_error_m) +
+                           " m from its planned position (tolerance " +
+                           Fmt(options.translation_tolerance_m) + " m)");
+    }
+    if (r.rotation_error_rad > options.rotation_tolerance_rad) {
+      r.failures.push_back(who + " settled rotated by " + Fmt(r.rotation_error_rad) +
+                           " rad from its planned orientation (tolerance " +
+                           Fmt(options.rotation_tolerance_rad) + " rad)");
+    }
+    if (!r.contained_after_placement) {
+      r.failures.push_back(who + " is not inside the container after its placement");
+    }
+    // Displacing earlier items is reported, not judged here: an earlier item that ends off
+    // its planned transform fails in the end-of-run check below.
+    r.placed_ok = r.failures.empty();
+    report.items.push_back(std::move(r));
+  }
+
+  for (size_t i = 0; i < report.items.size(); ++i) {
+    ItemExecutionResult& r = report.items[i];
+    r.T_container_item_final = world.ItemPose(ids[i]);
+    r.final_translation_error_m =
+        (com_of(i, r.T_container_item_final) - com_of(i, r.T_container_item_planned)).norm();
+    r.final_rotation_error_rad = geometry::RotationAngleBetween(
+        r.T_container_item_planned.linear(), r.T_container_item_final.linear());
+    r.contained_at_end = world.IsInsideContainer(ids[i], options.containment_tolerance_m);
+    const std::string who = "'" + r.name + "'";
+    std::vector<std::string> end_failures;
+    if (r.placed_ok && (r.final_translation_error_m > options.translation_tolerance_m ||
+                        r.final_rotation_error_rad > options.rotation_tolerance_rad)) {
+      end_failures.push_back(who + " was moved off its planned transform by later placements (" +
+                             Fmt(r.final_translation_error_m) + " m, " +
+                             Fmt(r.final_rotation_error_rad) + " rad)");
+    }
+    if (!r.contained_at_end) end_failures.push_back(who + " is not inside the container at the end");
+    r.ok_at_end = r.final_translation_error_m <= options.translation_tolerance_m &&
+                  r.final_rotation_error_rad <= options.rotation_tolerance_rad &&
+                  r.contained_at_end;
+    r.failures.insert(r.failures.end(), end_failures.begin(), end_failures.end());
+    report.failures.insert(report.failures.end(), r.failures.begin(), r.failures.end());
+    report.mean_drop_m += r.drop_m;
+    report.mean_drop_from_release_m += r.drop_from_release_m;
+    report.mean_horizontal_shift_m += r.horizontal_shift_m;
+  }
+  if (!report.items.empty()) {
+    const double n = static_cast<double>(report.items.size());
+    report.mean_drop_m /= n;
+    report.mean_drop_from_release_m /= n;
+    report.mean_horizontal_shift_m /= n;
+  }
+  report.success = std::all_of(report.items.begin(), report.items.end(),
+                               [](const ItemExecutionResult& r) { return r.placed_ok && r.ok_at_end; });
+  report.simulated_time_s = world.time_s();
+  report.num_steps = world.num_steps();
+  return report;
+}
+
+}  // namespace packbot::robot::sim

@@ -1,0 +1,143 @@
+#include "robot/sim/convex_decomposition.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "geometry/mass_properties.h"
+#include "geometry/primitives.h"
+#include "geometry/shapes/extrusion.h"
+
+namespace packbot::robot::sim {
+namespace {
+
+using geometry::TriangleMesh;
+
+constexpr double kWidth = 0.10, kHeight = 0.08, kThickness = 0.02, kDepth = 0.03;
+
+TriangleMesh LBracket() {
+  return geometry::shapes::MakeExtrusion(
+      geometry::shapes::LProfile(kWidth, kHeight, kThickness), kDepth);
+}
+
+bool InsideL(const Eigen::Vector3d& p) {
+  if (p.x() < 0 || p.y() < 0 || p.z() < 0 || p.x() > kWidth || p.y() > kHeight || p.z() > kDepth) {
+    return false;
+  }
+  return p.x() <= kThickness || p.y() <= kThickness;
+}
+
+std::filesystem::path TempDir(const std::string& name) {
+  const char* base = std::getenv("TEST_TMPDIR");
+  std::filesystem::path dir = std::filesystem::path(base ? base : "/tmp") / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(ConvexDecompositionTest, ConvexMeshIsOneHull) {
+  const ConvexDecomposition result = DecomposeConvex(geometry::MakeBox({0.1, 0.2, 0.3}));
+  ASSERT_EQ(result.hulls.size(), 1u);
+  EXPECT_EQ(result.hulls[0].vertices_m.size(), 8u);
+  EXPECT_NEAR(ConvexHullVolume_m3(result.hulls[0].vertices_m), 0.006, 1e-9);
+  EXPECT_FALSE(result.from_cache);
+}
+
+TEST(ConvexDecompositionTest, LBracketGivesSeveralHullsWhoseUnionIsTheSolid) {
+  const TriangleMesh mesh = LBracket();
+  const ConvexDecomposition result = DecomposeConvex(mesh);
+  ASSERT_GE(result.hulls.size(), 2u);
+  std::vector<std::vector<Eigen::Vector4d>> halfspaces;
+  for (const auto& hull : result.hulls) halfspaces.push_back(ConvexHullHalfspaces(hull.vertices_m));
+
+  // Sample a regular grid over a slightly enlarged bounding box: count cells in the solid but
+  // not in the union (missed) and in the union but not in the solid (bloat).
+  const int n = 48;
+  const Eigen::Vector3d lo(-0.005, -0.005, -0.005);
+  const Eigen::Vector3d size(kWidth + 0.01, kHeight + 0.01, kDepth + 0.01);
+  int in_solid = 0, missed = 0, bloat = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d p =
+            lo + Eigen::Vector3d((i + 0.5) / n, (j + 0.5) / n, (k + 0.5) / n).cwiseProduct(size);
+        bool in_union = false;
+        for (const auto& planes : halfspaces) {
+          bool inside = true;
+          for (const auto& h : planes) inside = inside && h.head<3>().dot(p) <= h[3] + 1e-9;
+          in_union = in_union || inside;
+        }
+        const bool solid = InsideL(p);
+        in_solid += solid;
+        missed += solid && !in_union;
+        bloat += in_union && !solid;
+      }
+    }
+  }
+  ASSERT_GT(in_solid, 0);
+  EXPECT_LT(static_cast<double>(missed) / in_solid, 0.05) << missed << " of " << in_solid;
+  EXPECT_LT(static_cast<double>(bloat) / in_solid, 0.05) << bloat << " of " << in_solid;
+}
+
+TEST(ConvexDecompositionTest, CacheReturnsTheSameHulls) {
+  const TriangleMesh mesh = LBracket();
+  const std::filesystem::path dir = TempDir("hull_cache");
+  const ConvexDecomposition first = DecomposeConvex(mesh, {}, dir);
+  EXPECT_FALSE(first.from_cache);
+  const std::filesystem::path file = dir / (ConvexDecompositionCacheKey(mesh, {}) + ".hulls");
+  EXPECT_TRUE(std::filesystem::exists(file));
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary file is left behind";
+
+  const ConvexDecomposition second = DecomposeConvex(mesh, {}, dir);
+  EXPECT_TRUE(second.from_cache);
+  ASSERT_EQ(second.hulls.size(), first.hulls.size());
+  for (size_t h = 0; h < first.hulls.size(); ++h) {
+    EXPECT_EQ(second.hulls[h].vertices_m, first.hulls[h].vertices_m) << "hull " << h;
+  }
+  // Different options are a different key.
+  ConvexDecompositionOptions other;
+  other.concavity = 0.02;
+  EXPECT_NE(ConvexDecompositionCacheKey(mesh, other), ConvexDecompositionCacheKey(mesh, {}));
+  EXPECT_FALSE(DecomposeConvex(mesh, other, dir).from_cache);
+}
+
+TEST(ConvexDecompositionTest, CorruptCacheFileIsReportedByName) {
+  const TriangleMesh mesh = LBracket();
+  const std::filesystem::path dir = TempDir("bad_cache");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / (ConvexDecompositionCacheKey(mesh, {}) + ".hulls");
+  std::ofstream(file) << "packbot-convex-decomposition/1\nkey nonsense\n";
+  try {
+    DecomposeConvex(mesh, {}, dir);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConvexDecompositionTest, DeterministicWithoutCache) {
+  const TriangleMesh mesh = LBracket();
+  const ConvexDecomposition a = DecomposeConvex(mesh);
+  const ConvexDecomposition b = DecomposeConvex(mesh);
+  ASSERT_EQ(a.hulls.size(), b.hulls.size());
+  for (size_t h = 0; h < a.hulls.size(); ++h) EXPECT_EQ(a.hulls[h].vertices_m, b.hulls[h].vertices_m);
+}
+
+TEST(ConvexDecompositionTest, RejectsOpenMeshAndBadOptions) {
+  TriangleMesh open = geometry::MakeBox({0.1, 0.1, 0.1});
+  open.faces.pop_back();
+  EXPECT_THROW(DecomposeConvex(open), std::invalid_argument);
+  ConvexDecompositionOptions bad;
+  bad.concavity = 0.0;
+  EXPECT_THROW(DecomposeConvex(LBracket(), bad), std::invalid_argument);
+  bad = {};
+  bad.max_hulls = 0;
+  EXPECT_THROW(DecomposeConvex(LBracket(), bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace packbot::robot::sim
