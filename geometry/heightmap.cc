@@ -289,6 +289,38 @@ Heightmap Place(const Heightmap& container, const Heightmap& item_top, int x, in
   return out;
 }
 
+void PlacePosedInto(Heightmap* container, const ItemHeightmaps& maps,
+                    const Eigen::Isometry3d& T_container_mesh) {
+  PB_CHECK(container != nullptr);
+  const double r = container->resolution_m();
+  if (std::abs(maps.top.resolution_m() - r) > 1e-12) {
+    throw std::invalid_argument("PlacePosedInto: item and container maps differ in resolution");
+  }
+  const Eigen::Matrix3d dR = T_container_mesh.linear() * maps.R_oriented_mesh.transpose();
+  if (Eigen::AngleAxisd(dR).angle() > 1e-6) {
+    throw std::invalid_argument("PlacePosedInto: the pose's rotation is not the maps' rotation");
+  }
+  // Container position of the maps' origin (bounding-box corner).
+  const Eigen::Vector3d origin = maps.bbox_min_m + T_container_mesh.translation();
+  const double x0 = origin.x() / r, y0 = origin.y() / r;
+  const auto& top = maps.top;
+  for (int i = 0; i < top.nx(); ++i) {
+    const int c0 = static_cast<int>(std::floor(x0 + i + 1e-9));
+    const int c1 = static_cast<int>(std::ceil(x0 + i + 1 - 1e-9)) - 1;
+    for (int j = 0; j < top.ny(); ++j) {
+      if (top(i, j) == 0.0f) continue;
+      const float z = static_cast<float>(top(i, j) + origin.z());
+      const int d0 = static_cast<int>(std::floor(y0 + j + 1e-9));
+      const int d1 = static_cast<int>(std::ceil(y0 + j + 1 - 1e-9)) - 1;
+      for (int a = std::max(c0, 0); a <= std::min(c1, container->nx() - 1); ++a) {
+        for (int b = std::max(d0, 0); b <= std::min(d1, container->ny() - 1); ++b) {
+          (*container)(a, b) = std::max((*container)(a, b), z);
+        }
+      }
+    }
+  }
+}
+
 Eigen::Isometry3d PlacementPose(const ItemHeightmaps& maps, int x, int y, double z_m) {
   const double r = maps.top.resolution_m();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

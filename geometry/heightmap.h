@@ -132,6 +132,15 @@ void PlaceInto(Heightmap* container, const Heightmap& item_top, int x, int y, fl
 /// Copying form of PlaceInto.
 Heightmap Place(const Heightmap& container, const Heightmap& item_top, int x, int y, float z_m);
 
+/// PlaceInto for an item whose maps are `maps` at an arbitrary pose T_container_mesh whose
+/// rotation is maps.R_oriented_mesh (for example a pose read from a plan, off the grid):
+/// each item cell raises every container cell it overlaps, so the map stays an upper bound
+/// of the surface. Parts outside the container map are ignored. Throws
+/// std::invalid_argument when the pose's rotation differs from the maps' by more than
+/// 1e-6 rad or resolutions differ.
+void PlacePosedInto(Heightmap* container, const ItemHeightmaps& maps,
+                    const Eigen::Isometry3d& T_container_mesh);
+
 /// The pose T_container_mesh of an item whose maps are `maps`, placed with its map corner at
 /// cell (x, y) of a container map of the same resolution and its bounding-box bottom at z_m.
 Eigen::Isometry3d PlacementPose(const ItemHeightmaps& maps, int x, int y, double z_m);

@@ -92,3 +92,74 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+# Sec. 2.2.1: static equilibrium of a pile in a container (contact forces in friction cones,
+# an LP solved with Clp).
+pb_cc_library(
+    name = "stability",
+    srcs = ["stability.cc"],
+    hdrs = ["stability.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":pack_item",
+        "//geometry:check",
+        "//geometry:collision",
+        "//geometry:mesh",
+        "//third_party/clp",
+        "//third_party/eigen",
+    ],
+)
+
+# Alg. 3/4 pipeline with the 5D fallback, the Offline-Pack oracle (Sec. 3.3.1) and
+# container optimisation.
+pb_cc_library(
+    name = "planner",
+    srcs = ["planner.cc"],
+    hdrs = ["planner.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":candidates",
+        ":grasps",
+        ":gripper_path",
+        ":heuristics",
+        ":pack_item",
+        ":plan",
+        ":stability",
+        "//geometry:heightmap",
+        "//geometry:pose",
+        "//geometry:stable_poses",
+        "//packing/items:container_catalog",
+        "//robot/kinematics:arm_kinematics",
+        "//robot/kinematics:top_down_reach",
+        "//third_party/eigen",
+    ],
+)
+
+# H_c after each step of a plan (for renders and checks).
+pb_cc_library(
+    name = "pile_heightmaps",
+    srcs = ["pile_heightmaps.cc"],
+    hdrs = ["pile_heightmaps.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":pack_item",
+        ":plan",
+        "//geometry:heightmap",
+    ],
+)
+
+# Independent step-by-step checks of a plan (containment, overlap, stability, tool path, IK).
+pb_cc_library(
+    name = "plan_checker",
+    srcs = ["plan_checker.cc"],
+    hdrs = ["plan_checker.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":pack_item",
+        ":pile_heightmaps",
+        ":plan",
+        ":planner",
+        "//geometry:collision",
+        "//geometry:heightmap",
+    ],
+)

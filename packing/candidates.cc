@@ -35,8 +35,14 @@ std::vector<ItemOrientation> Expand(const PackItem& item,
       orientation.pitch_rad = roll_pitch[k].second;
       orientation.yaw_rad = y * o.yaw_step_rad;
       orientation.probability = probability[k];
-      orientation.maps = mapper.Compute(geometry::RotationFromRollPitchYaw(
-          orientation.roll_rad, orientation.pitch_rad, orientation.yaw_rad));
+      const Eigen::Matrix3d R = geometry::RotationFromRollPitchYaw(
+          orientation.roll_rad, orientation.pitch_rad, orientation.yaw_rad);
+      if (o.max_extent_m.array().isFinite().any()) {
+        Eigen::AlignedBox3d box;
+        for (const auto& v : item.mesh->vertices_m) box.extend(R * v);
+        if ((box.sizes().array() > o.max_extent_m.array() + 1e-9).any()) continue;
+      }
+      orientation.maps = mapper.Compute(R);
       out.push_back(std::move(orientation));
     }
   }

@@ -6,6 +6,7 @@
 // container are dropped.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct OrientationOptions {
   double yaw_range_rad = 2 * std::numbers::pi;
   /// Heightmap resolution (m).
   double resolution_m = 0.002;
+  /// Orientations whose bounding box exceeds this size (m, per axis) are skipped before
+  /// their heightmaps are computed (set it to the container's inner size).
+  Eigen::Vector3d max_extent_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
 };
 
 /// One searched orientation R = Rz(yaw) Ry(pitch) Rx(roll) of an item and its maps.

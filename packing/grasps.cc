@@ -61,10 +61,10 @@ std::vector<VacuumGrasp> ComputeVacuumGrasps(const geometry::TriangleMesh& mesh,
                                              const VacuumCupOptions& options) {
   if (!(options.cup_radius_m > 0) || !(options.flatness_tolerance_m > 0) ||
       !(options.min_flat_fraction > 0 && options.min_flat_fraction <= 1) ||
-      !(options.sample_spacing_m > 0) || options.max_grasps < 1) {
+      !(options.sample_spacing_m > 0) || options.max_grasps < 1 || options.max_samples < 1) {
     throw std::invalid_argument(
         "vacuum cup options: radius, flatness tolerance and sample spacing must be > 0, the "
-        "flat fraction in (0, 1] and max_grasps >= 1");
+        "flat fraction in (0, 1], max_grasps and max_samples >= 1");
   }
   if (mesh.faces.empty()) throw std::invalid_argument("cannot compute grasps of a mesh without faces");
   geometry::RaycastScene scene;
@@ -76,7 +76,14 @@ std::vector<VacuumGrasp> ComputeVacuumGrasps(const geometry::TriangleMesh& mesh,
     Eigen::Vector3d point, normal;
   };
   std::vector<Sample> samples;
-  const double cell_area = options.sample_spacing_m * options.sample_spacing_m;
+  double total_area = 0.0;
+  for (const auto& f : mesh.faces) {
+    total_area += 0.5 * (mesh.vertices_m[f[1]] - mesh.vertices_m[f[0]])
+                            .cross(mesh.vertices_m[f[2]] - mesh.vertices_m[f[0]])
+                            .norm();
+  }
+  const double cell_area = std::max(options.sample_spacing_m * options.sample_spacing_m,
+                                    total_area / options.max_samples);
   for (const auto& f : mesh.faces) {
     const Eigen::Vector3d& a = mesh.vertices_m[f[0]];
     const Eigen::Vector3d& b = mesh.vertices_m[f[1]];

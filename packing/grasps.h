@@ -33,8 +33,10 @@ struct VacuumCupOptions {
   double flatness_tolerance_m = 0.0003;
   /// Fraction of the cup's sample points that must hit the surface on the plane.
   double min_flat_fraction = 0.8;
-  /// Spacing of candidate cup centres sampled on the surface (m).
+  /// Spacing of candidate cup centres sampled on the surface (m); widened for large items
+  /// so that at most `max_samples` centres are tested.
   double sample_spacing_m = 0.005;
+  int max_samples = 20000;
   /// At most this many grasps are kept (spread over the surface; deterministic).
   int max_grasps = 2000;
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace packbot::packing {
@@ -106,6 +108,104 @@ std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightm
     scores.push_back(Score(heuristic, container, sum, orientations.at(c.orientation), c, options));
   }
   return scores;
+}
+
+namespace {
+
+// Gap (m) from each cell of the window [-R, n + R) around an orientation's footprint to the
+// nearest footprint cell (between cell edges); -1 inside the footprint, +inf beyond R.
+struct GapMap {
+  int R = 0, nx = 0, ny = 0;
+  std::vector<double> gap_m;
+  double at(int i, int j) const { return gap_m[static_cast<size_t>(i + R) * ny + (j + R)]; }
+};
+
+GapMap MakeGapMap(const ItemOrientation& orientation, double resolution_m, int R) {
+  const auto& top = orientation.maps.top;
+  const auto& bottom = orientation.maps.bottom;
+  auto in_footprint = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < top.nx() && j < top.ny() &&
+           (top(i, j) != 0.0f || std::isfinite(bottom(i, j)));
+  };
+  GapMap g;
+  g.R = R;
+  g.nx = top.nx() + 2 * R;
+  g.ny = top.ny() + 2 * R;
+  g.gap_m.assign(static_cast<size_t>(g.nx) * g.ny, std::numeric_limits<double>::infinity());
+  for (int i = -R; i < top.nx() + R; ++i) {
+    for (int j = -R; j < top.ny() + R; ++j) {
+      double& out = g.gap_m[static_cast<size_t>(i + R) * g.ny + (j + R)];
+      if (in_footprint(i, j)) {
+        out = -1.0;
+        continue;
+      }
+      double best2 = std::numeric_limits<double>::infinity();
+      for (int di = -R; di <= R; ++di) {
+        for (int dj = -R; dj <= R; ++dj) {
+          if (!in_footprint(i + di, j + dj)) continue;
+          const double gx = std::max(0, std::abs(di) - 1), gy = std::max(0, std::abs(dj) - 1);
+          best2 = std::min(best2, gx * gx + gy * gy);
+        }
+      }
+      if (std::isfinite(best2)) out = std::sqrt(best2) * resolution_m;
+    }
+  }
+  return g;
+}
+
+double Clearance(const geometry::Heightmap& container, const GapMap& gaps, const Candidate& c,
+                 double search_radius_m) {
+  const float z = static_cast<float>(c.z_m) + 1e-4f;
+  double best = search_radius_m;
+  for (int i = -gaps.R; i < gaps.nx - gaps.R; ++i) {
+    const int a = c.x_cell + i;
+    for (int j = -gaps.R; j < gaps.ny - gaps.R; ++j) {
+      const double g = gaps.at(i, j);
+      if (g < 0.0 || g >= best) continue;
+      const int b = c.y_cell + j;
+      const bool wall = a < 0 || b < 0 || a >= container.nx() || b >= container.ny();
+      if (wall || container(a, b) > z) best = g;
+    }
+  }
+  return best;
+}
+
+int WindowCells(double search_radius_m, double resolution_m) {
+  return std::max(0, static_cast<int>(std::ceil(search_radius_m / resolution_m - 1e-9)) + 1);
+}
+
+}  // namespace
+
+double HorizontalClearance_m(const geometry::Heightmap& container,
+                             const ItemOrientation& orientation, const Candidate& candidate,
+                             double search_radius_m) {
+  if (!(search_radius_m > 0.0)) return 0.0;
+  const int R = WindowCells(search_radius_m, container.resolution_m());
+  return Clearance(container, MakeGapMap(orientation, container.resolution_m(), R), candidate,
+                   search_radius_m);
+}
+
+double RobustMarginTerm(const geometry::Heightmap& container, const ItemOrientation& orientation,
+                        const Candidate& candidate, double delta_m, double weight) {
+  if (!(delta_m > 0.0)) return 0.0;
+  const double d = HorizontalClearance_m(container, orientation, candidate, 2 * delta_m);
+  return weight / std::max(d, delta_m);
+}
+
+std::vector<double> RobustMarginTerms(const geometry::Heightmap& container,
+                                      const std::vector<ItemOrientation>& orientations,
+                                      const std::vector<Candidate>& candidates, double delta_m,
+                                      double weight) {
+  std::vector<double> out(candidates.size(), 0.0);
+  if (!(delta_m > 0.0)) return out;
+  const int R = WindowCells(2 * delta_m, container.resolution_m());
+  std::vector<std::optional<GapMap>> gaps(orientations.size());
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const int o = candidates[k].orientation;
+    if (!gaps.at(o)) gaps[o] = MakeGapMap(orientations[o], container.resolution_m(), R);
+    out[k] = weight / std::max(Clearance(container, *gaps[o], candidates[k], 2 * delta_m), delta_m);
+  }
+  return out;
 }
 
 }  // namespace packbot::packing

@@ -44,4 +44,27 @@ std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightm
                                     const std::vector<Candidate>& candidates,
                                     const HeuristicOptions& options = {});
 
+/// Horizontal clearance of a candidate (for the robust term of eq. 5.6): the smallest
+/// horizontal gap (m) between the item's footprint and any pile cell higher than the
+/// item's bottom (candidate.z_m) or any wall, searched up to `search_radius_m` around the
+/// footprint; `search_radius_m` when nothing is that close. Cells inside the footprint
+/// never count (the pile under an item is below it by eq. 2.8). Gaps are measured between
+/// cell edges, so adjacent cells give 0.
+double HorizontalClearance_m(const geometry::Heightmap& container,
+                             const ItemOrientation& orientation, const Candidate& candidate,
+                             double search_radius_m);
+
+/// The robust term of eq. 5.6: weight / max(d_min, delta) with d_min from
+/// HorizontalClearance_m searched up to 2 delta (so placements farther than delta from
+/// everything still rank by how far they are, up to 2 delta).
+double RobustMarginTerm(const geometry::Heightmap& container, const ItemOrientation& orientation,
+                        const Candidate& candidate, double delta_m, double weight);
+
+/// RobustMarginTerm for every candidate (the footprint distance maps are built once per
+/// orientation).
+std::vector<double> RobustMarginTerms(const geometry::Heightmap& container,
+                                      const std::vector<ItemOrientation>& orientations,
+                                      const std::vector<Candidate>& candidates, double delta_m,
+                                      double weight);
+
 }  // namespace packbot::packing

@@ -1,5 +1,6 @@
 #include "packing/pack_item.h"
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -7,6 +8,29 @@
 #include "geometry/mesh_io.h"
 
 namespace packbot::packing {
+
+PackItem MakePackItem(const std::string& id, geometry::TriangleMesh mesh, double mass_kg,
+                      double friction) {
+  if (!(mass_kg > 0.0) || !std::isfinite(mass_kg) || !(friction > 0.0) || !std::isfinite(friction)) {
+    throw std::invalid_argument("item '" + id + "': mass and friction must be positive and finite");
+  }
+  geometry::MassProperties mp;
+  try {
+    mp = geometry::ComputeMassPropertiesFromMass(mesh, mass_kg);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("item '" + id + "': " + e.what());
+  }
+  PackItem item;
+  item.instance_id = item.item_id = item.class_tag = id;
+  item.mass_kg = mass_kg;
+  item.friction = friction;
+  item.volume_m3 = mp.volume_m3;
+  item.com_mesh_m = mp.com_m;
+  item.inertia_com_kg_m2 = mp.inertia_com_kg_m2;
+  item.bounds_mesh_m = mesh.Bounds();
+  item.mesh = std::make_shared<const geometry::TriangleMesh>(std::move(mesh));
+  return item;
+}
 
 std::vector<PackItem> LoadOrder(const ItemLibrary& library,
                                 const std::vector<std::string>& order) {
@@ -18,29 +42,21 @@ std::vector<PackItem> LoadOrder(const ItemLibrary& library,
     const ItemRecord& record = library.Find(id);  // throws with suggestions
     auto it = products.find(id);
     if (it == products.end()) {
-      PackItem item;
-      item.item_id = record.id;
-      item.class_tag = record.class_tag;
-      item.mesh_path = library.MeshPath(record);
-      item.mass_kg = record.mass_kg;
-      item.friction = record.friction;
+      const std::string path = library.MeshPath(record);
       geometry::TriangleMesh mesh;
       try {
-        mesh = geometry::LoadMesh(item.mesh_path);
+        mesh = geometry::LoadMesh(path);
       } catch (const std::exception& e) {
         throw std::runtime_error("item '" + id + "': " + e.what());
       }
-      geometry::MassProperties mp;
+      PackItem item;
       try {
-        mp = geometry::ComputeMassPropertiesFromMass(mesh, record.mass_kg);
+        item = MakePackItem(record.id, std::move(mesh), record.mass_kg, record.friction);
       } catch (const std::invalid_argument& e) {
-        throw std::runtime_error("item '" + id + "' (" + item.mesh_path + "): " + e.what());
+        throw std::runtime_error(std::string(e.what()) + " (" + path + ")");
       }
-      item.volume_m3 = mp.volume_m3;
-      item.com_mesh_m = mp.com_m;
-      item.inertia_com_kg_m2 = mp.inertia_com_kg_m2;
-      item.bounds_mesh_m = mesh.Bounds();
-      item.mesh = std::make_shared<const geometry::TriangleMesh>(std::move(mesh));
+      item.class_tag = record.class_tag;
+      item.mesh_path = path;
       it = products.emplace(id, std::move(item)).first;
     }
     PackItem instance = it->second;

@@ -36,6 +36,13 @@ struct PackItem {
   double BoundingBoxVolume_m3() const { return bounds_mesh_m.volume(); }
 };
 
+/// A PackItem from a mesh that is not in a library (hand-made, scanned, generated): the
+/// instance, product and class ids are all `id`; mass properties come from `mass_kg` with
+/// uniform density. Throws std::invalid_argument naming the item when the mesh is not a
+/// closed solid with positive volume or the mass or friction is not positive and finite.
+PackItem MakePackItem(const std::string& id, geometry::TriangleMesh mesh, double mass_kg,
+                      double friction = 0.7);
+
 /// Builds the PackItems of an order (item ids, repeats allowed) from a library: loads each
 /// product's mesh once, checks it is a closed solid and computes its mass properties from
 /// the recorded mass. Throws std::invalid_argument for an empty order or an unknown id (with

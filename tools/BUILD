@@ -50,3 +50,62 @@ pb_cc_binary(
         "//third_party/cli11",
     ],
 )
+
+pb_cc_binary(
+    name = "pack",
+    srcs = ["pack.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:image_io",
+        "//packing:pack_item",
+        "//packing:pile_heightmaps",
+        "//packing:plan",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//robot/kinematics:staubli_tx90",
+        "//robot/kinematics:ur5e",
+        "//third_party/cli11",
+    ],
+)
+
+# Plans into the physics simulator: meshes, mass properties, grasps, pose errors, failure
+# causes and top-down renders of the simulated pile (robot/sim never sees packing).
+pb_cc_library(
+    name = "plan_execution",
+    srcs = ["plan_execution.cc"],
+    hdrs = ["plan_execution.h"],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:mass_properties",
+        "//geometry:mesh",
+        "//geometry:mesh_io",
+        "//geometry:raycast",
+        "//packing:plan",
+        "//robot/sim:execution",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_binary(
+    name = "simulate",
+    srcs = ["simulate.cc"],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        ":plan_execution",
+        "//geometry:image_io",
+        "//packing:plan",
+        "//robot/sim:execution",
+        "//robot/sim:execution_report_json",
+        "//third_party/cli11",
+    ],
+)

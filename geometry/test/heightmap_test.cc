@@ -172,5 +172,28 @@ TEST(LowestZ, RejectsWindowsOutsideTheMap) {
   EXPECT_THROW(container.At(10, 0), std::out_of_range);
 }
 
+TEST(PlacePosed, OnTheGridEqualsPlaceIntoAndOffTheGridCoversEveryOverlappedCell) {
+  const auto maps = ComputeItemHeightmaps(MakeBox({0.02, 0.02, 0.01}), Eigen::Matrix3d::Identity());
+  const Heightmap empty = MakeContainerHeightmap(0.1, 0.1, 0.002);
+  Heightmap posed = empty;
+  PlacePosedInto(&posed, maps, PlacementPose(maps, 5, 7, 0.03));
+  EXPECT_EQ(posed.values(), Place(empty, maps.top, 5, 7, 0.03f).values());
+  // Half a cell off in x: 11 columns are raised instead of 10.
+  Heightmap half = empty;
+  Eigen::Isometry3d T = PlacementPose(maps, 5, 7, 0.0);
+  T.translation().x() += 0.001;
+  PlacePosedInto(&half, maps, T);
+  int raised = 0;
+  for (int i = 0; i < half.nx(); ++i) raised += half(i, 8) > 0.0f;
+  EXPECT_EQ(raised, 11);
+  // Parts outside the map are clipped; a different rotation is refused.
+  Heightmap edge = empty;
+  PlacePosedInto(&edge, maps, PlacementPose(maps, -5, 0, 0.0));
+  EXPECT_FLOAT_EQ(edge(0, 0), 0.01f);
+  Eigen::Isometry3d turned = T;
+  turned.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_THROW(PlacePosedInto(&edge, maps, turned), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace packbot::geometry

@@ -62,3 +62,35 @@ pb_cc_test(
         "//packing:gripper_path",
     ],
 )
+
+pb_cc_test(
+    name = "stability_test",
+    srcs = ["stability_test.cc"],
+    deps = [
+        "//geometry:mass_properties",
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:stability",
+    ],
+)
+
+pb_cc_test(
+    name = "planner_test",
+    size = "medium",
+    srcs = ["planner_test.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+    ],
+    deps = [
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//robot/kinematics:staubli_tx90",
+    ],
+)

@@ -83,6 +83,32 @@ TEST(Heuristics, BatchScoresEqualSingleScores) {
   }
 }
 
+TEST(Heuristics, HorizontalClearanceMeasuresTheGapToWallsAndTallerNeighbours) {
+  auto container = geometry::MakeContainerHeightmap(0.2, 0.1, 0.002);  // 100 x 50 cells
+  const ItemOrientation cube = Cube();                                   // 20 x 20 cells
+  // Against the wall: no gap. In the middle of an empty box: nothing within the radius.
+  EXPECT_DOUBLE_EQ(HorizontalClearance_m(container, cube, At(container, cube, 0, 15), 0.02), 0.0);
+  EXPECT_DOUBLE_EQ(HorizontalClearance_m(container, cube, At(container, cube, 40, 15), 0.02), 0.02);
+  // A taller neighbour 3 cells (6 mm) to the right of the cube's footprint [40, 60).
+  for (int i = 63; i < 70; ++i)
+    for (int j = 0; j < 50; ++j) container(i, j) = 0.05f;
+  EXPECT_NEAR(HorizontalClearance_m(container, cube, At(container, cube, 40, 15), 0.02), 0.006, 1e-9);
+  // A lower neighbour does not count (the item is not beside it but above it).
+  for (int i = 63; i < 70; ++i)
+    for (int j = 0; j < 50; ++j) container(i, j) = 0.0f;
+  EXPECT_DOUBLE_EQ(HorizontalClearance_m(container, cube, At(container, cube, 40, 15), 0.02), 0.02);
+  // The eq. 5.6 term penalises tight fits most.
+  const double tight = RobustMarginTerm(container, cube, At(container, cube, 0, 15), 0.01, 1.0);
+  const double free = RobustMarginTerm(container, cube, At(container, cube, 40, 15), 0.01, 1.0);
+  EXPECT_DOUBLE_EQ(tight, 100.0);
+  EXPECT_DOUBLE_EQ(free, 50.0);
+  const std::vector<ItemOrientation> orientations = {cube};
+  const auto batch = RobustMarginTerms(container, orientations,
+                                       {At(container, cube, 0, 15), At(container, cube, 40, 15)}, 0.01, 1.0);
+  EXPECT_DOUBLE_EQ(batch[0], tight);
+  EXPECT_DOUBLE_EQ(batch[1], free);
+}
+
 TEST(Heuristics, Names) {
   EXPECT_EQ(HeuristicByName("hm"), Heuristic::kHm);
   EXPECT_STREQ(HeuristicName(Heuristic::kMta), "mta");

@@ -1,0 +1,625 @@
+#include "packing/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <numeric>
+#include <queue>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "geometry/heightmap.h"
+#include "geometry/pose.h"
+#include "geometry/stable_poses.h"
+
+namespace packbot::packing {
+
+ConstraintLevel ConstraintLevelByName(const std::string& name) {
+  if (name == "non-overlap") return ConstraintLevel::kNonOverlap;
+  if (name == "all") return ConstraintLevel::kAll;
+  throw std::invalid_argument("unknown constraint level '" + name + "'; use non-overlap or all");
+}
+
+const char* ConstraintLevelName(ConstraintLevel level) {
+  return level == ConstraintLevel::kAll ? "all" : "non-overlap";
+}
+
+GraspMode GraspModeByName(const std::string& name) {
+  if (name == "flat") return GraspMode::kFlatPatches;
+  if (name == "top-centre") return GraspMode::kTopCentre;
+  throw std::invalid_argument("unknown grasp mode '" + name + "'; use flat or top-centre");
+}
+
+const char* GraspModeName(GraspMode mode) {
+  return mode == GraspMode::kTopCentre ? "top-centre" : "flat";
+}
+
+void ValidatePlannerOptions(const PlannerOptions& o) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("planner options: " + what); };
+  if (o.max_checked_candidates < 1) fail("max_checked_candidates must be >= 1");
+  if (o.fallback && !(o.fallback_step_rad > 0.0)) fail("fallback_step_rad must be > 0");
+  if (!(o.candidates.xy_step_m > 0.0)) fail("candidates.xy_step_m must be > 0");
+  if (o.orientations.top_stable_poses < 1) fail("orientations.top_stable_poses must be >= 1");
+  if (!(o.orientations.yaw_step_rad > 0.0)) fail("orientations.yaw_step_rad must be > 0");
+  if (!(o.orientations.resolution_m > 0.0)) fail("orientations.resolution_m must be > 0");
+  if (!(o.dependency_weight >= 0.0)) fail("dependency_weight must be >= 0");
+  if (!(o.robust_margin_m >= 0.0)) fail("robust_margin_m must be >= 0");
+  if (o.robust_margin_m > 0.0 && o.robust_margin_steps < 1) fail("robust_margin_steps must be >= 1");
+  if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
+  if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
+  ValidateStabilityOptions(o.stability);
+}
+
+RejectionCounts& RejectionCounts::operator+=(const RejectionCounts& o) {
+  positions += o.positions;
+  containment += o.containment;
+  not_checked += o.not_checked;
+  collision += o.collision;
+  unstable += o.unstable;
+  no_grasp += o.no_grasp;
+  path_collision += o.path_collision;
+  no_ik += o.no_ik;
+  accepted += o.accepted;
+  return *this;
+}
+
+std::string RejectionCounts::Summary() const {
+  std::ostringstream out;
+  out << positions << " positions";
+  const std::pair<int, const char*> terms[] = {
+      {containment, "outside the box"}, {collision, "overlapping (prior pose)"},
+      {unstable, "unstable"},           {no_grasp, "no grasp"},
+      {path_collision, "tool path blocked"}, {no_ik, "no IK"},
+      {not_checked, "not checked (beyond N)"}};
+  bool first = true;
+  for (const auto& [count, what] : terms) {
+    if (count == 0) continue;
+    out << (first ? ": " : ", ") << count << " " << what;
+    first = false;
+  }
+  return out.str();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Per-product data, computed once per Planner.
+struct Product {
+  std::vector<ItemOrientation> orientations;  // planar-stable (roll, pitch) x yaws
+  std::vector<std::pair<double, double>> stable_roll_pitch;
+  std::vector<VacuumGrasp> grasps;
+  std::unique_ptr<geometry::ItemHeightmapper> mapper;
+};
+
+// The pile while a plan is being built.
+struct Pile {
+  geometry::Heightmap map;
+  // Index (into `placed`) of the item whose top surface each cell shows; -1 for the floor.
+  std::vector<int> label;
+  // Ancestors in the support graph of each placed item, as sorted index lists.
+  std::vector<std::vector<int>> ancestors;
+  PileStability stability;
+  std::vector<const PackItem*> placed;
+  std::vector<Placement> placements;
+
+  Pile(const ContainerSpec& c, double resolution_m, const StabilityOptions& s)
+      : map(geometry::MakeContainerHeightmap(c.inner_size_m.x(), c.inner_size_m.y(), resolution_m)),
+        label(static_cast<size_t>(map.nx()) * map.ny(), -1),
+        stability(c.inner_size_m, s) {}
+};
+
+// Items directly under a placement (support within `tol_m`) and their ancestors.
+std::vector<int> Dependencies(const Pile& pile, const ItemOrientation& o, int x, int y, double z_m,
+                              double tol_m) {
+  std::set<int> out;
+  const auto& bottom = o.maps.bottom;
+  for (int i = 0; i < bottom.nx(); ++i) {
+    for (int j = 0; j < bottom.ny(); ++j) {
+      if (!std::isfinite(bottom(i, j))) continue;
+      const int a = x + i, b = y + j;
+      if (a < 0 || b < 0 || a >= pile.map.nx() || b >= pile.map.ny()) continue;
+      const int l = pile.label[static_cast<size_t>(a) * pile.map.ny() + b];
+      if (l < 0 || z_m + bottom(i, j) - pile.map(a, b) > tol_m) continue;
+      if (out.insert(l).second) out.insert(pile.ancestors[l].begin(), pile.ancestors[l].end());
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+}  // namespace
+
+struct Planner::Impl {
+  ContainerSpec container;
+  PlannerOptions options;
+  mutable std::mutex mutex;
+  mutable std::unordered_map<std::string, std::shared_ptr<const Product>> products;
+
+  std::shared_ptr<const Product> ProductOf(const PackItem& item, StageTimes* times) const {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto it = products.find(item.item_id);
+      if (it != products.end()) return it->second;
+    }
+    const auto t0 = Clock::now();
+    auto product = std::make_shared<Product>();
+    const auto poses = geometry::ComputeStablePoses(*item.mesh, item.com_mesh_m);
+    for (int k = 0; k < static_cast<int>(poses.size()) && k < options.orientations.top_stable_poses; ++k) {
+      product->stable_roll_pitch.emplace_back(poses[k].roll_rad, poses[k].pitch_rad);
+    }
+    product->orientations = ComputeOrientations(item, options.orientations);
+    geometry::HeightmapOptions hopt;
+    hopt.resolution_m = options.orientations.resolution_m;
+    product->mapper = std::make_unique<geometry::ItemHeightmapper>(*item.mesh, hopt);
+    if (options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches) {
+      product->grasps = ComputeVacuumGrasps(*item.mesh, options.cup);
+    }
+    times->orientations_s += Seconds(t0);
+    std::lock_guard<std::mutex> lock(mutex);
+    return products.emplace(item.item_id, std::move(product)).first->second;
+  }
+
+  // Robot-feasibility and stability of one placement (ConstraintLevel::kAll); on success the
+  // grasp. Counts the first failed check.
+  std::optional<std::optional<Eigen::Isometry3d>> Check(const Pile& pile, const PackItem& item,
+                                                        const Product& product,
+                                                        const ItemOrientation& orientation,
+                                                        const Eigen::Isometry3d& T,
+                                                        RejectionCounts* counts,
+                                                        StageTimes* times) const {
+    if (options.constraints == ConstraintLevel::kNonOverlap) return std::optional<Eigen::Isometry3d>();
+    auto t0 = Clock::now();
+    std::vector<Eigen::Isometry3d> grasps;
+    if (options.grasp_mode == GraspMode::kTopCentre) {
+      if (auto g = TopCentreGrasp(orientation.maps, T, options.cup.cup_radius_m)) grasps.push_back(*g);
+    } else {
+      grasps = CompatibleGrasps(product.grasps, T, item.com_mesh_m, options.grasp_selection);
+    }
+    if (grasps.empty()) {
+      ++counts->no_grasp;
+      times->grasps_s += Seconds(t0);
+      return std::nullopt;
+    }
+    const double height = container.inner_size_m.z();
+    std::vector<Eigen::Isometry3d> clear;
+    for (const auto& G : grasps) {
+      if (GripperPathClear(pile.map, height, T * G, options.gripper, options.tool_clearance_m)) {
+        clear.push_back(G);
+      }
+    }
+    times->grasps_s += Seconds(t0);
+    if (clear.empty()) {
+      ++counts->path_collision;
+      return std::nullopt;
+    }
+    std::optional<Eigen::Isometry3d> chosen;
+    if (options.arm) {
+      t0 = Clock::now();
+      for (const auto& G : clear) {
+        if (robot::CheckTopDownPath(*options.arm, FlangeFromGripper(T * G, options.gripper), options.reach)
+                .feasible) {
+          chosen = G;
+          break;
+        }
+      }
+      times->reach_s += Seconds(t0);
+      if (!chosen) {
+        ++counts->no_ik;
+        return std::nullopt;
+      }
+    } else {
+      chosen = clear.front();
+    }
+    t0 = Clock::now();
+    const bool stable = pile.stability.CheckWith(item, T).stable;
+    times->stability_s += Seconds(t0);
+    if (!stable) {
+      ++counts->unstable;
+      return std::nullopt;
+    }
+    return chosen;
+  }
+
+  void Commit(Pile* pile, const PackItem& item, const ItemOrientation& orientation, int x, int y,
+              bool on_grid, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp) const {
+    const int index = static_cast<int>(pile->placed.size());
+    const double z_bottom = (T.translation() + orientation.maps.bbox_min_m).z();
+    pile->ancestors.push_back(Dependencies(*pile, orientation, x, y, z_bottom, 0.002));
+    const geometry::Heightmap before = pile->map;
+    if (on_grid) {
+      geometry::PlaceInto(&pile->map, orientation.maps.top, x, y, static_cast<float>(z_bottom));
+    } else {
+      geometry::PlacePosedInto(&pile->map, orientation.maps, T);
+    }
+    for (int a = 0; a < pile->map.nx(); ++a) {
+      for (int b = 0; b < pile->map.ny(); ++b) {
+        if (pile->map(a, b) != before(a, b)) pile->label[static_cast<size_t>(a) * pile->map.ny() + b] = index;
+      }
+    }
+    if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
+    pile->placed.push_back(&item);
+    Placement p;
+    p.item = item.instance_id;
+    p.step = index;
+    p.T_container_item = T;
+    p.T_item_gripper = grasp;
+    pile->placements.push_back(p);
+  }
+
+  // The maps of `item` at the rotation of T, and T's grid cell when T is on the grid.
+  struct PosedMaps {
+    ItemOrientation orientation;
+    bool on_grid = false;
+    int x = 0, y = 0;
+    double z_bottom = 0.0;
+  };
+  PosedMaps MapsAt(const Product& product, const Eigen::Isometry3d& T) const {
+    PosedMaps out;
+    bool found = false;
+    for (const auto& o : product.orientations) {
+      if (geometry::RotationAngleBetween(o.maps.R_oriented_mesh, T.linear()) < 1e-7) {
+        out.orientation = o;
+        found = true;
+        break;
+      }
+    }
+    if (!found) out.orientation.maps = product.mapper->Compute(T.linear());
+    const double r = options.orientations.resolution_m;
+    const Eigen::Vector3d corner = T.translation() + out.orientation.maps.bbox_min_m;
+    const double fx = corner.x() / r, fy = corner.y() / r;
+    out.x = static_cast<int>(std::lround(fx));
+    out.y = static_cast<int>(std::lround(fy));
+    out.on_grid = std::abs(fx - out.x) < 1e-6 && std::abs(fy - out.y) < 1e-6;
+    out.z_bottom = corner.z();
+    return out;
+  }
+
+  // Tries `item` at a prior pose (Sec. 3.4.2); true when placed.
+  bool TryPrior(Pile* pile, const PackItem& item, const Product& product, const PriorPlacement& prior,
+                RejectionCounts* counts, StageTimes* times) const {
+    const PosedMaps posed = MapsAt(product, prior.T_container_item);
+    const auto& maps = posed.orientation.maps;
+    ++counts->positions;
+    if (!posed.on_grid || posed.x < 0 || posed.y < 0 || posed.x + maps.bottom.nx() > pile->map.nx() ||
+        posed.y + maps.bottom.ny() > pile->map.ny() || posed.z_bottom < -1e-9 ||
+        posed.z_bottom + maps.bbox_size_m.z() > container.inner_size_m.z() + 1e-9) {
+      ++counts->containment;
+      return false;
+    }
+    // The item must come down vertically to exactly this height: not blocked above it, and
+    // resting (not floating) there.
+    const float z = geometry::LowestZ(pile->map, maps.bottom, posed.x, posed.y);
+    if (std::abs(std::max(0.0f, z) - posed.z_bottom) > 1e-5) {
+      ++counts->collision;
+      return false;
+    }
+    const auto grasp = Check(*pile, item, product, posed.orientation, prior.T_container_item, counts, times);
+    if (!grasp) return false;
+    ++counts->accepted;
+    Commit(pile, item, posed.orientation, posed.x, posed.y, true, prior.T_container_item, *grasp);
+    return true;
+  }
+
+  // Alg. 3 over `orientations`: true when placed.
+  bool PackOne(Pile* pile, const PackItem& item, const Product& product,
+               const std::vector<ItemOrientation>& orientations, double robust_delta_m,
+               RejectionCounts* counts, StageTimes* times) const {
+    if (orientations.empty()) {
+      // No searched orientation fits the box's inner size at all.
+      ++counts->positions;
+      ++counts->containment;
+      return false;
+    }
+    auto t0 = Clock::now();
+    const double height = container.inner_size_m.z();
+    const int step = std::max(
+        1, static_cast<int>(std::lround(options.candidates.xy_step_m / pile->map.resolution_m())));
+    int positions = 0;
+    for (const auto& o : orientations) {
+      const int nx = pile->map.nx() - o.maps.bottom.nx(), ny = pile->map.ny() - o.maps.bottom.ny();
+      positions += (nx < 0 || ny < 0) ? 1 : (nx / step + 1) * (ny / step + 1);
+    }
+    const auto candidates = GenerateCandidates(pile->map, height, orientations, options.candidates);
+    times->candidates_s += Seconds(t0);
+    counts->positions += positions;
+    counts->containment += positions - static_cast<int>(candidates.size());
+    if (candidates.empty()) return false;
+
+    t0 = Clock::now();
+    std::vector<double> scores =
+        ScoreCandidates(options.heuristic, pile->map, orientations, candidates, options.heuristic_options);
+    if (robust_delta_m > 0.0) {
+      const auto extra = RobustMarginTerms(pile->map, orientations, candidates, robust_delta_m,
+                                           options.robust_margin_weight);
+      for (size_t k = 0; k < scores.size(); ++k) scores[k] += extra[k];
+    }
+    std::vector<int> order(candidates.size());
+    std::iota(order.begin(), order.end(), 0);
+    const int n = std::min<int>(options.max_checked_candidates, static_cast<int>(order.size()));
+    auto by_score = [&](int a, int b) { return scores[a] < scores[b] || (scores[a] == scores[b] && a < b); };
+    if (options.dependency_weight > 0.0) {
+      // Dependency count (Sec. 3.4.1) is costlier than the base score and only raises it,
+      // so it is evaluated in base-score order until the base score alone exceeds the N-th
+      // best total; the candidates left out cannot be among the N best.
+      std::sort(order.begin(), order.end(), by_score);
+      std::vector<double> total(scores.size(), std::numeric_limits<double>::infinity());
+      std::priority_queue<double> best;  // the n smallest totals so far (max on top)
+      for (int k : order) {
+        if (static_cast<int>(best.size()) >= n && scores[k] > best.top()) break;
+        const Candidate& c = candidates[k];
+        total[k] = scores[k] + options.dependency_weight *
+                                   Dependencies(*pile, orientations[c.orientation], c.x_cell,
+                                                c.y_cell, c.z_m, 0.002)
+                                       .size();
+        best.push(total[k]);
+        if (static_cast<int>(best.size()) > n) best.pop();
+      }
+      scores = std::move(total);
+    }
+    std::partial_sort(order.begin(), order.begin() + n, order.end(), by_score);
+    times->scoring_s += Seconds(t0);
+
+    counts->not_checked += static_cast<int>(candidates.size()) - n;
+    for (int k = 0; k < n; ++k) {
+      const Candidate& c = candidates[order[k]];
+      const ItemOrientation& o = orientations[c.orientation];
+      const auto grasp = Check(*pile, item, product, o, c.T_container_item, counts, times);
+      if (!grasp) continue;
+      ++counts->accepted;
+      counts->not_checked += n - 1 - k;
+      Commit(pile, item, o, c.x_cell, c.y_cell, true, c.T_container_item, *grasp);
+      return true;
+    }
+    return false;
+  }
+
+  PlannerResult Run(const std::vector<PackItem>& items, const std::vector<PriorPlacement>& fixed,
+                    const std::vector<PriorPlacement>& prior, const std::vector<std::string>& next,
+                    double robust_delta_m) const {
+    const auto start = Clock::now();
+    PlannerResult result;
+    std::unordered_map<std::string, int> index;
+    for (int k = 0; k < static_cast<int>(items.size()); ++k) {
+      if (!items[k].mesh) throw std::invalid_argument("item '" + items[k].instance_id + "' has no mesh");
+      if (!index.emplace(items[k].instance_id, k).second) {
+        throw std::invalid_argument("item instance id '" + items[k].instance_id + "' appears twice");
+      }
+    }
+    auto lookup = [&](const std::string& id, const char* role) {
+      auto it = index.find(id);
+      if (it == index.end()) {
+        throw std::invalid_argument(std::string(role) + " item '" + id + "' is not among the items to pack");
+      }
+      return it->second;
+    };
+    std::vector<std::shared_ptr<const Product>> product(items.size());
+    for (size_t k = 0; k < items.size(); ++k) product[k] = ProductOf(items[k], &result.times);
+
+    Pile pile(container, options.orientations.resolution_m, options.stability);
+    std::vector<char> done(items.size(), 0);
+    for (const auto& f : fixed) {
+      const int k = lookup(f.item, "fixed");
+      if (done[k]) throw std::invalid_argument("fixed item '" + f.item + "' is listed twice");
+      const PosedMaps posed = MapsAt(*product[k], f.T_container_item);
+      Commit(&pile, items[k], posed.orientation, posed.x, posed.y, posed.on_grid, f.T_container_item,
+             f.T_item_gripper);
+      done[k] = 1;
+      result.rejections[f.item].accepted = 1;
+    }
+    std::unordered_map<std::string, const PriorPlacement*> prior_of;
+    for (const auto& p : prior) prior_of[p.item] = &p;
+
+    // Sequence: next items in their order, then the rest (by volume or as given).
+    std::vector<int> sequence;
+    std::vector<char> is_next(items.size(), 0);
+    for (const auto& id : next) {
+      const int k = lookup(id, "next");
+      if (done[k] || is_next[k]) throw std::invalid_argument("next item '" + id + "' is fixed or listed twice");
+      is_next[k] = 1;
+      sequence.push_back(k);
+    }
+    std::vector<int> rest;
+    for (int k = 0; k < static_cast<int>(items.size()); ++k) {
+      if (!done[k] && !is_next[k]) rest.push_back(k);
+    }
+    if (options.sort_by_volume) {
+      std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) {
+        return items[a].BoundingBoxVolume_m3() > items[b].BoundingBoxVolume_m3();
+      });
+    }
+    sequence.insert(sequence.end(), rest.begin(), rest.end());
+
+    auto fallback = [&](int k) {
+      if (!options.fallback) return false;
+      const auto& base = product[k]->stable_roll_pitch;
+      const int steps = std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.fallback_step_rad)));
+      for (int a = 0; a < steps; ++a) {
+        for (int b = 0; b < steps; ++b) {
+          if (a == 0 && b == 0) continue;
+          std::vector<std::pair<double, double>> perturbed;
+          for (const auto& [roll, pitch] : base) {
+            perturbed.emplace_back(roll + a * options.fallback_step_rad, pitch + b * options.fallback_step_rad);
+          }
+          const auto t0 = Clock::now();
+          const auto orientations = ComputeOrientations(items[k], perturbed, options.orientations);
+          result.times.orientations_s += Seconds(t0);
+          if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
+                      &result.rejections[items[k].instance_id], &result.times)) {
+            ++result.fallback_items;
+            return true;
+          }
+        }
+      }
+      return false;
+    };
+
+    auto report = [&](int k, bool placed, bool by_fallback, bool deferred) {
+      if (!options.progress) return;
+      ItemProgress p;
+      p.item = items[k].instance_id;
+      p.placed = placed;
+      p.by_fallback = by_fallback;
+      p.deferred = deferred;
+      p.step = placed ? static_cast<int>(pile.placements.size()) - 1 : -1;
+      p.rejections = result.rejections[p.item].Summary();
+      p.elapsed_s = Seconds(start);
+      options.progress(p);
+    };
+    std::vector<int> unpacked;
+    for (int k : sequence) {
+      auto& counts = result.rejections[items[k].instance_id];
+      bool placed = false;
+      if (auto it = prior_of.find(items[k].instance_id); it != prior_of.end()) {
+        placed = TryPrior(&pile, items[k], *product[k], *it->second, &counts, &result.times);
+      }
+      if (!placed) {
+        placed = PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
+                         &result.times);
+      }
+      // Items that must come next keep their place in the order, so they fall back at once.
+      bool by_fallback = false;
+      if (!placed && is_next[k]) placed = by_fallback = fallback(k);
+      if (!placed && is_next[k]) {
+        unpacked.push_back(k);
+        report(k, false, false, false);
+        break;  // the required order cannot be met; later items are not attempted
+      }
+      report(k, placed, by_fallback, !placed && options.fallback);
+      if (!placed) unpacked.push_back(k);
+    }
+    std::vector<int> failed;
+    for (int k : unpacked) {
+      if (is_next[k]) {
+        failed.push_back(k);
+        continue;
+      }
+      const bool placed = fallback(k);
+      if (options.fallback) report(k, placed, placed, false);
+      if (!placed) failed.push_back(k);
+    }
+
+    Plan& plan = result.plan;
+    plan.container_id = container.id;
+    plan.container_inner_size_m = container.inner_size_m;
+    for (const auto& item : items) {
+      plan.items.push_back({item.instance_id, item.mesh_path, item.mass_kg, item.class_tag});
+    }
+    plan.placements = pile.placements;
+    std::set<std::string> placed_ids;
+    for (const auto& p : plan.placements) placed_ids.insert(p.item);
+    for (int k : sequence) {
+      if (placed_ids.count(items[k].instance_id)) continue;
+      const bool attempted = std::find(failed.begin(), failed.end(), k) != failed.end();
+      plan.unplaced.push_back(
+          {items[k].instance_id,
+           attempted ? "no feasible placement (" + result.rejections[items[k].instance_id].Summary() + ")"
+                     : "not attempted: an item required earlier in the order could not be placed"});
+    }
+    result.success = plan.unplaced.empty();
+    result.robust_margin_used_m = robust_delta_m;
+    result.planning_time_s = Seconds(start);
+    auto& stats = plan.stats;
+    stats["planning_time_s"] = result.planning_time_s;
+    stats["fallback_items"] = result.fallback_items;
+    stats["robust_margin_m"] = robust_delta_m;
+    stats["time_orientations_s"] = result.times.orientations_s;
+    stats["time_candidates_s"] = result.times.candidates_s;
+    stats["time_scoring_s"] = result.times.scoring_s;
+    stats["time_grasps_s"] = result.times.grasps_s;
+    stats["time_reach_s"] = result.times.reach_s;
+    stats["time_stability_s"] = result.times.stability_s;
+    return result;
+  }
+
+  PlannerResult RunRobust(const std::vector<PackItem>& items, const std::vector<PriorPlacement>& fixed,
+                          const std::vector<PriorPlacement>& prior,
+                          const std::vector<std::string>& next) const {
+    if (!(options.robust_margin_m > 0.0)) return Run(items, fixed, prior, next, 0.0);
+    // Sec. 5.3.3: replan with delta decreasing linearly to 0.
+    PlannerResult result;
+    double total_s = 0.0;
+    for (int k = 0; k <= options.robust_margin_steps; ++k) {
+      const double delta = options.robust_margin_m * (1.0 - static_cast<double>(k) / options.robust_margin_steps);
+      result = Run(items, fixed, prior, next, delta);
+      total_s += result.planning_time_s;
+      if (result.success) break;
+    }
+    result.planning_time_s = total_s;
+    result.plan.stats["planning_time_s"] = total_s;
+    return result;
+  }
+};
+
+Planner::Planner(const ContainerSpec& container, const PlannerOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(container.inner_size_m.minCoeff() > 0.0) || !container.inner_size_m.allFinite()) {
+    throw std::invalid_argument("container '" + container.id + "' needs a positive inner size");
+  }
+  ValidatePlannerOptions(options);
+  impl_->container = container;
+  impl_->options = options;
+  impl_->options.reach.container_inner_size_m = container.inner_size_m;
+  impl_->options.orientations.max_extent_m = container.inner_size_m;
+  if (options.arm && options.constraints == ConstraintLevel::kAll && options.default_cell_layout) {
+    impl_->options.reach.T_base_container =
+        robot::DefaultBaseForContainer(*options.arm, container.inner_size_m);
+  }
+}
+
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+PlannerResult Planner::Pack(const std::vector<PackItem>& items) const {
+  return impl_->RunRobust(items, {}, {}, {});
+}
+
+PlannerResult Planner::OfflinePack(const std::vector<PackItem>& items,
+                                   const std::vector<PriorPlacement>& fixed,
+                                   const std::vector<PriorPlacement>& prior,
+                                   const std::vector<std::string>& next) const {
+  return impl_->RunRobust(items, fixed, prior, next);
+}
+
+const ContainerSpec& Planner::container() const { return impl_->container; }
+const PlannerOptions& Planner::options() const { return impl_->options; }
+
+ContainerChoice PackSmallestContainer(const std::vector<PackItem>& items,
+                                      const std::vector<ContainerSpec>& catalog,
+                                      const PlannerOptions& options,
+                                      const std::function<void(const ContainerSpec&)>& on_container) {
+  std::vector<ContainerSpec> sorted = catalog;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const ContainerSpec& a, const ContainerSpec& b) { return a.Cost_m() < b.Cost_m(); });
+  double volume = 0.0;
+  for (const auto& item : items) volume += item.volume_m3;
+  ContainerChoice choice;
+  double total_s = 0.0;
+  for (const auto& c : sorted) {
+    if (c.Volume_m3() < volume) {
+      choice.tried.emplace_back(c.id, true);
+      continue;
+    }
+    choice.tried.emplace_back(c.id, false);
+    if (on_container) on_container(c);
+    choice.result = Planner(c, options).Pack(items);
+    total_s += choice.result.planning_time_s;
+    if (choice.result.success) {
+      choice.container = c;
+      break;
+    }
+  }
+  choice.result.planning_time_s = total_s;
+  choice.result.plan.stats["planning_time_s"] = total_s;
+  return choice;
+}
+
+}  // namespace packbot::packing

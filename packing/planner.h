@@ -1,0 +1,229 @@
+#pragma once
+// The offline robot-packable planner (dissertation Alg. 3 and 4, Sec. 3.3.1 and 3.4): places
+// the items of an order one at a time, without backtracking. For each item it generates the
+// grid candidates of Alg. 2, ranks them by a positioning heuristic and checks up to N of
+// them, best first, against the constraints:
+//   - non-overlap and containment (by construction of the candidates, eq. 2.8);
+//   - with ConstraintLevel::kAll also: a vacuum grasp compatible with the placement, a clear
+//     top-down path for the tool (gripper_path.h), reachability of that path by the arm
+//     (robot/kinematics, when an arm is given) and static stability of the whole pile
+//     (stability.h).
+// Items that fail in the planar-stable orientations are retried at the end with perturbed
+// rolls and pitches (the 5D fallback of Alg. 4).
+//
+// The same engine is the oracle Offline-Pack(fixed, prior, next) of Sec. 3.3.1 that the
+// nondeterministic-order solvers call: some items stay at the poses of a prior plan, some
+// must come next in a given order, and the remaining "free" items try their prior pose first
+// (Sec. 3.4.2).
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "packing/candidates.h"
+#include "packing/grasps.h"
+#include "packing/gripper_path.h"
+#include "packing/heuristics.h"
+#include "packing/items/container_catalog.h"
+#include "packing/pack_item.h"
+#include "packing/plan.h"
+#include "packing/stability.h"
+#include "robot/kinematics/arm_kinematics.h"
+#include "robot/kinematics/top_down_reach.h"
+
+namespace packbot::packing {
+
+enum class ConstraintLevel {
+  /// Collision-free and contained only (the seed's "robot-packable" level without physics).
+  kNonOverlap,
+  /// Also stable, graspable, tool path clear and reachable by the arm.
+  kAll,
+};
+
+/// "non-overlap" or "all"; throws std::invalid_argument listing both.
+ConstraintLevel ConstraintLevelByName(const std::string& name);
+const char* ConstraintLevelName(ConstraintLevel level);
+
+enum class GraspMode {
+  /// Vacuum grasps on flat patches near the centre of mass, tilted at most pi/4 (Sec. 2.5.1).
+  kFlatPatches,
+  /// The cup on the centre of the top surface, axis vertical (the 10-item stress test).
+  kTopCentre,
+};
+
+/// "flat" or "top-centre"; throws std::invalid_argument listing both.
+GraspMode GraspModeByName(const std::string& name);
+const char* GraspModeName(GraspMode mode);
+
+/// What the planner reports after each item (PlannerOptions::progress).
+struct ItemProgress {
+  std::string item;  // instance id
+  /// Placed (at loading step `step`), or given up on; items that fail in the planar-stable
+  /// orientations are reported once more after the fallback.
+  bool placed = false;
+  bool by_fallback = false;
+  /// Deferred to the fallback stage (reported again later).
+  bool deferred = false;
+  int step = -1;
+  std::string rejections;  // RejectionCounts::Summary() so far
+  double elapsed_s = 0.0;  // since the call started
+};
+
+struct PlannerOptions {
+  Heuristic heuristic = Heuristic::kHm;
+  HeuristicOptions heuristic_options;
+  ConstraintLevel constraints = ConstraintLevel::kAll;
+  OrientationOptions orientations;
+  CandidateOptions candidates;
+  /// N of Alg. 3: how many of the best-ranked candidates are checked per item and
+  /// orientation set.
+  int max_checked_candidates = 100;
+  /// Sequence by non-increasing bounding-box volume (Sec. 2.3.1); otherwise the given order.
+  bool sort_by_volume = true;
+  /// The 5D fallback of Alg. 4: rolls and pitches perturbed in steps of this angle.
+  bool fallback = true;
+  double fallback_step_rad = 0.7853981633974483;  // pi/4
+  StabilityOptions stability;
+  GraspMode grasp_mode = GraspMode::kFlatPatches;
+  VacuumCupOptions cup;
+  GraspSelectionOptions grasp_selection;
+  GripperGeometry gripper;
+  /// Clearance required between the tool and the pile or walls on its path (m).
+  double tool_clearance_m = 0.0;
+  /// The arm that loads the container; null skips the reachability check. Shared so that
+  /// options can be copied freely.
+  std::shared_ptr<const robot::ArmKinematics> arm;
+  /// Where the container sits relative to the arm, path sampling, link checks. The planner
+  /// always sets reach.container_inner_size_m to its container's size.
+  robot::ReachOptions reach;
+  /// When true (and an arm is given) the planner places its container with
+  /// robot::DefaultBaseForContainer instead of using reach.T_base_container.
+  bool default_cell_layout = true;
+  /// Dependency-count heuristic (Sec. 3.4.1): this weight times the number of items under
+  /// the placement (ancestors in the support graph) is added to the score; 0 disables it.
+  /// The unit is the score's (HM: metres of summed heightmap cells; an item of 10 x 10 cm
+  /// footprint raising the map by 1 cm adds 25).
+  double dependency_weight = 0.0;
+  /// Robust margin (eq. 5.6): when > 0, the planner first plans with this delta (m), and on
+  /// failure replans with delta decreasing linearly to 0 in `robust_margin_steps` steps.
+  double robust_margin_m = 0.0;
+  int robust_margin_steps = 4;
+  /// The constant C of eq. 5.6 (score units times metres).
+  double robust_margin_weight = 1000.0;
+  /// Called after each item when set (from the calling thread).
+  std::function<void(const ItemProgress&)> progress;
+};
+
+/// Throws std::invalid_argument naming the field when options cannot be used.
+void ValidatePlannerOptions(const PlannerOptions& options);
+
+/// Why the candidates of one item were rejected, summed over all orientation sets tried.
+struct RejectionCounts {
+  /// Grid positions considered, and those where the item would stick out of the box.
+  int positions = 0;
+  int containment = 0;
+  /// Candidates not checked because N were checked already.
+  int not_checked = 0;
+  /// A candidate at a prior pose that overlaps the pile (only prior poses are checked so;
+  /// grid candidates are collision-free by construction).
+  int collision = 0;
+  int unstable = 0;
+  int no_grasp = 0;
+  int path_collision = 0;
+  int no_ik = 0;
+  /// Candidates that passed every check (0 or 1 per orientation set).
+  int accepted = 0;
+
+  RejectionCounts& operator+=(const RejectionCounts& other);
+  /// "312 positions: 40 outside the box, 60 unstable, 25 no grasp, ..." (non-zero terms).
+  std::string Summary() const;
+};
+
+/// Time spent per stage (s), summed over the plan.
+struct StageTimes {
+  double orientations_s = 0.0;  // stable poses, heightmaps, grasp candidates
+  double candidates_s = 0.0;    // eq. 2.8 over the grid
+  double scoring_s = 0.0;       // heuristic
+  double grasps_s = 0.0;        // grasp selection, tool path
+  double reach_s = 0.0;         // inverse kinematics along the path
+  double stability_s = 0.0;     // contacts and LP
+};
+
+struct PlannerResult {
+  /// True when every item was placed.
+  bool success = false;
+  /// The plan: placements in loading order; unplaced items with their reasons.
+  Plan plan;
+  /// Per item instance id: rejection counts (for every item, placed or not).
+  std::map<std::string, RejectionCounts> rejections;
+  /// Items placed by the 5D fallback.
+  int fallback_items = 0;
+  /// Robust margin delta used by the returned plan (m).
+  double robust_margin_used_m = 0.0;
+  StageTimes times;
+  double planning_time_s = 0.0;
+};
+
+/// A placement kept from a prior plan (Sec. 3.3.1).
+struct PriorPlacement {
+  std::string item;  // instance id
+  Eigen::Isometry3d T_container_item = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::Isometry3d> T_item_gripper;
+};
+
+/// The planner for one container. Per-product data (orientations, heightmaps, grasps) is
+/// computed once and reused by every call, so one Planner serves many oracle calls.
+class Planner {
+ public:
+  /// Throws std::invalid_argument for bad options or a container without a positive size.
+  Planner(const ContainerSpec& container, const PlannerOptions& options = {});
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
+
+  /// Alg. 4: packs all `items` (instance ids unique), sequenced by volume or in the given
+  /// order. On failure the result lists every item that could not be placed and why; the
+  /// placements made are kept. Throws std::invalid_argument for duplicate instance ids or
+  /// items without meshes.
+  PlannerResult Pack(const std::vector<PackItem>& items) const;
+
+  /// Offline-Pack(fixed, prior, next) of eq. 3.7: the items of `fixed` stay at their poses
+  /// (in that loading order, not re-checked); then the items of `next` are placed in that
+  /// order; then the remaining items in the planner's sequence. Free items (neither fixed
+  /// nor next) with a pose in `prior` try that pose before any other (Sec. 3.4.2); so do
+  /// `next` items. Succeeds only if every item is placed. Throws std::invalid_argument when
+  /// an id is unknown or listed twice.
+  PlannerResult OfflinePack(const std::vector<PackItem>& items,
+                            const std::vector<PriorPlacement>& fixed,
+                            const std::vector<PriorPlacement>& prior,
+                            const std::vector<std::string>& next) const;
+
+  const ContainerSpec& container() const;
+  /// The options in use (with the cell layout filled in).
+  const PlannerOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Container optimisation (Sec. 2.5.2): tries the containers of `catalog` from the cheapest
+/// up (ContainerSpec::Cost_m) and returns the first one with a plan, with that plan, or the
+/// last failure when none works (`container` then empty). Containers whose inner volume is
+/// smaller than the items' total volume are skipped without planning.
+struct ContainerChoice {
+  std::optional<ContainerSpec> container;
+  PlannerResult result;
+  /// Ids of the containers tried, in order, and whether each was skipped by volume.
+  std::vector<std::pair<std::string, bool>> tried;
+};
+/// `on_container`, when set, is called before planning in each container tried.
+ContainerChoice PackSmallestContainer(
+    const std::vector<PackItem>& items, const std::vector<ContainerSpec>& catalog,
+    const PlannerOptions& options = {},
+    const std::function<void(const ContainerSpec&)>& on_container = nullptr);
+
+}  // namespace packbot::packing

@@ -1,0 +1,140 @@
+#pragma once
+// Static stability of a pile of items in an open-top box container (dissertation Sec. 2.2.1,
+// eqs. 2.5-2.7): the pile is stable when there exist contact forces, each inside its
+// (pyramidal) Coulomb friction cone, that put EVERY body in force and torque balance under
+// gravity. Contacts come from the items' geometry scaled slightly about their centres of
+// mass (Sec. 2.5), so resting contacts are found without exact touching. Solved as a linear
+// feasibility problem with COIN-OR Clp (kept out of this header).
+//
+// Limits of the model (read before use):
+// - Static equilibrium only: a box balanced exactly on the top of a ball, or a plank exactly
+//   centred on a knife edge, is in (unstable) equilibrium and is reported stable.
+// - Rigid bodies with arbitrary internal forces: items wedged between walls may be held by
+//   friction from squeezing forces that nothing in reality provides.
+// - Contact points are corners of the scaled geometry's intersection, so support polygons
+//   are slightly (about (contact_scale - 1) / 2 of an item's size) larger than the true ones.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "packing/pack_item.h"
+
+namespace packbot::packing {
+
+/// Parameters of the stability check. Validated by the PileStability constructor.
+struct StabilityOptions {
+  /// Each item's geometry is scaled by this factor about its centre of mass to find its
+  /// contacts (Sec. 2.5). Must be >= 1 (1 finds only exactly touching surfaces).
+  double contact_scale = 1.03;
+  /// Edges of the pyramidal friction cone (inscribed in the Coulomb cone, so conservative).
+  /// Must be >= 4.
+  int friction_cone_edges = 4;
+  /// Gravity along -z of the container frame, m/s^2 (> 0).
+  double gravity_m_s2 = 9.81;
+  /// Friction coefficient of the container (floor and walls). A contact's coefficient is the
+  /// smaller of its two bodies' coefficients (PackItem::friction, or this for the container).
+  double container_friction = 0.7;
+
+  // Contact reduction (per pair of bodies).
+  /// Contacts of two bodies that do not lie in one plane are split into patches by their
+  /// (FCL) normals: normals within this angle (radians, [0, pi/2)) of a patch's mean join it.
+  /// Each patch keeps the convex-hull vertices of its points in its plane.
+  double patch_normal_angle_rad = 0.35;
+  /// At most about this many contact points per body pair after reduction (>= 3): a patch
+  /// whose hull has more vertices keeps a well-spread subset of them (conservative).
+  int max_points_per_pair = 16;
+  /// A patch's hull drops vertices closer than this (metres) to the line through their
+  /// neighbours (shrinking the support by at most about this; >= 0, 0 keeps every vertex).
+  double hull_simplify_tolerance_m = 5e-4;
+  /// Triangle-pair contacts requested from geometry::Contacts per body pair before reduction
+  /// (>= 1). When a pair has more, an arbitrary subset is used; keep it large.
+  int max_raw_contacts_per_pair = 200000;
+
+  // Linear programme.
+  /// Allowed residual of each balance equation, relative to the body's weight (force rows)
+  /// and to weight times half the body's bounding-box diagonal (torque rows). Absorbs
+  /// rounding so a pile exactly in equilibrium is stable; far below any real imbalance.
+  double equilibrium_tolerance = 1e-6;
+  /// Simplex iteration limit; reaching it reports the pile unstable with the reason.
+  int max_lp_iterations = 100000;
+};
+
+/// Throws std::invalid_argument naming the field and the allowed range when `options` is not
+/// usable (see the comments of StabilityOptions).
+void ValidateStabilityOptions(const StabilityOptions& options);
+
+/// Result of a stability check.
+struct StabilityReport {
+  /// True when equilibrium forces exist for every body checked.
+  bool stable = false;
+  /// Bodies in the check (excluding the container).
+  int num_bodies = 0;
+  /// Contact points (after reduction) between the checked bodies and with the container.
+  int num_contacts = 0;
+  /// Empty when stable; otherwise why, e.g. "item 'mug#2' (body 3) has no contact" or
+  /// "no equilibrium forces (LP infeasible)".
+  std::string reason;
+};
+
+/// A pile inside an open-top box container. Container frame: origin at the inner bottom
+/// corner, z up; the inner volume is [0, x] x [0, y] x [0, z]. The floor and the four walls
+/// are one static body of infinite mass; the walls end at the top (z = inner height).
+///
+/// Bodies are added in packing order. The contacts of every body with the container and
+/// with every body added before it are computed once, in Add, and cached. Scaled collision
+/// geometry is cached per mesh (by its shared_ptr; the cache keeps the mesh alive).
+///
+/// Thread safety: const methods may be called concurrently (the geometry cache is locked);
+/// Add / RemoveLast must not run concurrently with anything else on the same object.
+class PileStability {
+ public:
+  /// An empty pile in a container of inner size `container_inner_size_m` (metres, each > 0
+  /// and finite). Throws std::invalid_argument for a bad size or bad options.
+  explicit PileStability(const Eigen::Vector3d& container_inner_size_m,
+                         const StabilityOptions& options = {});
+  ~PileStability();
+  /// Copies share the (immutable) geometry cache; the copy refers to the same PackItems.
+  PileStability(const PileStability& other);
+  PileStability& operator=(const PileStability& other);
+  PileStability(PileStability&&) noexcept;
+  PileStability& operator=(PileStability&&) noexcept;
+
+  /// Adds a body: `item` at pose `T_container_item` (maps item mesh-frame points to the
+  /// container frame; must be rigid). `item` must outlive this object. Computes and caches
+  /// its contacts with the container and every body already added. Returns its index
+  /// (0, 1, ... in order of addition). Throws std::invalid_argument naming the item when it
+  /// has no mesh, a non-positive or non-finite mass, a negative or non-finite friction, a
+  /// non-finite centre of mass, or the pose is not a finite rigid transform.
+  int Add(const PackItem& item, const Eigen::Isometry3d& T_container_item);
+
+  /// Removes the body added last (and its contacts). Throws std::out_of_range when empty.
+  void RemoveLast();
+
+  /// Number of bodies.
+  int size() const;
+
+  /// The container's inner size (metres).
+  const Eigen::Vector3d& container_inner_size_m() const;
+
+  /// Equilibrium of all bodies (an empty pile is stable).
+  StabilityReport Check() const;
+
+  /// Equilibrium of the pile plus `item` at `T_container_item`, without changing the pile:
+  /// the same answer as Add + Check + RemoveLast, but only the new body's contacts are
+  /// computed. Throws like Add.
+  StabilityReport CheckWith(const PackItem& item, const Eigen::Isometry3d& T_container_item) const;
+
+  /// Equilibrium of only the bodies listed (indices from Add, any order); the others are
+  /// treated as absent and contacts with them are dropped. Throws std::invalid_argument for
+  /// an index out of range or listed twice.
+  StabilityReport CheckSubset(const std::vector<int>& body_indices) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace packbot::packing

@@ -1,0 +1,259 @@
+#include "packing/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <numbers>
+#include <set>
+
+#include "geometry/primitives.h"
+#include "packing/items/container_catalog.h"
+#include "packing/items/item_library.h"
+#include "packing/items/itemset_sampler.h"
+#include "packing/plan_checker.h"
+#include "robot/kinematics/staubli_tx90.h"
+
+namespace packbot::packing {
+namespace {
+
+using Eigen::Vector3d;
+
+const ItemLibrary& Library() {
+  static const ItemLibrary lib = LoadItemLibrary("tests/data/items/items.json");
+  return lib;
+}
+
+const std::vector<ContainerSpec>& Catalog() {
+  static const auto catalog = LoadContainerCatalog("tests/data/containers.json");
+  return catalog;
+}
+
+ContainerSpec Box(const std::string& id, const Vector3d& size) {
+  ContainerSpec c;
+  c.id = id;
+  c.inner_size_m = size;
+  return c;
+}
+
+// Fewer orientations keep fastbuild tests quick.
+PlannerOptions Fast(ConstraintLevel level = ConstraintLevel::kAll) {
+  PlannerOptions o;
+  o.constraints = level;
+  o.orientations.top_stable_poses = 2;
+  o.orientations.yaw_step_rad = std::numbers::pi / 2;
+  o.orientations.yaw_range_rad = std::numbers::pi;
+  o.max_checked_candidates = 30;
+  return o;
+}
+
+void ExpectValid(const PlannerResult& r, const std::vector<PackItem>& items, const PlannerOptions& o,
+                 const Planner& planner) {
+  const auto report = CheckPlan(r.plan, items, CheckOptionsFor(planner.options()));
+  EXPECT_TRUE(report.valid);
+  for (const auto& v : report.violations) ADD_FAILURE() << v;
+  EXPECT_EQ(report.steps, static_cast<int>(r.plan.placements.size()));
+}
+
+TEST(Planner, PacksBoxesWithAllConstraintsAndTheArm) {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 4; ++k) {
+    items.push_back(MakePackItem("box" + std::to_string(k), geometry::MakeBox({0.10, 0.08, 0.06 + 0.01 * k}), 0.3));
+  }
+  PlannerOptions o = Fast();
+  o.arm = std::make_shared<robot::StaubliTx90>();
+  const Planner planner(Box("b", {0.25, 0.20, 0.15}), o);
+  const PlannerResult r = planner.Pack(items);
+  ASSERT_TRUE(r.success) << (r.plan.unplaced.empty() ? "" : r.plan.unplaced[0].reason);
+  ASSERT_EQ(r.plan.placements.size(), 4u);
+  // Sequenced by bounding-box volume: the tallest first.
+  EXPECT_EQ(r.plan.placements[0].item, "box3");
+  for (const auto& p : r.plan.placements) EXPECT_TRUE(p.T_item_gripper.has_value());
+  EXPECT_GT(r.plan.stats.at("planning_time_s"), 0.0);
+  EXPECT_EQ(r.rejections.at("box0").accepted, 1);
+  ExpectValid(r, items, o, planner);
+}
+
+TEST(Planner, NonOverlapOnlyNeedsNoGrasps) {
+  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1),
+                                 MakePackItem("brick", geometry::MakeBox({0.12, 0.06, 0.05}), 0.2)};
+  PlannerOptions o = Fast(ConstraintLevel::kNonOverlap);
+  const Planner planner(Box("b", {0.2, 0.2, 0.1}), o);
+  const PlannerResult r = planner.Pack(items);
+  ASSERT_TRUE(r.success);
+  for (const auto& p : r.plan.placements) EXPECT_FALSE(p.T_item_gripper.has_value());
+  ExpectValid(r, items, o, planner);
+}
+
+TEST(Planner, FailureSaysWhichConstraintKilledTheCandidates) {
+  // A ball has no flat patch for the vacuum cup; a huge box does not fit at all.
+  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1),
+                                 MakePackItem("huge", geometry::MakeBox({0.5, 0.5, 0.5}), 1.0),
+                                 MakePackItem("brick", geometry::MakeBox({0.12, 0.06, 0.05}), 0.2)};
+  PlannerOptions o = Fast();
+  o.fallback_step_rad = std::numbers::pi;  // a short fallback keeps the test fast
+  const Planner planner(Box("b", {0.2, 0.2, 0.1}), o);
+  const PlannerResult r = planner.Pack(items);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.plan.placements.size(), 1u);  // what could be placed is kept
+  EXPECT_EQ(r.plan.placements[0].item, "brick");
+  ASSERT_EQ(r.plan.unplaced.size(), 2u);
+  std::map<std::string, std::string> reason;
+  for (const auto& u : r.plan.unplaced) reason[u.item] = u.reason;
+  EXPECT_NE(reason["ball"].find("no grasp"), std::string::npos) << reason["ball"];
+  EXPECT_NE(reason["huge"].find("outside the box"), std::string::npos) << reason["huge"];
+  EXPECT_GT(r.rejections.at("ball").no_grasp, 0);
+  EXPECT_EQ(r.rejections.at("ball").unstable, 0);
+}
+
+TEST(Planner, StabilityRejectsAPlateOnABall) {
+  // A ball lies in the box; a plate too wide for the floor beside it can only go on top of
+  // the ball, which no static friction holds. Without physics the planner puts it there.
+  const std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 32, 16), 0.1),
+                                       MakePackItem("plate", geometry::MakeBox({0.10, 0.10, 0.01}), 0.2)};
+  PlannerOptions o = Fast();
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.sort_by_volume = false;
+  o.fallback = false;
+  // Smooth walls: otherwise wall friction may hold a plate edge up (the LP allows any
+  // internal squeezing force; see stability.h).
+  o.stability.container_friction = 0.0;
+  const ContainerSpec box = Box("b", {0.12, 0.12, 0.2});
+  const PlannerResult r = Planner(box, o).Pack(items);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.plan.placements.size(), 1u);
+  EXPECT_GT(r.rejections.at("plate").unstable, 0);
+  ASSERT_EQ(r.plan.unplaced.size(), 1u);
+  EXPECT_NE(r.plan.unplaced[0].reason.find("unstable"), std::string::npos) << r.plan.unplaced[0].reason;
+  PlannerOptions loose = o;
+  loose.constraints = ConstraintLevel::kNonOverlap;
+  const PlannerResult t = Planner(box, loose).Pack(items);
+  ASSERT_TRUE(t.success);
+  EXPECT_GT(t.plan.placements[1].T_container_item.translation().z(), 0.05);  // on the ball
+}
+
+TEST(Planner, OfflinePackKeepsFixedItemsAndReusesPriorPoses) {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 4; ++k) {
+    items.push_back(MakePackItem("box" + std::to_string(k), geometry::MakeBox({0.09, 0.07, 0.05 + 0.005 * k}), 0.3));
+  }
+  const PlannerOptions o = Fast();
+  const Planner planner(Box("b", {0.2, 0.16, 0.2}), o);
+  const PlannerResult first = planner.Pack(items);
+  ASSERT_TRUE(first.success);
+  std::vector<PriorPlacement> prior;
+  for (const auto& p : first.plan.placements) prior.push_back({p.item, p.T_container_item, p.T_item_gripper});
+  // Keep the first two, require the last one next, the third is free.
+  const std::vector<PriorPlacement> fixed(prior.begin(), prior.begin() + 2);
+  const std::string next = first.plan.placements[3].item;
+  const PlannerResult again = planner.OfflinePack(items, fixed, prior, {next});
+  ASSERT_TRUE(again.success);
+  ASSERT_EQ(again.plan.placements.size(), 4u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(again.plan.placements[k].item, first.plan.placements[k].item);
+    EXPECT_TRUE(again.plan.placements[k].T_container_item.isApprox(first.plan.placements[k].T_container_item));
+  }
+  EXPECT_EQ(again.plan.placements[2].item, next);
+  ExpectValid(again, items, o, planner);
+  // With everything free and the prior plan, the planner reproduces it exactly.
+  const PlannerResult same = planner.OfflinePack(items, {}, prior, {});
+  ASSERT_TRUE(same.success);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(same.plan.placements[k].item, first.plan.placements[k].item);
+    EXPECT_TRUE(same.plan.placements[k].T_container_item.isApprox(first.plan.placements[k].T_container_item, 1e-12));
+  }
+  EXPECT_THROW(planner.OfflinePack(items, {}, {}, {"nope"}), std::invalid_argument);
+  EXPECT_THROW(planner.OfflinePack(items, fixed, {}, {fixed[0].item}), std::invalid_argument);
+}
+
+TEST(Planner, DependencyCountKeepsItemsOffEachOther) {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 3; ++k) items.push_back(MakePackItem("tile" + std::to_string(k), geometry::MakeBox({0.08, 0.08, 0.02}), 0.1));
+  PlannerOptions o = Fast();
+  o.heuristic = Heuristic::kDblf;  // DBLF alone would stack them in the corner
+  const Planner stacker(Box("b", {0.3, 0.3, 0.2}), o);
+  const auto stacked = stacker.Pack(items);
+  ASSERT_TRUE(stacked.success);
+  o.dependency_weight = 10.0;  // one dependency outweighs any DBLF difference in this box
+  const Planner spreader(Box("b", {0.3, 0.3, 0.2}), o);
+  const auto spread = spreader.Pack(items);
+  ASSERT_TRUE(spread.success);
+  int stacked_up = 0, spread_up = 0;
+  for (const auto& p : stacked.plan.placements) stacked_up += p.T_container_item.translation().z() > 0.02;
+  for (const auto& p : spread.plan.placements) spread_up += p.T_container_item.translation().z() > 0.02;
+  EXPECT_GT(stacked_up, 0);
+  EXPECT_EQ(spread_up, 0);
+}
+
+TEST(Planner, RobustMarginKeepsAGapWhenThereIsRoom) {
+  const std::vector<PackItem> items = {MakePackItem("a", geometry::MakeBox({0.06, 0.06, 0.05}), 0.2),
+                                       MakePackItem("b", geometry::MakeBox({0.06, 0.06, 0.05}), 0.2)};
+  PlannerOptions o = Fast();
+  o.robust_margin_m = 0.01;
+  const Planner planner(Box("b", {0.3, 0.2, 0.08}), o);  // too low to stack them
+  const auto r = planner.Pack(items);
+  ASSERT_TRUE(r.success);
+  EXPECT_DOUBLE_EQ(r.robust_margin_used_m, 0.01);
+  // Both are at least ~1 cm from the walls and from each other (their centres 0.03 m from
+  // their edges).
+  for (const auto& p : r.plan.placements) {
+    const Vector3d t = p.T_container_item.translation();
+    EXPECT_GE(t.x() - 0.03, 0.01 - 1e-9);
+    EXPECT_GE(t.y() - 0.03, 0.01 - 1e-9);
+  }
+  const Vector3d d = r.plan.placements[0].T_container_item.translation() - r.plan.placements[1].T_container_item.translation();
+  EXPECT_GE(std::max(std::abs(d.x()), std::abs(d.y())) - 0.06, 0.01 - 1e-9);
+  // The margin is a preference, not a constraint: a box they fill exactly still works.
+  const Planner tight(Box("t", {0.12, 0.06, 0.08}), o);
+  EXPECT_TRUE(tight.Pack(items).success);
+}
+
+TEST(Planner, ContainerOptimisationPicksTheCheapestBoxThatWorks) {
+  const auto small = LoadOrder(Library(), {"ycb_009_gelatin_box"});
+  const auto choice = PackSmallestContainer(small, Catalog(), Fast());
+  ASSERT_TRUE(choice.container.has_value());
+  EXPECT_EQ(choice.container->id, "A1");
+  EXPECT_TRUE(choice.result.success);
+  // Something that fits no box: every box tried, the last failure returned.
+  const std::vector<PackItem> huge = {MakePackItem("huge", geometry::MakeBox({0.6, 0.6, 0.6}), 1.0)};
+  const auto none = PackSmallestContainer(huge, Catalog(), Fast());
+  EXPECT_FALSE(none.container.has_value());
+  EXPECT_EQ(none.tried.size(), Catalog().size());
+}
+
+TEST(Planner, RejectsBadInput) {
+  EXPECT_THROW(Planner(Box("b", {0.0, 0.2, 0.2})), std::invalid_argument);
+  PlannerOptions bad;
+  bad.max_checked_candidates = 0;
+  EXPECT_THROW(Planner(Box("b", {0.2, 0.2, 0.2}), bad), std::invalid_argument);
+  const auto item = MakePackItem("a", geometry::MakeBox({0.05, 0.05, 0.05}), 0.1);
+  const Planner planner(Box("b", {0.2, 0.2, 0.2}), Fast());
+  EXPECT_THROW(planner.Pack({item, item}), std::invalid_argument);
+  EXPECT_THROW(ConstraintLevelByName("some"), std::invalid_argument);
+  EXPECT_THROW(GraspModeByName("magnet"), std::invalid_argument);
+}
+
+// Property: every plan the planner returns passes the independent checks at every prefix.
+// PACKBOT_PROPERTY_ORDERS raises the number of random orders (default 2 in CI).
+TEST(Planner, EveryReturnedPlanPassesTheIndependentChecks) {
+  int orders = 2;
+  if (const char* env = std::getenv("PACKBOT_PROPERTY_ORDERS")) orders = std::max(1, std::atoi(env));
+  ItemsetOptions sample;
+  sample.min_items = 3;
+  sample.max_items = 4;
+  PlannerOptions o = Fast();
+  o.arm = std::make_shared<robot::StaubliTx90>();
+  o.grasp_mode = GraspMode::kTopCentre;
+  const Planner planner(FindContainer(Catalog(), "K3"), o);
+  int planned = 0;
+  for (const auto& order : SampleItemsets(Library(), sample, orders, 7)) {
+    const auto items = LoadOrder(Library(), order);
+    const auto r = planner.Pack(items);
+    if (!r.success) continue;
+    ++planned;
+    ExpectValid(r, items, o, planner);
+  }
+  EXPECT_GT(planned, 0);
+}
+
+}  // namespace
+}  // namespace packbot::packing
