@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -319,6 +320,26 @@ void PlacePosedInto(Heightmap* container, const ItemHeightmaps& maps,
       }
     }
   }
+}
+
+ItemHeightmaps RotateQuarterTurn(const ItemHeightmaps& maps) {
+  const int w = maps.top.nx(), h = maps.top.ny();
+  const double r = maps.top.resolution_m();
+  ItemHeightmaps out;
+  out.R_oriented_mesh = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                        maps.R_oriented_mesh;
+  // (x, y) -> (-y, x): the old grid's y extent [Y0, Y0 + h r) becomes x in (-(Y0 + h r), -Y0].
+  out.bbox_min_m = Eigen::Vector3d(-(maps.bbox_min_m.y() + h * r), maps.bbox_min_m.x(), maps.bbox_min_m.z());
+  out.bbox_size_m = Eigen::Vector3d(maps.bbox_size_m.y(), maps.bbox_size_m.x(), maps.bbox_size_m.z());
+  out.top = Heightmap(h, w, r, 0.0f);
+  out.bottom = Heightmap(h, w, r, kInf);
+  for (int i2 = 0; i2 < h; ++i2) {
+    for (int j2 = 0; j2 < w; ++j2) {
+      out.top(i2, j2) = maps.top(j2, h - 1 - i2);
+      out.bottom(i2, j2) = maps.bottom(j2, h - 1 - i2);
+    }
+  }
+  return out;
 }
 
 Eigen::Isometry3d PlacementPose(const ItemHeightmaps& maps, int x, int y, double z_m) {

@@ -68,8 +68,8 @@ struct ItemHeightmaps {
   Heightmap bottom;
   /// Rotation applied to the mesh (R_oriented_mesh).
   Eigen::Matrix3d R_oriented_mesh = Eigen::Matrix3d::Identity();
-  /// Lower-left-bottom corner of the rotated mesh's bounding box, in the rotated frame:
-  /// the maps' origin.
+  /// The maps' origin in the rotated frame: the lower-left-bottom corner of the rotated
+  /// mesh's bounding box (for maps from RotateQuarterTurn, up to one cell below it in x).
   Eigen::Vector3d bbox_min_m = Eigen::Vector3d::Zero();
   /// Extent of the rotated mesh's bounding box (m).
   Eigen::Vector3d bbox_size_m = Eigen::Vector3d::Zero();
@@ -95,6 +95,14 @@ class ItemHeightmapper {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The maps of the same item turned a further quarter turn about z (R' = Rz(pi/2) R),
+/// derived from `maps` by re-indexing the cells instead of casting rays: cell (i', j') of the
+/// result is cell (ny - 1 - i', j') of `maps` (heights unchanged), which samples exactly the
+/// same points of the item. The result's grid is the turned grid of `maps`, so its origin
+/// bbox_min_m may lie up to one cell below the turned bounding box's minimum in x (the maps
+/// still cover the item; bbox_size_m is the turned box's size).
+ItemHeightmaps RotateQuarterTurn(const ItemHeightmaps& maps);
 
 /// Convenience: H_t / H_b of `mesh` rotated by R_oriented_mesh.
 ItemHeightmaps ComputeItemHeightmaps(const TriangleMesh& mesh,

@@ -29,6 +29,11 @@ std::vector<ItemOrientation> Expand(const PackItem& item,
   const int yaws = std::max(1, static_cast<int>(std::ceil(o.yaw_range_rad / o.yaw_step_rad - 1e-9)));
   std::vector<ItemOrientation> out;
   for (size_t k = 0; k < roll_pitch.size(); ++k) {
+    // Maps of the yaws computed so far for this (roll, pitch): a yaw a quarter turn after
+    // one of them is derived by re-indexing (exact) instead of casting rays.
+    std::vector<std::pair<double, const geometry::ItemHeightmaps*>> done;
+    std::vector<geometry::ItemHeightmaps> kept;
+    kept.reserve(yaws);
     for (int y = 0; y < yaws; ++y) {
       ItemOrientation orientation;
       orientation.roll_rad = roll_pitch[k].first;
@@ -37,12 +42,35 @@ std::vector<ItemOrientation> Expand(const PackItem& item,
       orientation.probability = probability[k];
       const Eigen::Matrix3d R = geometry::RotationFromRollPitchYaw(
           orientation.roll_rad, orientation.pitch_rad, orientation.yaw_rad);
-      if (o.max_extent_m.array().isFinite().any()) {
-        Eigen::AlignedBox3d box;
-        for (const auto& v : item.mesh->vertices_m) box.extend(R * v);
-        if ((box.sizes().array() > o.max_extent_m.array() + 1e-9).any()) continue;
+      const geometry::ItemHeightmaps* quarter_before = nullptr;
+      for (const auto& [yaw, maps] : done) {
+        if (std::abs(orientation.yaw_rad - yaw - 0.5 * std::numbers::pi) < 1e-9) quarter_before = maps;
       }
-      orientation.maps = mapper.Compute(R);
+      geometry::ItemHeightmaps maps =
+          quarter_before ? geometry::RotateQuarterTurn(*quarter_before) : geometry::ItemHeightmaps{};
+      if (o.max_extent_m.array().isFinite().any()) {
+        Eigen::Vector3d size;
+        if (quarter_before) {
+          size = maps.bbox_size_m;
+        } else {
+          Eigen::AlignedBox3d box;
+          for (const auto& v : item.mesh->vertices_m) box.extend(R * v);
+          size = box.sizes();
+        }
+        if ((size.array() > o.max_extent_m.array() + 1e-9).any()) {
+          // Too big for the box. Derived maps are kept (cheap) to derive the next quarter
+          // turn; otherwise that turn casts its own rays.
+          if (quarter_before) {
+            kept.push_back(std::move(maps));
+            done.emplace_back(orientation.yaw_rad, &kept.back());
+          }
+          continue;
+        }
+      }
+      if (!quarter_before) maps = mapper.Compute(R);
+      orientation.maps = maps;
+      kept.push_back(std::move(maps));
+      done.emplace_back(orientation.yaw_rad, &kept.back());
       out.push_back(std::move(orientation));
     }
   }

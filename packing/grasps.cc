@@ -182,7 +182,8 @@ std::optional<Eigen::Isometry3d> TopCentreGrasp(const geometry::ItemHeightmaps& 
   const auto& top = maps.top;
   if (top.empty()) return std::nullopt;
   const double r = top.resolution_m();
-  const double cx = 0.5 * maps.bbox_size_m.x(), cy = 0.5 * maps.bbox_size_m.y();
+  // The centre of the maps' window (the bounding box's footprint, within a cell).
+  const double cx = 0.5 * top.nx() * r, cy = 0.5 * top.ny() * r;
   float best = 0.0f;
   for (int i = 0; i < top.nx(); ++i) {
     for (int j = 0; j < top.ny(); ++j) {

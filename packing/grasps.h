@@ -75,7 +75,7 @@ std::vector<Eigen::Isometry3d> CompatibleGrasps(const std::vector<VacuumGrasp>& 
                                                 const GraspSelectionOptions& options = {});
 
 /// The top-centre vertical grasp of an item whose maps are `maps` placed at
-/// T_container_item: the cup at the centre of the oriented bounding box's footprint, on the
+/// T_container_item: the cup at the centre of the maps' footprint (the oriented bounding box's, within a cell), on the
 /// highest surface point within the cup radius there, axis straight down. nullopt when no
 /// surface lies under the cup (e.g. a ring seen from above).
 std::optional<Eigen::Isometry3d> TopCentreGrasp(const geometry::ItemHeightmaps& maps,

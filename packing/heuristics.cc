@@ -97,15 +97,72 @@ double ScoreCandidate(Heuristic heuristic, const geometry::Heightmap& container,
   return Score(heuristic, container, sum, orientation, candidate, options);
 }
 
+namespace {
+
+// HM in O(rows) per candidate. Over the item's top mask (H_t != 0) every cell satisfies
+// H_t + Z - H_c >= H_t - H_b >= 0 (Z from eq. 2.8, and the bottom never above the top in one
+// cell), so the clamped increase of eq. 2.10 is the plain sum
+//   sum H_t + Z * |mask| - sum_{mask} H_c,
+// and the last term is a sum of row intervals read from row prefix sums of H_c.
+struct TopMask {
+  double sum_top = 0.0;
+  int cells = 0;
+  std::vector<std::vector<std::pair<int, int>>> runs;  // per row i: [j0, j1) with H_t != 0
+};
+
+TopMask MakeTopMask(const geometry::Heightmap& top) {
+  TopMask m;
+  m.runs.resize(top.nx());
+  for (int i = 0; i < top.nx(); ++i) {
+    int j = 0;
+    while (j < top.ny()) {
+      while (j < top.ny() && top(i, j) == 0.0f) ++j;
+      const int j0 = j;
+      while (j < top.ny() && top(i, j) != 0.0f) {
+        m.sum_top += top(i, j);
+        ++j;
+      }
+      if (j > j0) m.runs[i].emplace_back(j0, j);
+      m.cells += j - j0;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
 std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightmap& container,
                                     const std::vector<ItemOrientation>& orientations,
                                     const std::vector<Candidate>& candidates,
                                     const HeuristicOptions& options) {
-  const double sum = heuristic == Heuristic::kHm ? container.SumFinite() : 0.0;
   std::vector<double> scores;
   scores.reserve(candidates.size());
+  if (heuristic != Heuristic::kHm) {
+    for (const Candidate& c : candidates) {
+      scores.push_back(Score(heuristic, container, 0.0, orientations.at(c.orientation), c, options));
+    }
+    return scores;
+  }
+  const double sum = container.SumFinite();
+  const int ny = container.ny();
+  std::vector<double> prefix(static_cast<size_t>(container.nx()) * (ny + 1), 0.0);
+  for (int a = 0; a < container.nx(); ++a) {
+    double* p = prefix.data() + static_cast<size_t>(a) * (ny + 1);
+    const float* h = container.row(a);
+    for (int b = 0; b < ny; ++b) p[b + 1] = p[b] + h[b];
+  }
+  std::vector<std::optional<TopMask>> masks(orientations.size());
+  const double r = container.resolution_m();
   for (const Candidate& c : candidates) {
-    scores.push_back(Score(heuristic, container, sum, orientations.at(c.orientation), c, options));
+    auto& mask = masks.at(c.orientation);
+    if (!mask) mask = MakeTopMask(orientations[c.orientation].maps.top);
+    double under = 0.0;
+    for (size_t i = 0; i < mask->runs.size(); ++i) {
+      const double* p = prefix.data() + static_cast<size_t>(c.x_cell + i) * (ny + 1) + c.y_cell;
+      for (const auto& [j0, j1] : mask->runs[i]) under += p[j1] - p[j0];
+    }
+    const double increase = mask->sum_top + c.z_m * mask->cells - under;
+    scores.push_back(options.c * (c.x_cell * r + c.y_cell * r) + sum + increase);
   }
   return scores;
 }

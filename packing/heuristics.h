@@ -37,8 +37,10 @@ double ScoreCandidate(Heuristic heuristic, const geometry::Heightmap& container,
                       const ItemOrientation& orientation, const Candidate& candidate,
                       const HeuristicOptions& options = {});
 
-/// ScoreCandidate for every candidate (candidate.orientation indexes `orientations`); the
-/// container-wide part of HM is summed once, not once per candidate.
+/// ScoreCandidate for every candidate (candidate.orientation indexes `orientations`). HM is
+/// computed from row prefix sums of H_c in time proportional to the item's rows (equal to
+/// ScoreCandidate up to rounding: the candidates' Z must come from eq. 2.8, as
+/// GenerateCandidates' do).
 std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightmap& container,
                                     const std::vector<ItemOrientation>& orientations,
                                     const std::vector<Candidate>& candidates,

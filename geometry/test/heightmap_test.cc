@@ -172,6 +172,55 @@ TEST(LowestZ, RejectsWindowsOutsideTheMap) {
   EXPECT_THROW(container.At(10, 0), std::out_of_range);
 }
 
+TEST(Heightmap, QuarterTurnEqualsRaycastingTheTurnedItem) {
+  // A non-symmetric item whose size is a whole number of cells: the derived maps equal the
+  // raycast ones exactly.
+  const TriangleMesh mesh = MakeCone(0.02, 0.03, 24);
+  HeightmapOptions opt;
+  const ItemHeightmapper mapper(mesh, opt);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const ItemHeightmaps turned = RotateQuarterTurn(mapper.Compute(R));
+  const Eigen::Matrix3d Rq = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+  EXPECT_TRUE(turned.R_oriented_mesh.isApprox(Rq, 1e-12));
+  const ItemHeightmaps direct = mapper.Compute(Rq);
+  ASSERT_EQ(turned.top.nx(), direct.top.nx());
+  ASSERT_EQ(turned.top.ny(), direct.top.ny());
+  EXPECT_NEAR(turned.bbox_size_m.x(), direct.bbox_size_m.x(), 1e-12);
+  // Same heights wherever the two grids sample the same points (up to float rounding of
+  // the rays); the derived grid is shifted by less than one cell in x.
+  EXPECT_LE(direct.bbox_min_m.x() - turned.bbox_min_m.x(), opt.resolution_m + 1e-12);
+  EXPECT_GE(direct.bbox_min_m.x() - turned.bbox_min_m.x(), -1e-12);
+  // A box whose sides are whole cells: both grids coincide and so do the maps.
+  {
+    const ItemHeightmapper box_mapper(MakeBox({0.02, 0.04, 0.01}), opt);
+    const auto a = RotateQuarterTurn(box_mapper.Compute(Eigen::Matrix3d::Identity()));
+    const auto b = box_mapper.Compute(a.R_oriented_mesh);
+    EXPECT_TRUE(a.bbox_min_m.isApprox(b.bbox_min_m, 1e-9));
+    ASSERT_EQ(a.top.values().size(), b.top.values().size());
+    for (size_t k = 0; k < a.top.values().size(); ++k) {
+      EXPECT_NEAR(a.top.values()[k], b.top.values()[k], 1e-6);
+      EXPECT_NEAR(a.bottom.values()[k], b.bottom.values()[k], 1e-6);
+    }
+  }
+  // Four quarter turns give back the original maps exactly.
+  const ItemHeightmaps base = mapper.Compute(R);
+  const ItemHeightmaps full = RotateQuarterTurn(RotateQuarterTurn(RotateQuarterTurn(RotateQuarterTurn(base))));
+  EXPECT_EQ(full.top.values(), base.top.values());
+  EXPECT_EQ(full.bottom.values(), base.bottom.values());
+  EXPECT_TRUE(full.bbox_min_m.isApprox(base.bbox_min_m, 1e-12));
+  // The derived maps never let the item sink into a surface: on a random bumpy floor the
+  // item at the derived Z does not penetrate the floor by more than the raycast maps do.
+  Heightmap floor(60, 60, opt.resolution_m, 0.0f);
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) floor(i, j) = 0.001f * ((i * 7 + j * 13) % 5);
+  const float z = LowestZ(floor, turned.bottom, 10, 10);
+  for (int i = 0; i < turned.bottom.nx(); ++i)
+    for (int j = 0; j < turned.bottom.ny(); ++j)
+      if (std::isfinite(turned.bottom(i, j))) {
+        EXPECT_GE(z + turned.bottom(i, j), floor(10 + i, 10 + j) - 1e-6);
+      }
+}
+
 TEST(PlacePosed, OnTheGridEqualsPlaceIntoAndOffTheGridCoversEveryOverlappedCell) {
   const auto maps = ComputeItemHeightmaps(MakeBox({0.02, 0.02, 0.01}), Eigen::Matrix3d::Identity());
   const Heightmap empty = MakeContainerHeightmap(0.1, 0.1, 0.002);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "geometry/primitives.h"
 
 namespace packbot::packing {
@@ -78,8 +80,34 @@ TEST(Heuristics, BatchScoresEqualSingleScores) {
     const auto scores = ScoreCandidates(h, container, orientations, candidates);
     ASSERT_EQ(scores.size(), candidates.size());
     for (size_t k = 0; k < candidates.size(); ++k) {
-      EXPECT_EQ(scores[k], ScoreCandidate(h, container, orientations[0], candidates[k]));
+      EXPECT_NEAR(scores[k], ScoreCandidate(h, container, orientations[0], candidates[k]), 1e-9);
     }
+  }
+}
+
+TEST(Heuristics, FastHmEqualsTheCellLoopOnANonConvexItemOverABumpyPile) {
+  auto container = geometry::MakeContainerHeightmap(0.16, 0.16, 0.002);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> height(0.0f, 0.04f);
+  for (int i = 0; i < container.nx(); i += 4)
+    for (int j = 0; j < container.ny(); j += 4) {
+      const float h = height(rng);
+      for (int a = i; a < std::min(i + 4, container.nx()); ++a)
+        for (int b = j; b < std::min(j + 4, container.ny()); ++b) container(a, b) = h;
+    }
+  std::vector<ItemOrientation> orientations;
+  for (double roll : {0.0, 1.2, 3.14159}) {
+    ItemOrientation o;
+    o.maps = geometry::ComputeItemHeightmaps(geometry::MakeBowl(0.04, 0.004, 0.02, 24),
+                                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix());
+    orientations.push_back(o);
+  }
+  const auto candidates = GenerateCandidates(container, 1.0, orientations);
+  ASSERT_GT(candidates.size(), 100u);
+  const auto fast = ScoreCandidates(Heuristic::kHm, container, orientations, candidates);
+  for (size_t k = 0; k < candidates.size(); k += 7) {
+    const Candidate& c = candidates[k];
+    EXPECT_NEAR(fast[k], ScoreCandidate(Heuristic::kHm, container, orientations[c.orientation], c), 1e-6);
   }
 }
 

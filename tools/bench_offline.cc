@@ -1,0 +1,376 @@
+// bench_offline: the offline planner's benchmarks in the layout of the dissertation's
+// Tables 2.1 and 2.2 and Fig. 2.4, with the seed's figures beside ours.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "packing/gls/gls.h"
+#include "packing/items/container_catalog.h"
+#include "packing/items/item_library.h"
+#include "packing/items/itemset_sampler.h"
+#include "packing/pack_item.h"
+#include "packing/planner.h"
+#include "robot/kinematics/staubli_tx90.h"
+#include "tools/cli_util.h"
+
+namespace {
+
+using namespace packbot;
+using namespace packbot::packing;
+
+constexpr char kDescription[] = R"(bench_offline [options]
+
+Runs the offline planner on seeded random orders from the item library and prints:
+  2.1    Table 2.1: HM / DBLF / MTA (and GLS, non-overlap only) on 10-item orders that fit
+         the 32 x 32 x 30 cm box without constraints: success % and mean time, under
+         "non-overlap" and "all constraints" (top-centre vertical grasps, TX90 arm).
+  2.2    Table 2.2: HM, all constraints, for (dr, N) = (pi/4, 100), (pi/4, 500), (pi/8, 500).
+  small  3-5 item orders with container optimisation over the ARC 2017 boxes (flat-patch
+         vacuum grasps): success %, s/order and the chosen boxes (Fig. 2.4).
+Also: the share of items placed by the 5D fallback, the per-stage time split and the
+median time per order. Parameters as in the seed (Sec. 2.5): c = 1, 2 mm heightmaps, 1 cm
+steps, dr = pi/4 over [0, pi), top 4 planar-stable poses, N = 100, mu = 0.7.
+
+Orders for 2.1/2.2 are verified like the seed's: kept only if some method (HM, DBLF or MTA,
+non-overlap) packs them. Run optimised: bazel run -c opt //tools:bench_offline -- ...)";
+
+using Clock = std::chrono::steady_clock;
+
+struct Outcome {
+  bool success = false;
+  double time_s = 0.0;
+  int items = 0;
+  int fallback_items = 0;
+  StageTimes stages;
+  std::string container;
+};
+
+struct Row {
+  std::vector<Outcome> outcomes;
+  void Add(const Outcome& o) { outcomes.push_back(o); }
+  double SuccessPercent() const {
+    if (outcomes.empty()) return 0;
+    int s = 0;
+    for (const auto& o : outcomes) s += o.success;
+    return 100.0 * s / outcomes.size();
+  }
+  double MeanTime() const {
+    double t = 0;
+    for (const auto& o : outcomes) t += o.time_s;
+    return outcomes.empty() ? 0 : t / outcomes.size();
+  }
+  double MedianTime() const {
+    std::vector<double> t;
+    for (const auto& o : outcomes) t.push_back(o.time_s);
+    if (t.empty()) return 0;
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+  }
+  double FallbackPercent() const {
+    int items = 0, fb = 0;
+    for (const auto& o : outcomes) items += o.items, fb += o.fallback_items;
+    return items ? 100.0 * fb / items : 0;
+  }
+};
+
+// Runs fn(k) for k in [0, n) on `threads` threads; fn must be thread-safe.
+void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) {
+    pool.emplace_back([&] {
+      for (int k = next++; k < n; k = next++) fn(k);
+    });
+  }
+  for (auto& th : pool) th.join();
+}
+
+PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp) {
+  PlannerOptions o;
+  o.heuristic = h;
+  o.constraints = level;
+  o.grasp_mode = grasp;
+  o.orientations.yaw_step_rad = std::numbers::pi / 4;
+  o.orientations.yaw_range_rad = std::numbers::pi;
+  o.max_checked_candidates = 100;
+  if (level == ConstraintLevel::kAll) o.arm = std::make_shared<robot::StaubliTx90>();
+  return o;
+}
+
+// --verbose: items deferred to the fallback or failed, with their rejection counts.
+bool g_verbose = false;
+std::mutex g_print_mutex;
+
+Outcome RunPlanner(const std::vector<PackItem>& items, const ContainerSpec& box, PlannerOptions o) {
+  if (g_verbose) {
+    o.progress = [&o](const ItemProgress& p) {
+      if (p.placed && !p.by_fallback) return;
+      std::lock_guard<std::mutex> lock(g_print_mutex);
+      std::fprintf(stderr, "  [%s %s] %s %s: %s\n", HeuristicName(o.heuristic), ConstraintLevelName(o.constraints),
+                   p.placed ? "fallback placed" : (p.deferred ? "deferred" : "FAILED"), p.item.c_str(),
+                   p.rejections.c_str());
+    };
+  }
+  const auto t0 = Clock::now();
+  const PlannerResult r = Planner(box, o).Pack(items);  // fresh planner: per-item work is timed
+  Outcome out;
+  out.success = r.success;
+  out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.items = static_cast<int>(items.size());
+  out.fallback_items = r.fallback_items;
+  out.stages = r.times;
+  out.container = box.id;
+  return out;
+}
+
+void PrintStages(const char* label, const Row& row) {
+  StageTimes s;
+  double total = 0;
+  for (const auto& o : row.outcomes) {
+    s.orientations_s += o.stages.orientations_s;
+    s.candidates_s += o.stages.candidates_s;
+    s.scoring_s += o.stages.scoring_s;
+    s.grasps_s += o.stages.grasps_s;
+    s.reach_s += o.stages.reach_s;
+    s.stability_s += o.stages.stability_s;
+    total += o.time_s;
+  }
+  if (total <= 0) return;
+  auto pct = [&](double v) { return 100.0 * v / total; };
+  std::printf("  %-28s orientations %4.1f%%  candidates %4.1f%%  scoring %4.1f%%  grasps+tool %4.1f%%  IK %4.1f%%  stability %4.1f%%\n",
+              label, pct(s.orientations_s), pct(s.candidates_s), pct(s.scoring_s), pct(s.grasps_s),
+              pct(s.reach_s), pct(s.stability_s));
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{kDescription, "bench_offline"};
+  std::string items_path = "tests/data/items/items.json", containers_path = "tests/data/containers.json",
+              tables = "2.1,2.2,small";
+  int orders = 10, small_orders = 20, threads = 1, gls_restarts = 5;
+  double gls_cap_s = 10.0;
+  std::uint64_t seed = 1;
+  bool no_gls = false;
+  app.add_flag("--verbose", g_verbose, "print items deferred to the fallback or failed");
+  app.add_option("--items", items_path, "items.json")->capture_default_str();
+  app.add_option("--containers", containers_path, "container catalog")->capture_default_str();
+  app.add_option("--tables", tables, "comma-separated: 2.1, 2.2, small")->capture_default_str();
+  app.add_option("--orders", orders, "10-item orders for Tables 2.1 / 2.2")->capture_default_str();
+  app.add_option("--small-orders", small_orders, "3-5 item orders")->capture_default_str();
+  app.add_option("--seed", seed, "sampling seed")->capture_default_str();
+  app.add_option("--threads", threads, "orders planned in parallel")->capture_default_str();
+  app.add_option("--gls-cap-s", gls_cap_s, "GLS time cap per restart (s)")->capture_default_str();
+  app.add_option("--gls-restarts", gls_restarts, "GLS restarts")->capture_default_str();
+  app.add_flag("--no-gls", no_gls, "skip the GLS column");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  const bool t21 = tables.find("2.1") != std::string::npos;
+  const bool t22 = tables.find("2.2") != std::string::npos;
+  const bool tsmall = tables.find("small") != std::string::npos;
+  if (orders < 1 || small_orders < 1 || threads < 1) {
+    std::cerr << "bench_offline: --orders, --small-orders and --threads must be >= 1\n";
+    return 2;
+  }
+
+  ItemLibrary library;
+  std::vector<ContainerSpec> catalog;
+  try {
+    library = LoadItemLibrary(tools::ResolveUserPath(items_path));
+    catalog = LoadContainerCatalog(tools::ResolveUserPath(containers_path));
+  } catch (const std::exception& e) {
+    std::cerr << "bench_offline: " << e.what() << "\n";
+    return 2;
+  }
+  std::printf("bench_offline: seed %llu, %d thread(s), library %zu items\n",
+              static_cast<unsigned long long>(seed), threads, library.items.size());
+
+  if (t21 || t22) {
+    const ContainerSpec tall = FindContainer(catalog, "tall");
+    ItemsetOptions sample;
+    sample.min_items = sample.max_items = 10;
+    sample.fit_length_m = tall.inner_size_m.x();
+    sample.fit_width_m = tall.inner_size_m.y();
+    sample.fit_height_m = tall.inner_size_m.z();
+    const Heuristic heuristics[] = {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta};
+    // Verification and the non-overlap columns: sample until `orders` orders are packed by
+    // some method (at most 4x as many drawn).
+    std::vector<std::vector<PackItem>> verified;
+    std::map<Heuristic, Row> nonoverlap;
+    int drawn = 0;
+    std::mutex mutex;
+    for (int batch = 0; static_cast<int>(verified.size()) < orders && batch < 4; ++batch) {
+      const int need = orders - static_cast<int>(verified.size());
+      const auto ids = SampleItemsets(library, sample, drawn + need, seed);
+      std::vector<std::vector<std::string>> fresh(ids.begin() + drawn, ids.end());
+      drawn += need;
+      std::vector<std::map<Heuristic, Outcome>> results(fresh.size());
+      std::vector<std::vector<PackItem>> loaded(fresh.size());
+      ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
+        loaded[k] = LoadOrder(library, fresh[k]);
+        for (Heuristic h : heuristics) {
+          results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre));
+        }
+      });
+      for (size_t k = 0; k < fresh.size(); ++k) {
+        bool any = false;
+        for (Heuristic h : heuristics) any |= results[k][h].success;
+        if (!any) continue;
+        verified.push_back(loaded[k]);
+        for (Heuristic h : heuristics) nonoverlap[h].Add(results[k][h]);
+      }
+    }
+    std::printf("\n%zu verified 10-item orders (of %d drawn) for box 'tall' %.2f x %.2f x %.2f m\n",
+                verified.size(), drawn, tall.inner_size_m.x(), tall.inner_size_m.y(), tall.inner_size_m.z());
+    const int n = static_cast<int>(verified.size());
+
+    if (t21) {
+      std::map<Heuristic, Row> all;
+      for (Heuristic h : heuristics) {
+        std::vector<Outcome> out(n);
+        ParallelFor(n, threads, [&](int k) {
+          out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre));
+        });
+        for (const auto& o : out) all[h].Add(o);
+      }
+      Row gls;
+      if (!no_gls) {
+        std::vector<Outcome> out(n);
+        ParallelFor(n, threads, [&](int k) {
+          GlsOptions g;
+          g.restarts = gls_restarts;
+          g.time_cap_per_restart_s = gls_cap_s;
+          g.seed = seed + k;
+          const auto t0 = Clock::now();
+          const GlsResult r = PackWithGls(verified[k], tall, g);
+          out[k].success = r.success;
+          out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+          out[k].items = 10;
+        });
+        for (const auto& o : out) gls.Add(o);
+      }
+      std::printf("\nTable 2.1: 10-item orders, ours (seed in brackets)\n");
+      std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "", "HM", "DBLF", "MTA", "GLS");
+      auto cell = [](double ours, const char* seed_value) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%.1f [%s]", ours, seed_value);
+        return std::string(buf);
+      };
+      std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "Success, non-overlap (%)",
+                  cell(nonoverlap[Heuristic::kHm].SuccessPercent(), "99.9").c_str(),
+                  cell(nonoverlap[Heuristic::kDblf].SuccessPercent(), "98.4").c_str(),
+                  cell(nonoverlap[Heuristic::kMta].SuccessPercent(), "88.9").c_str(),
+                  no_gls ? "-" : cell(gls.SuccessPercent(), "78.9").c_str());
+      auto tcell = [](double ours, const char* seed_value) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%.3f [%s]", ours, seed_value);
+        return std::string(buf);
+      };
+      std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "Time, non-overlap (s)",
+                  tcell(nonoverlap[Heuristic::kHm].MeanTime(), "15.7").c_str(),
+                  tcell(nonoverlap[Heuristic::kDblf].MeanTime(), "14.2").c_str(),
+                  tcell(nonoverlap[Heuristic::kMta].MeanTime(), "14.1").c_str(),
+                  no_gls ? "-" : tcell(gls.MeanTime(), "502").c_str());
+      std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "Success, all constraints (%)",
+                  cell(all[Heuristic::kHm].SuccessPercent(), "97.1").c_str(),
+                  cell(all[Heuristic::kDblf].SuccessPercent(), "96.3").c_str(),
+                  cell(all[Heuristic::kMta].SuccessPercent(), "86.3").c_str(), "-");
+      std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "Time, all constraints (s)",
+                  tcell(all[Heuristic::kHm].MeanTime(), "34.9").c_str(),
+                  tcell(all[Heuristic::kDblf].MeanTime(), "50.1").c_str(),
+                  tcell(all[Heuristic::kMta].MeanTime(), "95.4").c_str(), "-");
+      std::printf("  median time per order, HM all constraints: %.3f s (goal <= 0.5 s)\n",
+                  all[Heuristic::kHm].MedianTime());
+      std::printf("  items placed by the 5D fallback, HM all constraints: %.1f%% [seed 3.2%%]\n",
+                  all[Heuristic::kHm].FallbackPercent());
+      std::printf("time per stage (share of planning time):\n");
+      PrintStages("HM non-overlap", nonoverlap[Heuristic::kHm]);
+      PrintStages("HM all constraints", all[Heuristic::kHm]);
+      if (!no_gls) {
+        std::printf("  GLS: %d restarts, %.0f s cap per restart [seed: 5 restarts, 300 s cap]\n",
+                    gls_restarts, gls_cap_s);
+      }
+    }
+    if (t22) {
+      struct Config {
+        double dr;
+        int N;
+        const char* label;
+        const char* seed_success;
+        const char* seed_time;
+      };
+      const Config configs[] = {{std::numbers::pi / 4, 100, "pi/4, N=100", "97.1", "34.9"},
+                                {std::numbers::pi / 4, 500, "pi/4, N=500", "97.5", "70.05"},
+                                {std::numbers::pi / 8, 500, "pi/8, N=500", "98.7", "89.40"}};
+      std::printf("\nTable 2.2: HM, all constraints, ours [seed]\n");
+      for (const auto& c : configs) {
+        std::vector<Outcome> out(n);
+        ParallelFor(n, threads, [&](int k) {
+          PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre);
+          o.orientations.yaw_step_rad = c.dr;
+          o.fallback_step_rad = c.dr;
+          o.max_checked_candidates = c.N;
+          out[k] = RunPlanner(verified[k], tall, o);
+        });
+        Row row;
+        for (const auto& o : out) row.Add(o);
+        std::printf("  %-14s success %5.1f%% [%s]   time %7.3f s [%s]\n", c.label, row.SuccessPercent(),
+                    c.seed_success, row.MeanTime(), c.seed_time);
+      }
+    }
+  }
+
+  if (tsmall) {
+    std::vector<ContainerSpec> arc;
+    for (const auto& c : catalog) {
+      if (c.id != "tall") arc.push_back(c);
+    }
+    ItemsetOptions sample;
+    sample.min_items = 3;
+    sample.max_items = 5;
+    const auto ids = SampleItemsets(library, sample, small_orders, seed + 1000);
+    std::printf("\nSmall orders: %d orders of 3-5 items, container optimisation over %zu ARC boxes\n",
+                small_orders, arc.size());
+    for (ConstraintLevel level : {ConstraintLevel::kNonOverlap, ConstraintLevel::kAll}) {
+      std::vector<Outcome> out(ids.size());
+      ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
+        const auto items = LoadOrder(library, ids[k]);
+        const auto t0 = Clock::now();
+        const ContainerChoice choice =
+            PackSmallestContainer(items, arc, SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches));
+        out[k].success = choice.container.has_value();
+        out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        out[k].items = static_cast<int>(items.size());
+        out[k].fallback_items = choice.result.fallback_items;
+        out[k].container = choice.container ? choice.container->id : "none";
+      });
+      Row row;
+      std::map<std::string, int> boxes;
+      for (const auto& o : out) {
+        row.Add(o);
+        ++boxes[o.container];
+      }
+      std::printf("  %-16s success %5.1f%% %s  %.3f s/order %s  boxes:", ConstraintLevelName(level),
+                  row.SuccessPercent(), level == ConstraintLevel::kAll ? "[seed 99.9%]" : "            ",
+                  row.MeanTime(), level == ConstraintLevel::kAll ? "[seed 9.54 s]" : "             ");
+      for (const auto& c : arc) std::printf(" %s %d", c.id.c_str(), boxes[c.id]);
+      std::printf(" none %d\n", boxes["none"]);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }
