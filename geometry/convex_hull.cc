@@ -1,7 +1,11 @@
 // CGAL's convex_hull_3 (quickhull) in its own translation unit: CGAL compiles slowly.
 #include "geometry/convex_hull.h"
 
+#include <algorithm>
+#include <tuple>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -76,7 +80,32 @@ TriangleMesh ConvexHull(const std::vector<Eigen::Vector3d>& points_m) {
     if (k != 3) throw std::logic_error("CGAL convex hull returned a non-triangular face");
     out.faces.push_back(tri);
   }
-  return out;
+  // CGAL visits its internal maps in handle (address) order, so the order of its output
+  // depends on earlier allocations in the process. Put vertices in lexicographic order and
+  // faces in a canonical order (the triangulation of a planar facet with more than three
+  // vertices can still differ between calls; ComputeStablePoses does not depend on it).
+  std::vector<int> order(out.vertices_m.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& p = out.vertices_m[a];
+    const auto& q = out.vertices_m[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  });
+  std::vector<int> rank(order.size());
+  TriangleMesh canonical;
+  for (size_t k = 0; k < order.size(); ++k) {
+    rank[order[k]] = static_cast<int>(k);
+    canonical.vertices_m.push_back(out.vertices_m[order[k]]);
+  }
+  for (const auto& f : out.faces) {
+    Eigen::Vector3i g(rank[f[0]], rank[f[1]], rank[f[2]]);
+    while (g[0] > g[1] || g[0] > g[2]) g = Eigen::Vector3i(g[1], g[2], g[0]);  // smallest first
+    canonical.faces.push_back(g);
+  }
+  std::sort(canonical.faces.begin(), canonical.faces.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
+  });
+  return canonical;
 }
 
 TriangleMesh ConvexHull(const TriangleMesh& mesh) { return ConvexHull(mesh.vertices_m); }

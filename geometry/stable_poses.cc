@@ -118,28 +118,51 @@ std::vector<StablePose> ComputeStablePoses(const TriangleMesh& mesh,
     faces.push_back(std::move(face));
   }
 
-  // Per-face geometry: normal, plane, centroid, solid angle at the COM, boundary.
+  // Per-face geometry: normal, plane, centroid, solid angle at the COM, boundary. Computed
+  // from the face's boundary loop, started at its smallest vertex index, so that the result
+  // does not depend on how the hull triangulated the (planar) face.
   double total_solid_angle = 0.0;
   for (int id = 0; id < static_cast<int>(faces.size()); ++id) {
     Face& face = faces[id];
-    double area = 0.0;
+    std::unordered_map<int, int> next, neighbour_of;
     for (int t : face.triangles) {
       const auto& f = hull.faces[t];
-      const Eigen::Vector3d& a = hull.vertices_m[f[0]];
-      const Eigen::Vector3d& b = hull.vertices_m[f[1]];
-      const Eigen::Vector3d& c = hull.vertices_m[f[2]];
-      face.normal += tri_area[t] * tri_normal[t];
-      face.centroid += tri_area[t] * (a + b + c) / 3.0;
-      area += tri_area[t];
-      face.solid_angle += SolidAngle(a - com_mesh_m, b - com_mesh_m, c - com_mesh_m);
       for (int k = 0; k < 3; ++k) {
         const int u = f[k], v = f[(k + 1) % 3];
         const int other = across(u, v);
         if (face_of[other] != id) {
-          face.boundary.emplace_back(u, v);
-          face.neighbour.push_back(face_of[other]);
+          next[u] = v;
+          neighbour_of[u] = face_of[other];
         }
       }
+    }
+    PB_CHECK_MSG(!next.empty(), "convex hull face without boundary");
+    int start = next.begin()->first;
+    for (const auto& [u, v] : next) start = std::min(start, u);
+    std::vector<int> loop;
+    for (int v = start; loop.size() <= next.size();) {
+      loop.push_back(v);
+      auto it = next.find(v);
+      PB_CHECK_MSG(it != next.end(), "convex hull face boundary is not a loop");
+      v = it->second;
+      if (v == start) break;
+    }
+    for (size_t k = 0; k < loop.size(); ++k) {
+      face.boundary.emplace_back(loop[k], loop[(k + 1) % loop.size()]);
+      face.neighbour.push_back(neighbour_of.at(loop[k]));
+    }
+    // Fan from the first loop vertex: area-weighted normal, centroid, solid angle.
+    double area = 0.0;
+    const Eigen::Vector3d& a = hull.vertices_m[loop[0]];
+    for (size_t k = 1; k + 1 < loop.size(); ++k) {
+      const Eigen::Vector3d& b = hull.vertices_m[loop[k]];
+      const Eigen::Vector3d& c = hull.vertices_m[loop[k + 1]];
+      const Eigen::Vector3d n2 = (b - a).cross(c - a);
+      const double tri_area_m2 = 0.5 * n2.norm();
+      face.normal += 0.5 * n2;
+      face.centroid += tri_area_m2 * (a + b + c) / 3.0;
+      area += tri_area_m2;
+      face.solid_angle += SolidAngle(a - com_mesh_m, b - com_mesh_m, c - com_mesh_m);
     }
     face.normal.normalize();
     face.centroid /= area;
@@ -231,24 +254,12 @@ std::vector<StablePose> ComputeStablePoses(const TriangleMesh& mesh,
     pose.R_rest_mesh = RotationFromRollPitchYaw(pose.roll_rad, pose.pitch_rad, 0.0);
     pose.com_height_m = face.offset - face.normal.dot(com_mesh_m);
     pose.stability_margin_m = std::max(face.margin, 0.0);
-    // Chain the boundary edges into one loop.
-    std::unordered_map<int, int> next;
-    for (const auto& [u, v] : face.boundary) next[u] = v;
-    if (!face.boundary.empty()) {
-      const int start = face.boundary.front().first;
-      int v = start;
-      for (size_t k = 0; k <= face.boundary.size(); ++k) {
-        pose.support_polygon_mesh_m.push_back(hull.vertices_m[v]);
-        auto it = next.find(v);
-        if (it == next.end()) break;
-        v = it->second;
-        if (v == start) break;
-      }
-    }
+    for (const auto& [u, v] : face.boundary) pose.support_polygon_mesh_m.push_back(hull.vertices_m[u]);
     poses.push_back(std::move(pose));
   }
+  // Equal probabilities (a cube's six faces) up to rounding are ties, broken by the normal.
   std::sort(poses.begin(), poses.end(), [](const StablePose& a, const StablePose& b) {
-    if (a.probability != b.probability) return a.probability > b.probability;
+    if (std::abs(a.probability - b.probability) > 1e-12) return a.probability > b.probability;
     const auto& na = a.support_normal_mesh;
     const auto& nb = b.support_normal_mesh;
     return std::tie(na.x(), na.y(), na.z()) < std::tie(nb.x(), nb.y(), nb.z());

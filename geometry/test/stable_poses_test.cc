@@ -35,7 +35,7 @@ void ExpectConsistent(const TriangleMesh& mesh, const std::vector<StablePose>& p
     EXPECT_GT(p.stability_margin_m, 0.0);
   }
   for (size_t k = 1; k < poses.size(); ++k) {
-    EXPECT_GE(poses[k - 1].probability, poses[k].probability);
+    EXPECT_GE(poses[k - 1].probability + 1e-12, poses[k].probability);  // ties within rounding
   }
 }
 
@@ -55,6 +55,33 @@ TEST(StablePoses, UniformBoxHasThreeFacePairsOrderedByArea) {
     }
   }
   EXPECT_NEAR(poses[0].com_height_m, 0.05, 1e-12);
+}
+
+TEST(StablePoses, SameInputGivesSameOutputWhateverRanBefore) {
+  // CGAL's hull visits its internal maps in address order; the result must not depend on
+  // what the process allocated before (this once changed the top-4 poses of a cube-like
+  // item, whose faces tie, between runs).
+  const TriangleMesh mesh = MakeCone(0.03, 0.05, 40);
+  const Eigen::Vector3d com = ComputeMassPropertiesFromDensity(mesh, 1000.0).com_m;
+  const auto first = ComputeStablePoses(mesh, com);
+  std::vector<std::vector<double>> noise;
+  for (int k = 0; k < 50; ++k) {
+    noise.emplace_back(1000 + 37 * k, 1.0);
+    (void)ConvexHull(MakeSphere(0.01 + 0.001 * k, 12 + k % 5, 6));
+  }
+  const auto again = ComputeStablePoses(mesh, com);
+  ASSERT_EQ(first.size(), again.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(first[k].probability, again[k].probability);
+    EXPECT_EQ(first[k].roll_rad, again[k].roll_rad);
+    EXPECT_EQ(first[k].pitch_rad, again[k].pitch_rad);
+  }
+  const auto box = MakeBox({0.05, 0.05, 0.05});
+  const auto a = ComputeStablePoses(box, Eigen::Vector3d::Zero());
+  (void)ConvexHull(MakeSphere(0.02, 30, 15));
+  const auto b = ComputeStablePoses(box, Eigen::Vector3d::Zero());
+  ASSERT_EQ(a.size(), 6u);
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].support_normal_mesh, b[k].support_normal_mesh);
 }
 
 TEST(StablePoses, ConeOnBaseVersusSide) {

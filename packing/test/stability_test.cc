@@ -22,27 +22,9 @@ namespace {
 
 using Eigen::Vector3d;
 
-PackItem MakeItem(const std::string& id, geometry::TriangleMesh mesh, double mass_kg,
-                  double friction = 0.7) {
-  auto shared = std::make_shared<const geometry::TriangleMesh>(std::move(mesh));
-  const geometry::MassProperties props = geometry::ComputeMassPropertiesFromMass(*shared, mass_kg);
-  PackItem item;
-  item.instance_id = id;
-  item.item_id = id;
-  item.class_tag = id;
-  item.mesh = shared;
-  item.mass_kg = mass_kg;
-  item.friction = friction;
-  item.volume_m3 = props.volume_m3;
-  item.com_mesh_m = props.com_m;
-  item.inertia_com_kg_m2 = props.inertia_com_kg_m2;
-  item.bounds_mesh_m = shared->Bounds();
-  return item;
-}
-
 PackItem Box(const std::string& id, const Vector3d& size_m, double mass_kg,
              double friction = 0.7) {
-  return MakeItem(id, geometry::MakeBox(size_m), mass_kg, friction);
+  return MakePackItem(id, geometry::MakeBox(size_m), mass_kg, friction);
 }
 
 Eigen::Isometry3d At(double x, double y, double z) {
@@ -103,7 +85,7 @@ TEST(PileStabilityTest, FloatingBodyIsUnstableAndNamed) {
 
 TEST(PileStabilityTest, BoxOnTopOfBallIsUnstable) {
   const double r = 0.05;
-  const PackItem ball = MakeItem("ball", geometry::MakeSphere(r, 32, 16), 0.5);
+  const PackItem ball = MakePackItem("ball", geometry::MakeSphere(r, 32, 16), 0.5);
   // Resting on the top of the ball, its centre of mass beside the contact.
   const PackItem box = Box("box", Vector3d(0.12, 0.12, 0.02), 0.4);
   PileStability pile(kContainer);
@@ -238,7 +220,7 @@ TEST(PileStabilityTest, LeaningPlankNeedsFriction) {
     SCOPED_TRACE("mu = " + std::to_string(mu));
     StabilityOptions options;
     options.container_friction = mu;
-    const PackItem plank = MakeItem("plank", mesh, 0.8, mu);
+    const PackItem plank = MakePackItem("plank", mesh, 0.8, mu);
     PileStability pile(kContainer, options);
     pile.Add(plank, T);
     const StabilityReport report = pile.Check();
@@ -247,7 +229,7 @@ TEST(PileStabilityTest, LeaningPlankNeedsFriction) {
   // The container's friction counts too: a slippery item on a grippy container slips.
   StabilityOptions grippy;
   grippy.container_friction = 0.9;
-  const PackItem slippery = MakeItem("plank", mesh, 0.8, 0.1);
+  const PackItem slippery = MakePackItem("plank", mesh, 0.8, 0.1);
   PileStability pile(kContainer, grippy);
   pile.Add(slippery, T);
   EXPECT_FALSE(pile.Check().stable);
@@ -308,8 +290,8 @@ TEST(PileStabilityTest, MoreConeEdgesGiveTheSameAnswers) {
 // sideways; the contact normal must still come out right, so that neither a side contact
 // holds a can in the air nor an overhanging can stays on another.
 TEST(PileStabilityTest, CansWithFannedCapsGetTrueContactNormals) {
-  const PackItem can = MakeItem("can", geometry::MakeCylinder(0.05, 0.1, 200), 0.4);
-  const PackItem other = MakeItem("other", geometry::MakeCylinder(0.05, 0.1, 200), 0.4);
+  const PackItem can = MakePackItem("can", geometry::MakeCylinder(0.05, 0.1, 200), 0.4);
+  const PackItem other = MakePackItem("other", geometry::MakeCylinder(0.05, 0.1, 200), 0.4);
   PileStability pile(kContainer);
   pile.Add(can, At(0.1, 0.2, 0.05));
   // Touching the first can's side, 1 cm above the floor.
@@ -331,18 +313,18 @@ TEST(PileStabilityTest, PrintsCheckWithTimeOnTenBodyPile) {
   // 3 x 3 upright cans (r 5 cm, 1k triangles each) filling the floor, touching each other.
   for (int i = 0; i < 9; ++i) {
     items.push_back(
-        MakeItem("can#" + std::to_string(i + 1), geometry::MakeCylinder(0.05, 0.1, 250), 0.4));
+        MakePackItem("can#" + std::to_string(i + 1), geometry::MakeCylinder(0.05, 0.1, 250), 0.4));
     pile.Add(items.back(), At(0.05 + 0.1 * (i % 3), 0.05 + 0.1 * (i / 3), 0.05));
   }
   // A ball on the first can.
-  items.push_back(MakeItem("ball", geometry::MakeSphere(0.05, 48, 24), 0.3));
+  items.push_back(MakePackItem("ball", geometry::MakeSphere(0.05, 48, 24), 0.3));
   pile.Add(items.back(), At(0.05, 0.05, 0.15));
   ASSERT_EQ(pile.size(), 10);
   const StabilityReport pile_report = pile.Check();
   EXPECT_TRUE(pile_report.stable) << pile_report.reason;
 
   const PackItem candidate =
-      MakeItem("can#10", geometry::MakeCylinder(0.05, 0.1, 250), 0.4);
+      MakePackItem("can#10", geometry::MakeCylinder(0.05, 0.1, 250), 0.4);
   const Eigen::Isometry3d T = At(0.15, 0.15, 0.15);
   StabilityReport report = pile.CheckWith(candidate, T);  // warms the mesh cache
   EXPECT_TRUE(report.stable) << report.reason;
