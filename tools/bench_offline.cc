@@ -157,7 +157,7 @@ int Run(int argc, char** argv) {
   std::string items_path = "tests/data/items/items.json", containers_path = "tests/data/containers.json",
               tables = "2.1,2.2,small";
   int orders = 10, small_orders = 20, threads = 1, gls_restarts = 5;
-  double gls_cap_s = 10.0;
+  double gls_cap_s = 10.0, min_fill = 0.0;
   std::uint64_t seed = 1;
   bool no_gls = false;
   app.add_flag("--verbose", g_verbose, "print items deferred to the fallback or failed");
@@ -171,6 +171,9 @@ int Run(int argc, char** argv) {
   app.add_option("--gls-cap-s", gls_cap_s, "GLS time cap per restart (s)")->capture_default_str();
   app.add_option("--gls-restarts", gls_restarts, "GLS restarts")->capture_default_str();
   app.add_flag("--no-gls", no_gls, "skip the GLS column");
+  app.add_option("--min-fill", min_fill,
+                 "10-item orders: keep only those whose items' volume is at least this fraction of the box")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -210,8 +213,10 @@ int Run(int argc, char** argv) {
     std::map<Heuristic, Row> nonoverlap;
     int drawn = 0;
     std::mutex mutex;
-    for (int batch = 0; static_cast<int>(verified.size()) < orders && batch < 4; ++batch) {
-      const int need = orders - static_cast<int>(verified.size());
+    const int max_batches = min_fill > 0 ? 20 : 4;
+    for (int batch = 0; static_cast<int>(verified.size()) < orders && batch < max_batches; ++batch) {
+      // (verified may overshoot `orders` by the last batch; it is cut below.)
+      const int need = (orders - static_cast<int>(verified.size())) * (min_fill > 0 ? 10 : 1);
       const auto ids = SampleItemsets(library, sample, drawn + need, seed);
       std::vector<std::vector<std::string>> fresh(ids.begin() + drawn, ids.end());
       drawn += need;
@@ -219,11 +224,17 @@ int Run(int argc, char** argv) {
       std::vector<std::vector<PackItem>> loaded(fresh.size());
       ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
         loaded[k] = LoadOrder(library, fresh[k]);
+        double volume = 0;
+        for (const auto& item : loaded[k]) volume += item.volume_m3;
+        if (volume < min_fill * tall.Volume_m3()) return;  // too sparse: not planned
         for (Heuristic h : heuristics) {
           results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre));
         }
       });
       for (size_t k = 0; k < fresh.size(); ++k) {
+        double volume = 0;
+        for (const auto& item : loaded[k]) volume += item.volume_m3;
+        if (volume < min_fill * tall.Volume_m3()) continue;
         bool any = false;
         for (Heuristic h : heuristics) any |= results[k][h].success;
         if (!any) continue;
@@ -231,8 +242,23 @@ int Run(int argc, char** argv) {
         for (Heuristic h : heuristics) nonoverlap[h].Add(results[k][h]);
       }
     }
-    std::printf("\n%zu verified 10-item orders (of %d drawn) for box 'tall' %.2f x %.2f x %.2f m\n",
-                verified.size(), drawn, tall.inner_size_m.x(), tall.inner_size_m.y(), tall.inner_size_m.z());
+    if (static_cast<int>(verified.size()) > orders) {
+      verified.resize(orders);
+      for (auto& [h, row] : nonoverlap) row.outcomes.resize(orders);
+    }
+    double fill_min = 1, fill_max = 0, fill_sum = 0;
+    for (const auto& order : verified) {
+      double volume = 0;
+      for (const auto& item : order) volume += item.volume_m3;
+      const double fill = volume / tall.Volume_m3();
+      fill_min = std::min(fill_min, fill);
+      fill_max = std::max(fill_max, fill);
+      fill_sum += fill;
+    }
+    std::printf("\n%zu verified 10-item orders (of %d drawn) for box 'tall' %.2f x %.2f x %.2f m; items fill "
+                "%.0f%% of it on average (%.0f-%.0f%%)\n",
+                verified.size(), drawn, tall.inner_size_m.x(), tall.inner_size_m.y(), tall.inner_size_m.z(),
+                verified.empty() ? 0.0 : 100 * fill_sum / verified.size(), 100 * fill_min, 100 * fill_max);
     const int n = static_cast<int>(verified.size());
 
     if (t21) {

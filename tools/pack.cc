@@ -159,11 +159,20 @@ int Run(int argc, char** argv) {
   };
 
   ContainerChoice choice;
+  auto announce = [](const ContainerSpec& c) {
+    std::fprintf(stderr, "container %s (%.3f x %.3f x %.3f m)\n", c.id.c_str(), c.inner_size_m.x(),
+                 c.inner_size_m.y(), c.inner_size_m.z());
+  };
   try {
-    choice = PackSmallestContainer(items, catalog, options, [](const ContainerSpec& c) {
-      std::fprintf(stderr, "container %s (%.3f x %.3f x %.3f m)\n", c.id.c_str(), c.inner_size_m.x(),
-                   c.inner_size_m.y(), c.inner_size_m.z());
-    });
+    if (optimize) {
+      choice = PackSmallestContainer(items, catalog, options, announce);
+    } else {
+      // A given container is always tried, whatever the items' volume.
+      announce(catalog.front());
+      choice.tried.emplace_back(catalog.front().id, false);
+      choice.result = Planner(catalog.front(), options).Pack(items);
+      if (choice.result.success) choice.container = catalog.front();
+    }
   } catch (const std::invalid_argument& e) {
     std::cerr << "pack: " << e.what() << "\n";
     return 2;
@@ -204,6 +213,7 @@ int Run(int argc, char** argv) {
     std::printf("no plan: %zu of %zu items placed (tried %s)\n", plan.placements.size(), items.size(),
                 tried.c_str());
     for (const auto& u : plan.unplaced) std::printf("  %s: %s\n", u.item.c_str(), u.reason.c_str());
+    if (plan.unplaced.empty()) std::printf("  the items' total volume exceeds every container's\n");
     return 1;
   }
   std::printf("plan: %zu items in %s (%.3f x %.3f x %.3f m), heuristic %s, constraints %s, %.2f s%s\n",

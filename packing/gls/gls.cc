@@ -143,17 +143,20 @@ double ColumnOverlap(const Shape& a, const GridPose& pa, const Shape& b, const G
   return sum * grid.resolution_m * grid.resolution_m;
 }
 
-// Overlap volume (m^3) of the grid bounding boxes of two shapes (for pairs that must stay
-// apart after the exact check rejected them).
-double BoxOverlap(const Shape& a, const GridPose& pa, const Shape& b, const GridPose& pb,
-                  const Grid& grid, float tolerance_m) {
-  const int dx = std::min(pa.x + a.w, pb.x + b.w) - std::max(pa.x, pb.x);
-  const int dy = std::min(pa.y + a.h, pb.y + b.h) - std::max(pa.y, pb.y);
+// Overlap volume (m^3) of the grid bounding boxes of two shapes, the first one grown by a
+// cell on every side: for pairs that the exact check rejected, which must from then on
+// keep a cell of space between their boxes (touching boxes count as overlapping, since the
+// exact check may reject meshes that only touch).
+double BoxOverlapWithGap(const Shape& a, const GridPose& pa, const Shape& b, const GridPose& pb,
+                         const Grid& grid) {
+  const int dx = std::min(pa.x + a.w + 1, pb.x + b.w) - std::max(pa.x - 1, pb.x);
+  const int dy = std::min(pa.y + a.h + 1, pb.y + b.h) - std::max(pa.y - 1, pb.y);
   if (dx <= 0 || dy <= 0) return 0.0;
-  const double za = pa.z * grid.resolution_m, zb = pb.z * grid.resolution_m;
-  const double dz = std::min(za + a.height_m, zb + b.height_m) - std::max(za, zb) - tolerance_m;
+  const double r = grid.resolution_m;
+  const double za = pa.z * r, zb = pb.z * r;
+  const double dz = std::min(za + a.height_m + r, zb + b.height_m) - std::max(za - r, zb);
   if (dz <= 0.0) return 0.0;
-  return dx * dy * grid.resolution_m * grid.resolution_m * dz;
+  return dx * dy * r * r * dz;
 }
 
 // The state of one restart and its moves.
@@ -267,7 +270,7 @@ class Search {
     ++penalty_[Index(best_j, best_i)];
   }
 
-  // From now on items i and j must keep their grid bounding boxes apart.
+  // From now on items i and j must keep a cell of space between their grid bounding boxes.
   void SeparateBoxes(int i, int j) {
     boxes_only_[Index(i, j)] = boxes_only_[Index(j, i)] = 1;
     SetOverlap(i, j, PairOverlap(i, poses_[i], j));
@@ -281,7 +284,7 @@ class Search {
   double PairOverlap(int i, const GridPose& pi, int j) const {
     const GridPose& pj = poses_[j];
     return boxes_only_[Index(i, j)]
-               ? BoxOverlap(shape(i, pi), pi, shape(j, pj), pj, grid_, tolerance_m_)
+               ? BoxOverlapWithGap(shape(i, pi), pi, shape(j, pj), pj, grid_)
                : ColumnOverlap(shape(i, pi), pi, shape(j, pj), pj, grid_, tolerance_m_);
   }
 
@@ -476,13 +479,14 @@ GlsResult PackWithGls(const std::vector<PackItem>& items, const ContainerSpec& c
     return geometry::PlacementPose(products[i]->orientations[s.orientation].maps, p.x, p.y,
                                    p.z * grid.resolution_m);
   };
-  auto boxes_overlap = [&](const Search& search, int i, int j) {
+  auto boxes_meet = [&](const Search& search, int i, int j) {
     const GridPose &a = search.pose(i), &b = search.pose(j);
     const Shape &sa = search.shape(i, a), &sb = search.shape(j, b);
     const double za = a.z * grid.resolution_m, zb = b.z * grid.resolution_m;
-    return std::max(a.x, b.x) < std::min(a.x + sa.w, b.x + sb.w) &&
-           std::max(a.y, b.y) < std::min(a.y + sa.h, b.y + sb.h) &&
-           std::max(za, zb) < std::min(za + sa.height_m, zb + sb.height_m);
+    // Touching counts: the exact check sees touching meshes too.
+    return std::max(a.x, b.x) <= std::min(a.x + sa.w, b.x + sb.w) &&
+           std::max(a.y, b.y) <= std::min(a.y + sa.h, b.y + sb.h) &&
+           std::max(za, zb) <= std::min(za + sa.height_m, zb + sb.height_m) + 1e-9;
   };
 
   PlanCheckOptions check;
@@ -532,7 +536,7 @@ GlsResult PackWithGls(const std::vector<PackItem>& items, const ContainerSpec& c
         bool exact_ok = true;
         for (int i = 0; i < n; ++i) {
           for (int j = i + 1; j < n; ++j) {
-            if (!boxes_overlap(search, i, j)) continue;
+            if (!boxes_meet(search, i, j)) continue;
             if (geometry::Collide(*collision_mesh(i), T[i], *collision_mesh(j), T[j],
                                   options.check_tolerance_m)) {
               search.SeparateBoxes(i, j);
@@ -565,8 +569,8 @@ GlsResult PackWithGls(const std::vector<PackItem>& items, const ContainerSpec& c
           break;
         }
         ++result.exact_check_failures;
-        // Meshes lie inside their grid bounding boxes, so separating the boxes of the
-        // colliding pairs always leaves overlap to remove.
+        // The colliding pairs' boxes intersect or touch, so their gap constraint now leaves
+        // overlap to remove.
         PB_CHECK(search.TotalOverlap() > 0.0);
         continue;
       }

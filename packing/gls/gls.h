@@ -20,8 +20,9 @@
 // penalised, and the search minimises overlap + lambda * sum of the penalties of overlapping
 // pairs. When the overlap is zero the poses are verified with the exact meshes (CheckPlan at
 // ConstraintLevel::kNonOverlap, 1 mm tolerance); a pair that the exact check finds
-// overlapping (the column model samples rays, so thin features can slip between them) must
-// from then on keep its grid bounding boxes apart, and the search goes on. A restart ends on
+// overlapping (the column model samples rays, so thin features can slip between them, and
+// the check may reject meshes that only touch) must from then on keep a grid cell of space
+// between its bounding boxes, and the search goes on. A restart ends on
 // success, at its time cap or at its iteration cap; up to `restarts` restarts are made.
 //
 // Deterministic for a given seed, except where a time cap (not the iteration cap) stops a
