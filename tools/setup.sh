@@ -19,8 +19,8 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev libpcl-dev libapriltag-dev
   # Utilities.
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  # Tests and benchmarks.
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # Tests and benchmarks (picosat: the SAT solver the Theorem-2 reduction test compares with).
+  libgtest-dev libgmock-dev libbenchmark-dev picosat
 )
 
 missing=()
