@@ -49,3 +49,38 @@ pb_cc_library(
     visibility = NONDETERMINISTIC_USERS,
     deps = [":cdg"],
 )
+
+# The ConstraintOracle of a packing plan, answered with the planner's checks.
+pb_cc_library(
+    name = "plan_oracle",
+    srcs = ["plan_oracle.cc"],
+    hdrs = ["plan_oracle.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":cdg_builder",
+        "//geometry:heightmap",
+        "//packing:gripper_path",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing:planner",
+        "//packing:stability",
+    ],
+)
+
+# NDOP (Alg. 6) on the planner's Offline-Pack: certificates, classes, buffers, containers.
+pb_cc_library(
+    name = "ndop",
+    srcs = ["ndop.cc"],
+    hdrs = ["ndop.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":cdg",
+        ":cdg_builder",
+        ":coverage",
+        ":plan_oracle",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+    ],
+)

@@ -85,3 +85,14 @@ pb_cc_test(
         "//third_party/gtest:gmock",
     ],
 )
+
+pb_cc_test(
+    name = "ndop_test",
+    size = "medium",
+    srcs = ["ndop_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//nondeterministic:ndop",
+        "//packing:plan_checker",
+    ],
+)

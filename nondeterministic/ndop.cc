@@ -1,0 +1,239 @@
+#include "nondeterministic/ndop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "nondeterministic/cdg_builder.h"
+#include "nondeterministic/plan_oracle.h"
+
+namespace packbot::nondeterministic {
+namespace {
+
+std::map<std::string, int> IndexOf(const std::vector<packing::PackItem>& items) {
+  std::map<std::string, int> index;
+  for (int k = 0; k < static_cast<int>(items.size()); ++k) {
+    if (!index.emplace(items[k].instance_id, k).second) {
+      throw std::invalid_argument("item instance id '" + items[k].instance_id + "' appears twice");
+    }
+  }
+  return index;
+}
+
+std::vector<int> ClassLabels(const std::vector<packing::PackItem>& items) {
+  std::map<std::string, int> label;
+  std::vector<int> out;
+  for (const auto& item : items) out.push_back(label.emplace(item.class_tag, static_cast<int>(label.size())).first->second);
+  return out;
+}
+
+// The greedy buffer policy of Sec. 3.6.1 on an arrival prefix: true when the buffer never
+// holds more than k items.
+bool BufferCompatiblePrefix(const Cdg& cdg, const std::vector<int>& prefix, int k) {
+  std::vector<int> waiting(cdg.num_items());
+  for (int v = 0; v < cdg.num_items(); ++v) waiting[v] = static_cast<int>(cdg.predecessors(v).size());
+  std::vector<char> packed(cdg.num_items(), 0);
+  std::vector<int> buffer;
+  std::function<void(int)> pack = [&](int v) {
+    packed[v] = 1;
+    for (int w : cdg.successors(v)) --waiting[w];
+  };
+  for (int v : prefix) {
+    if (waiting[v] == 0) {
+      pack(v);
+      // Clean the buffer, repeatedly.
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (size_t b = 0; b < buffer.size(); ++b) {
+          if (waiting[buffer[b]] == 0) {
+            pack(buffer[b]);
+            buffer.erase(buffer.begin() + b);
+            changed = true;
+            break;
+          }
+        }
+      }
+    } else {
+      buffer.push_back(v);
+      if (static_cast<int>(buffer.size()) > k) return false;
+    }
+  }
+  return true;
+}
+
+CoverageResult Verify(const std::vector<Cdg>& cdgs, int n, const std::vector<int>& classes,
+                      const NdopOptions& options) {
+  if (options.buffer_size > 0) return VerifyCdgCoverageBuf(cdgs, n, options.buffer_size, options.coverage);
+  if (options.use_classes) return VerifyCdgCoverageEq(cdgs, classes, options.coverage);
+  return VerifyCdgCoverage(cdgs, n, options.coverage);
+}
+
+}  // namespace
+
+Cdg CdgOfPlan(const packing::Plan& plan, const std::vector<packing::PackItem>& items,
+              const packing::PlannerOptions& options) {
+  const auto index = IndexOf(items);
+  if (plan.placements.size() != items.size()) {
+    throw std::invalid_argument("a dependency graph needs a plan that places every item");
+  }
+  const PlanConstraintOracle oracle(plan, items, options);
+  std::vector<int> order(plan.placements.size());
+  std::iota(order.begin(), order.end(), 0);
+  const Cdg by_step = CdgFromPlanDependencies(order, oracle);
+  Cdg out(static_cast<int>(items.size()));
+  for (const auto& [a, b] : by_step.Edges()) {
+    out.AddEdge(index.at(plan.placements[a].item), index.at(plan.placements[b].item));
+  }
+  return out;
+}
+
+NdopResult SolveNdop(const packing::Planner& planner, const std::vector<packing::PackItem>& items,
+                     const NdopOptions& options) {
+  if (options.buffer_size < 0 || options.max_plans < 1) {
+    throw std::invalid_argument("NDOP options: buffer_size must be >= 0 and max_plans >= 1");
+  }
+  if (options.buffer_size > 0 && options.use_classes) {
+    throw std::invalid_argument("NDOP options: buffers and equivalence classes cannot be combined");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(items.size());
+  (void)IndexOf(items);
+  const std::vector<int> classes = ClassLabels(items);
+  NdopResult result;
+  auto finish = [&]() {
+    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  while (true) {
+    const CoverageResult cov = Verify(result.certificate.cdgs, n, classes, options);
+    result.coverage_calls += cov.recursive_calls;
+    if (cov.covered()) {
+      result.success = true;
+      return finish();
+    }
+    if (cov.status == CoverageStatus::kCallLimitReached) {
+      result.failure = "coverage verification reached its call limit";
+      return finish();
+    }
+    if (static_cast<int>(result.certificate.plans.size()) >= options.max_plans) {
+      result.failure = "more than " + std::to_string(options.max_plans) + " plans needed";
+      return finish();
+    }
+    std::vector<int> prefix = cov.counterexample;
+    if (prefix.empty()) prefix.push_back(0);  // no plans yet and a single item
+    result.failed_prefix.clear();
+    for (int v : prefix) result.failed_prefix.push_back(items[v].instance_id);
+
+    // Offline-Pack(nil, nil, prefix); with a buffer, also plans that set aside up to k of the
+    // prefix's items (Offline-Pack-Buf, Sec. 3.6.1), keeping one whose CDG is
+    // buffer-compatible with the prefix.
+    std::vector<std::vector<int>> attempts = {prefix};
+    if (options.buffer_size > 0) {
+      const int len = static_cast<int>(prefix.size());
+      std::function<void(int, int, std::vector<int>&)> skip = [&](int from, int left, std::vector<int>& dropped) {
+        if (!dropped.empty()) {
+          std::vector<int> kept;
+          for (int j = 0; j < len; ++j) {
+            if (std::find(dropped.begin(), dropped.end(), j) == dropped.end()) kept.push_back(prefix[j]);
+          }
+          attempts.push_back(kept);
+        }
+        if (left == 0) return;
+        for (int j = from; j < len; ++j) {
+          dropped.push_back(j);
+          skip(j + 1, left - 1, dropped);
+          dropped.pop_back();
+        }
+      };
+      std::vector<int> dropped;
+      skip(0, options.buffer_size, dropped);
+    }
+    bool added = false;
+    for (const auto& next : attempts) {
+      std::vector<std::string> ids;
+      for (int v : next) ids.push_back(items[v].instance_id);
+      ++result.planner_calls;
+      const packing::PlannerResult planned = planner.OfflinePack(items, {}, {}, ids);
+      if (!planned.success) continue;
+      Cdg cdg = CdgOfPlan(planned.plan, items, planner.options());
+      if (options.buffer_size > 0 && !BufferCompatiblePrefix(cdg, prefix, options.buffer_size)) continue;
+      result.certificate.plans.push_back(planned.plan);
+      result.certificate.cdgs.push_back(std::move(cdg));
+      added = true;
+      break;
+    }
+    if (!added) {
+      std::string text;
+      for (const auto& id : result.failed_prefix) text += (text.empty() ? "" : ", ") + id;
+      result.failure = "no plan starts with the arrivals " + text;
+      return finish();
+    }
+  }
+}
+
+int CompatiblePlan(const NdopCertificate& certificate, const std::vector<packing::PackItem>& items,
+                   const std::vector<std::string>& arrived, bool use_classes) {
+  const auto index = IndexOf(items);
+  std::vector<int> order;
+  for (const auto& id : arrived) {
+    auto it = index.find(id);
+    if (it == index.end()) throw std::invalid_argument("unknown arrived item '" + id + "'");
+    order.push_back(it->second);
+  }
+  const std::vector<int> classes = ClassLabels(items);
+  for (int p = 0; p < static_cast<int>(certificate.cdgs.size()); ++p) {
+    const Cdg& g = certificate.cdgs[p];
+    if (!use_classes) {
+      if (g.CompatiblePrefix(order)) return p;
+      continue;
+    }
+    // Match each arrival to an unplaced item of its class whose predecessors are placed.
+    std::vector<char> placed(items.size(), 0);
+    std::function<bool(size_t)> match = [&](size_t j) {
+      if (j == order.size()) return true;
+      for (int v = 0; v < static_cast<int>(items.size()); ++v) {
+        if (placed[v] || classes[v] != classes[order[j]]) continue;
+        bool ready = true;
+        for (int u : g.predecessors(v)) ready = ready && placed[u];
+        if (!ready) continue;
+        placed[v] = 1;
+        if (match(j + 1)) return true;
+        placed[v] = 0;
+      }
+      return false;
+    };
+    if (match(0)) return p;
+  }
+  return -1;
+}
+
+NdopContainerChoice SolveNdopSmallestContainer(const std::vector<packing::PackItem>& items,
+                                               const std::vector<packing::ContainerSpec>& catalog,
+                                               const packing::PlannerOptions& planner_options,
+                                               const NdopOptions& options) {
+  std::vector<packing::ContainerSpec> sorted = catalog;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.Cost_m() < b.Cost_m(); });
+  double volume = 0.0;
+  for (const auto& item : items) volume += item.volume_m3;
+  NdopContainerChoice choice;
+  double total_s = 0.0;
+  for (const auto& c : sorted) {
+    if (c.Volume_m3() < volume) continue;
+    choice.tried.push_back(c.id);
+    const packing::Planner planner(c, planner_options);
+    choice.result = SolveNdop(planner, items, options);
+    choice.planner_calls += choice.result.planner_calls;
+    total_s += choice.result.time_s;
+    if (choice.result.success) {
+      choice.container = c;
+      break;
+    }
+  }
+  choice.result.time_s = total_s;
+  return choice;
+}
+
+}  // namespace packbot::nondeterministic
