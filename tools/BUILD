@@ -109,3 +109,52 @@ pb_cc_binary(
         "//third_party/cli11",
     ],
 )
+
+# Tables 2.1 / 2.2 and the small-order benchmark (a bench binary, not a test).
+pb_cc_binary(
+    name = "bench_offline",
+    srcs = ["bench_offline.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    deps = [
+        ":cli_util",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/gls",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//robot/kinematics:staubli_tx90",
+        "//third_party/cli11",
+    ],
+)
+
+# Table 2.3: plans sampled orders under both constraint levels and executes them.
+pb_cc_binary(
+    name = "bench_execution",
+    srcs = ["bench_execution.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        ":plan_execution",
+        "//geometry:mesh_io",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//robot/kinematics:staubli_tx90",
+        "//robot/sim:convex_decomposition",
+        "//robot/sim:execution",
+        "//third_party/cli11",
+    ],
+)

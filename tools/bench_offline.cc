@@ -239,6 +239,11 @@ int Run(int argc, char** argv) {
         for (Heuristic h : heuristics) any |= results[k][h].success;
         if (!any) continue;
         verified.push_back(loaded[k]);
+        if (g_verbose) {
+          std::string line;
+          for (const auto& id : fresh[k]) line += (line.empty() ? "" : ",") + id;
+          std::fprintf(stderr, "order %zu: %s\n", verified.size() - 1, line.c_str());
+        }
         for (Heuristic h : heuristics) nonoverlap[h].Add(results[k][h]);
       }
     }

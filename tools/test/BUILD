@@ -1,4 +1,6 @@
 # End-to-end tests of the command-line tools.
+load("//tools/skylark:cc.bzl", "pb_cc_test")
+
 package(default_visibility = ["//visibility:private"])
 
 sh_test(
@@ -44,5 +46,39 @@ sh_test(
         "//tests/data:item_library",
         "//tests/data:items/items.json",
         "//tools:itemgen",
+    ],
+)
+
+sh_test(
+    name = "pack_cli_test",
+    size = "medium",
+    srcs = ["pack_cli_test.sh"],
+    args = ["$(location //tools:pack)"],
+    data = ["//tools:pack"],
+)
+
+sh_test(
+    name = "simulate_cli_test",
+    size = "medium",
+    srcs = ["simulate_cli_test.sh"],
+    args = [
+        "$(location //tools:pack)",
+        "$(location //tools:simulate)",
+    ],
+    data = [
+        "//tools:pack",
+        "//tools:simulate",
+    ],
+)
+
+pb_cc_test(
+    name = "plan_execution_test",
+    srcs = ["plan_execution_test.cc"],
+    deps = [
+        "//geometry:mesh_io",
+        "//geometry:primitives",
+        "//packing:plan",
+        "//third_party/eigen",
+        "//tools:plan_execution",
     ],
 )

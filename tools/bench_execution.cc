@@ -1,0 +1,423 @@
+// bench_execution: plans sampled orders under "non-overlap" and "all" constraints, executes
+// every plan found in the physics simulator and prints the dissertation's Table 2.3.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "geometry/mesh_io.h"
+#include "packing/items/container_catalog.h"
+#include "packing/items/item_library.h"
+#include "packing/items/itemset_sampler.h"
+#include "packing/pack_item.h"
+#include "packing/plan.h"
+#include "packing/planner.h"
+#include "robot/kinematics/staubli_tx90.h"
+#include "robot/sim/convex_decomposition.h"
+#include "robot/sim/execution.h"
+#include "tools/cli_util.h"
+#include "tools/plan_execution.h"
+
+namespace {
+
+using namespace packbot;
+using namespace packbot::packing;
+namespace sim = packbot::robot::sim;
+using Clock = std::chrono::steady_clock;
+
+constexpr char kDescription[] = R"(bench_execution [options]
+
+Reproduces the dissertation's Table 2.3 (Sec. 2.5.4): samples --orders random orders from the
+item library (seeded), plans each with the planner twice, once with only the non-overlap
+and containment constraints and once with all constraints (stability, vacuum grasp, clear
+tool path, reachability by a Staubli TX90), then executes every plan found open loop in the
+physics simulator (see `simulate --help` for the protocol) and prints, per condition:
+
+  Success %        executions that succeeded, of the plans found (the seed's criteria:
+                   every item at its planned transform without a loading collision, and
+                   every item still there and inside the box at the end)
+  Drop cm          mean, over the items of all executed plans, of how far an item fell
+                   from its release pose (1 cm above its plan) to where it settled
+  Horiz. shift cm  mean horizontal distance between planned and settled centre of mass
+
+beside the seed's figures (10-item orders), the counts of the failure causes (an order may
+have several) and the time per order.
+
+  bench_execution                                  20 10-item orders in the "tall" box
+                                                   (0.32 x 0.32 x 0.30 m), top-centre grasps
+  bench_execution --items 3-5 --optimize-container 3-5 item orders, cheapest box, flat grasps
+  bench_execution --orders 200 --threads 2         the issue's closing run
+
+Results do not depend on --threads (each thread has its own planners and simulator worlds).
+Run it optimised: bazel run -c opt //tools:bench_execution -- ...
+
+Exit status: 0 the benchmark ran, 2 bad input.)";
+
+struct Condition {
+  std::string name;
+  PlannerOptions options;
+  double seed_success_pct, seed_drop_cm, seed_shift_cm;
+};
+
+struct Outcome {
+  bool planned = false;
+  bool simulated = false;
+  bool success = false;
+  tools::FailureCauses causes;
+  std::string container;
+  double plan_s = 0.0, sim_s = 0.0;
+  double drop_sum_m = 0.0, shift_sum_m = 0.0;
+  int num_items = 0;
+  std::string error;  // an exception while simulating (counted, never hidden)
+};
+
+bool ParseRange(const std::string& text, int& lo, int& hi) {
+  try {
+    const auto dash = text.find('-');
+    size_t used = 0;
+    if (dash == std::string::npos) {
+      lo = hi = std::stoi(text, &used);
+      return used == text.size() && lo > 0;
+    }
+    lo = std::stoi(text.substr(0, dash), &used);
+    if (used != dash) return false;
+    hi = std::stoi(text.substr(dash + 1), &used);
+    return used == text.size() - dash - 1 && lo > 0 && hi >= lo;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{kDescription, "bench_execution"};
+  std::string items_path, containers_path, items_text = "10", container_id, shape = "decomposition",
+                                           cache_arg, grasp, only, save_dir;
+  bool optimize = false, verbose = false, warm_cache = false;
+  int orders = 20, threads = 1, candidates = 100, max_faces = 0;
+  std::uint64_t seed = 1;
+  app.add_option("--items-json", items_path,
+                 "items.json of the item library (default: the shipped one)");
+  app.add_option("--containers", containers_path,
+                 "container catalog JSON (default: the shipped one)");
+  app.add_option("--orders", orders, "number of sampled orders")->capture_default_str();
+  app.add_option("--items", items_text, "items per order: N or LO-HI")->capture_default_str();
+  app.add_option("--container", container_id, "container id (default: tall)");
+  app.add_flag("--optimize-container", optimize,
+               "plan into the cheapest box of the catalog that works");
+  app.add_option("--grasp", grasp,
+                 "flat or top-centre (default: top-centre for >= 10 items, else flat)");
+  app.add_option("--candidates", candidates, "N: candidates checked per item")
+      ->capture_default_str();
+  app.add_option("--only", only, "run one condition only: non-overlap or all");
+  app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
+  app.add_option("--threads", threads, "orders planned and simulated in parallel")
+      ->capture_default_str();
+  double collision_force_n = 1.0, collision_depth_m = 0.001, guard_force_n = 20.0;
+  app.add_option("--collision-depth-m", collision_depth_m,
+                 "a loading contact with an earlier item deeper than this (m) is a collision")
+      ->capture_default_str();
+  app.add_option("--collision-force-n", collision_force_n,
+                 "a loading contact with an earlier item above this force (N) is a collision")
+      ->capture_default_str();
+  app.add_option("--guard-force-n", guard_force_n,
+                 "the guarded descent stops and releases above this force (N)")
+      ->capture_default_str();
+  app.add_option("--shape", shape, "collision shapes: decomposition, gimpact or hull")
+      ->capture_default_str();
+  app.add_option("--cache-dir", cache_arg,
+                 "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+  app.add_flag("--verbose", verbose, "print every execution failure");
+  app.add_option("--max-faces", max_faces,
+                 "sample only items whose mesh has at most this many faces (0: all); HACD takes "
+                 "minutes per item above ~2000 faces on a cold decomposition cache")
+      ->capture_default_str();
+  app.add_option("--save-plans", save_dir,
+                 "write every plan found here (order_007_all.json, ...) to replay with simulate");
+  app.add_flag(
+      "--warm-cache", warm_cache,
+      "first decompose every product of the sampled orders (timed, one by one) into the cache");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  int min_items = 0, max_items = 0;
+  std::vector<std::vector<std::string>> sampled;
+  std::vector<ContainerSpec> catalog;
+  std::vector<Condition> conditions;
+  tools::PlanExecutionOptions exec;
+  ItemLibrary library;
+  try {
+    if (!ParseRange(items_text, min_items, max_items)) {
+      throw std::invalid_argument("--items '" + items_text +
+                                  "': give N or LO-HI with 0 < LO <= HI");
+    }
+    if (orders <= 0) throw std::invalid_argument("--orders must be > 0");
+    if (threads <= 0) throw std::invalid_argument("--threads must be > 0");
+    if (optimize && !container_id.empty()) {
+      throw std::invalid_argument("give at most one of --container and --optimize-container");
+    }
+    if (!optimize && container_id.empty()) container_id = "tall";
+    library = LoadItemLibrary(items_path.empty() ? "tests/data/items/items.json"
+                                                 : tools::ResolveUserPath(items_path));
+    catalog =
+        LoadContainerCatalog(containers_path.empty() ? "tests/data/containers.json"
+                                                     : tools::ResolveUserPath(containers_path));
+    if (!optimize) catalog = {FindContainer(catalog, container_id)};
+    if (max_faces > 0) {
+      std::vector<ItemRecord> kept;
+      for (const ItemRecord& r : library.items) {
+        if (static_cast<int>(geometry::LoadMesh(library.MeshPath(r)).faces.size()) <= max_faces)
+          kept.push_back(r);
+      }
+      std::fprintf(stderr, "--max-faces %d keeps %zu of %zu items\n", max_faces, kept.size(),
+                   library.items.size());
+      library.items = std::move(kept);
+    }
+    // Only items that fit the (largest) box.
+    const ContainerSpec& biggest = *std::max_element(
+        catalog.begin(), catalog.end(), [](const ContainerSpec& a, const ContainerSpec& b) {
+          return a.Volume_m3() < b.Volume_m3();
+        });
+    ItemsetOptions io;
+    io.min_items = min_items;
+    io.max_items = max_items;
+    io.fit_length_m = biggest.inner_size_m.x();
+    io.fit_width_m = biggest.inner_size_m.y();
+    io.fit_height_m = biggest.inner_size_m.z();
+    sampled = SampleItemsets(library, io, orders, seed);
+
+    PlannerOptions base;
+    base.max_checked_candidates = candidates;
+    base.grasp_mode = grasp.empty()
+                          ? (min_items >= 10 ? GraspMode::kTopCentre : GraspMode::kFlatPatches)
+                          : GraspModeByName(grasp);
+    PlannerOptions non_overlap = base, all = base;
+    non_overlap.constraints = ConstraintLevel::kNonOverlap;
+    all.constraints = ConstraintLevel::kAll;
+    all.arm = std::make_shared<robot::StaubliTx90>();
+    ValidatePlannerOptions(non_overlap);
+    ValidatePlannerOptions(all);
+    if (only.empty() || only == "non-overlap")
+      conditions.push_back({"non-overlap", non_overlap, 17.11, 1.95, 1.29});
+    if (only.empty() || only == "all") conditions.push_back({"all", all, 79.1, 1.36, 0.50});
+    if (conditions.empty())
+      throw std::invalid_argument("--only '" + only + "': use non-overlap or all");
+
+    exec.shape_mode = tools::CollisionShapeModeByName(shape);
+    if (!(collision_force_n >= 0) || !(collision_depth_m >= 0) || !(guard_force_n > 0)) {
+      throw std::invalid_argument(
+          "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");
+    }
+    exec.execution.collision_depth_m = collision_depth_m;
+    exec.execution.collision_force_n = collision_force_n;
+    exec.execution.guard.max_force_n = guard_force_n;
+    if (!save_dir.empty()) {
+      save_dir = std::filesystem::absolute(tools::ResolveUserPath(save_dir)).string();
+      std::filesystem::create_directories(save_dir);
+    }
+    if (!cache_arg.empty()) {
+      const std::filesystem::path dir = tools::ResolveUserPath(cache_arg);
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (!std::filesystem::is_directory(dir)) {
+        throw std::invalid_argument("--cache-dir '" + dir.string() + "' cannot be created");
+      }
+      exec.execution.world.decomposition_cache_dir = dir;
+    } else {
+      exec.execution.world.decomposition_cache_dir = tools::DefaultDecompositionCacheDir();
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bench_execution: " << e.what() << "\n";
+    return 2;
+  }
+
+  if (warm_cache && exec.shape_mode == sim::CollisionShapeMode::kConvexDecomposition) {
+    std::set<std::string> products;
+    for (const auto& order : sampled) products.insert(order.begin(), order.end());
+    for (const std::string& id : products) {
+      try {
+        const PackItem item = LoadOrder(library, {id}).front();
+        const auto t0 = Clock::now();
+        const sim::ConvexDecomposition d =
+            sim::DecomposeConvex(*item.mesh, exec.execution.world.decomposition,
+                                 exec.execution.world.decomposition_cache_dir);
+        std::fprintf(stderr, "decomposition of %-40s %5zu faces: %2zu hulls, %7.2f s%s\n",
+                     id.c_str(), item.mesh->faces.size(), d.hulls.size(),
+                     std::chrono::duration<double>(Clock::now() - t0).count(),
+                     d.from_cache ? " (cached)" : "");
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "decomposition of %s failed: %s\n", id.c_str(), e.what());
+      }
+    }
+  }
+
+  // Work items: (order, condition), order-major so both conditions of an order run close
+  // together. Each thread keeps its own planners (fixed container) and worlds.
+  const int num_conditions = static_cast<int>(conditions.size());
+  const int num_jobs = orders * num_conditions;
+  std::vector<Outcome> outcomes(static_cast<size_t>(num_jobs));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex log_mutex;
+  const auto t_start = Clock::now();
+
+  auto worker = [&]() {
+    std::vector<std::unique_ptr<Planner>> planners(conditions.size());
+    for (int job; (job = next.fetch_add(1)) < num_jobs;) {
+      const int order = job / num_conditions, c = job % num_conditions;
+      Outcome& out = outcomes[static_cast<size_t>(job)];
+      try {
+        const std::vector<PackItem> items = LoadOrder(library, sampled[static_cast<size_t>(order)]);
+        const auto t0 = Clock::now();
+        PlannerResult result;
+        if (optimize) {
+          ContainerChoice choice = PackSmallestContainer(items, catalog, conditions[c].options);
+          result = std::move(choice.result);
+          if (choice.container) out.container = choice.container->id;
+        } else {
+          if (!planners[c])
+            planners[c] = std::make_unique<Planner>(catalog[0], conditions[c].options);
+          result = planners[c]->Pack(items);
+          out.container = catalog[0].id;
+        }
+        out.plan_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        out.planned = result.success;
+        if (result.success && !save_dir.empty()) {
+          char name[64];
+          std::snprintf(name, sizeof(name), "order_%03d_%s.json", order,
+                        conditions[c].name.c_str());
+          const std::filesystem::path out_path = std::filesystem::path(save_dir) / name;
+          Plan copy = result.plan;
+          for (auto& item : copy.items) {
+            item.mesh =
+                std::filesystem::relative(std::filesystem::absolute(item.mesh), save_dir).string();
+          }
+          SavePlan(copy, out_path.string());
+        }
+        if (result.success) {
+          tools::ItemMeshes meshes;
+          for (const PackItem& item : items) meshes[item.instance_id] = item.mesh;
+          const auto t1 = Clock::now();
+          const sim::ExecutionReport report = tools::ExecutePlan(result.plan, meshes, exec);
+          out.sim_s = std::chrono::duration<double>(Clock::now() - t1).count();
+          out.simulated = true;
+          out.success = report.success;
+          out.causes = tools::ClassifyFailures(report);
+          for (const auto& r : report.items) {
+            out.drop_sum_m += r.drop_from_release_m;
+            out.shift_sum_m += r.horizontal_shift_m;
+          }
+          out.num_items = static_cast<int>(report.items.size());
+          if (verbose && !report.success) {
+            std::lock_guard<std::mutex> lock(log_mutex);
+            for (const auto& f : report.failures) {
+              std::fprintf(stderr, "  order %d %s: %s\n", order, conditions[c].name.c_str(),
+                           f.c_str());
+            }
+          }
+        }
+      } catch (const std::exception& e) {
+        out.error = e.what();
+      }
+      std::lock_guard<std::mutex> lock(log_mutex);
+      const int k = ++done;
+      std::fprintf(stderr, "[%4d/%d %7.1f s] order %3d %-11s %s%s plan %.1f s, sim %.1f s%s%s\n", k,
+                   num_jobs, std::chrono::duration<double>(Clock::now() - t_start).count(), order,
+                   conditions[c].name.c_str(),
+                   !out.planned  ? "no plan"
+                   : out.success ? "SUCCESS"
+                                 : "FAILED ",
+                   out.container.empty() ? "" : (" in " + out.container + ",").c_str(), out.plan_s,
+                   out.sim_s, out.error.empty() ? "" : " error: ", out.error.c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  const double total_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+
+  std::printf(
+      "Table 2.3: open-loop execution in the physics simulator, %d orders of %s items (seed %llu), "
+      "%s, %s grasps, shapes %s\n",
+      orders, items_text.c_str(), static_cast<unsigned long long>(seed),
+      optimize ? "cheapest box of the catalog" : ("box " + container_id).c_str(),
+      GraspModeName(conditions[0].options.grasp_mode),
+      sim::CollisionShapeModeName(exec.shape_mode));
+  std::printf(
+      "loading collision above %g N or %g mm deep, guarded descent stops above %g N%s\n",
+      collision_force_n, collision_depth_m * 1e3, guard_force_n,
+      max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
+  std::printf("%-12s %7s %9s %9s %8s %15s   %9s %8s %15s\n", "constraints", "plans", "executed",
+              "Success%", "Drop cm", "Horiz.shift cm", "seed: S%", "Drop cm", "Horiz.shift cm");
+  struct Totals {
+    int planned = 0, simulated = 0, success = 0, errors = 0, items = 0;
+    int collision = 0, item_shifted = 0, pile_shifted = 0, not_contained = 0;
+    double drop = 0, shift = 0, plan_s = 0, sim_s = 0;
+  };
+  std::vector<Totals> totals(conditions.size());
+  for (int job = 0; job < num_jobs; ++job) {
+    const Outcome& o = outcomes[static_cast<size_t>(job)];
+    Totals& t = totals[static_cast<size_t>(job % num_conditions)];
+    t.planned += o.planned;
+    t.simulated += o.simulated;
+    t.success += o.success;
+    t.errors += !o.error.empty();
+    t.items += o.num_items;
+    t.drop += o.drop_sum_m;
+    t.shift += o.shift_sum_m;
+    t.plan_s += o.plan_s;
+    t.sim_s += o.sim_s;
+    if (o.simulated && !o.success) {
+      t.collision += o.causes.loading_collision;
+      t.item_shifted += o.causes.item_shifted;
+      t.pile_shifted += o.causes.pile_shifted;
+      t.not_contained += o.causes.not_contained;
+    }
+  }
+  for (size_t c = 0; c < conditions.size(); ++c) {
+    const Totals& t = totals[c];
+    const double pct = t.simulated ? 100.0 * t.success / t.simulated : 0.0;
+    const double drop = t.items ? 100.0 * t.drop / t.items : 0.0,
+                 shift = t.items ? 100.0 * t.shift / t.items : 0.0;
+    std::printf("%-12s %3d/%-3d %9d %9.1f %8.2f %15.2f   %9.2f %8.2f %15.2f\n",
+                conditions[c].name.c_str(), t.planned, orders, t.simulated, pct, drop, shift,
+                conditions[c].seed_success_pct, conditions[c].seed_drop_cm,
+                conditions[c].seed_shift_cm);
+  }
+  std::printf("failure causes (failed executions; one may have several):\n");
+  std::printf("%-12s %8s %14s %13s %20s %14s\n", "constraints", "failed", "rolling/shift",
+              "pile shifted", "collision on loading", "not contained");
+  for (size_t c = 0; c < conditions.size(); ++c) {
+    const Totals& t = totals[c];
+    std::printf("%-12s %8d %14d %13d %20d %14d\n", conditions[c].name.c_str(),
+                t.simulated - t.success, t.item_shifted, t.pile_shifted, t.collision,
+                t.not_contained);
+  }
+  std::printf("time per order (thread time):\n");
+  for (size_t c = 0; c < conditions.size(); ++c) {
+    const Totals& t = totals[c];
+    std::printf(
+        "%-12s planning %.2f s, simulation %.2f s per executed order%s\n",
+        conditions[c].name.c_str(), t.plan_s / orders, t.simulated ? t.sim_s / t.simulated : 0.0,
+        t.errors ? (" (" + std::to_string(t.errors) + " orders raised errors, see stderr)").c_str()
+                 : "");
+  }
+  std::printf("wall time %.1f s with %d threads\n", total_s, threads);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }

@@ -1,0 +1,246 @@
+// simulate: executes a packing plan open loop in the physics simulator (dissertation Sec. 2.5.4)
+// and reports how each item ended up compared with the plan.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "geometry/image_io.h"
+#include "packing/plan.h"
+#include "robot/sim/execution.h"
+#include "robot/sim/execution_report_json.h"
+#include "tools/cli_util.h"
+#include "tools/plan_execution.h"
+
+namespace {
+
+using namespace packbot;
+namespace sim = packbot::robot::sim;
+
+constexpr char kDescription[] = R"(simulate --plan plan.json [options]
+
+Executes a packing plan (the "packing-plan/1" JSON that `pack --out` writes) in a Bullet
+physics simulation, the way the dissertation's Sec. 2.5.4 does: each item in turn is held by
+the 2 cm vacuum tool, lowered top-down from 30 cm above its planned pose, released 1 cm above
+it (earlier if the guarded move feels more than 20 N) and left to settle for up to 20 s
+simulated. Items are solid with the plan's masses (uniform density), friction 0.7.
+
+  simulate --plan plan.json                      the table and the verdict on stdout
+  simulate --plan plan.json --report r.json      also the full report as JSON
+  simulate --plan plan.json --png-dir frames     also a top-down frame after every item
+
+The run succeeds when every item settles at its planned transform (centre of mass within
+2 cm, orientation within 0.3 rad) without touching an earlier item while loading, and every
+item is still there and inside the box at the end (the seed's criteria).
+
+Per item, the table shows: drop (cm, from the release pose down to where the item settled:
+the seed's "drop", 1 cm for a perfect placement), horizontal shift of the centre of mass
+(cm), rotation error (degrees), earlier items hit while loading, and whether the item is
+inside the box at the end.
+
+Collision shapes: "decomposition" (default: convex pieces from HACD, cached on disk under
+$XDG_CACHE_HOME/packbot/hulls or ~/.cache/packbot/hulls; --cache-dir to choose, --no-cache
+to recompute), "gimpact" (the exact triangle surface, slower) or "hull" (one convex hull).
+--pose-error-m / --pose-error-rad grasp every item with a random offset (standard deviation
+per axis, in the gripper frame), drawn with --seed.
+
+Output: the report JSON ("packbot-execution-report/1") with --report; with --png-dir the
+heightmap of the simulated pile after each item has settled (step_00.png, ...), seen from
+above, coloured by height from the floor to the top of the box.
+
+Exit status: 0 execution succeeded, 1 execution failed (the reasons are printed), 2 bad input
+(unreadable or invalid plan, missing mesh, bad option).)";
+
+std::string Names(const std::vector<std::string>& names) {
+  if (names.empty()) return "-";
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+// Frames after each step: the simulation is deterministic, so running the first k + 1
+// placements reproduces the pile exactly as it was after step k of the full run.
+void WriteFrames(const packing::Plan& plan, const std::vector<sim::PlacementToExecute>& placements,
+                 const sim::ExecutionReport& report, const sim::ExecutionOptions& options,
+                 const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<const geometry::TriangleMesh*> meshes;
+  for (const auto& p : placements) meshes.push_back(&p.item.mesh);
+  for (size_t k = 0; k < placements.size(); ++k) {
+    std::vector<Eigen::Isometry3d> poses;
+    if (k + 1 == placements.size()) {
+      for (const auto& r : report.items) poses.push_back(r.T_container_item_final);
+    } else {
+      const std::vector<sim::PlacementToExecute> prefix(
+          placements.begin(), placements.begin() + static_cast<long>(k) + 1);
+      const sim::ExecutionReport partial =
+          sim::ExecutePlacements(plan.container_inner_size_m, prefix, options);
+      for (const auto& r : partial.items) poses.push_back(r.T_container_item_final);
+    }
+    const std::vector<const geometry::TriangleMesh*> shown(
+        meshes.begin(), meshes.begin() + static_cast<long>(k) + 1);
+    const geometry::Heightmap map =
+        tools::RenderPileHeightmap(shown, poses, plan.container_inner_size_m, 0.002);
+    char name[32];
+    std::snprintf(name, sizeof(name), "step_%02zu.png", k);
+    geometry::WritePng(geometry::RenderHeightmap(map, plan.container_inner_size_m.z(), 3, true),
+                       (dir / name).string());
+  }
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{kDescription, "simulate"};
+  std::string plan_arg, report_arg, png_arg, shape = "decomposition", cache_arg;
+  bool no_cache = false;
+  double pose_error_m = 0, pose_error_rad = 0;
+  std::uint64_t seed = 0;
+  app.add_option("--plan", plan_arg, "plan JSON (packing-plan/1), e.g. from `pack --out`")
+      ->required();
+  app.add_option("--report", report_arg, "write the execution report JSON here");
+  app.add_option("--png-dir", png_arg, "write a top-down frame per item here");
+  double collision_force_n = 1.0, collision_depth_m = 0.001, guard_force_n = 20.0;
+  app.add_option("--collision-depth-m", collision_depth_m,
+                 "a loading contact with an earlier item deeper than this (m) is a collision")
+      ->capture_default_str();
+  app.add_option("--collision-force-n", collision_force_n,
+                 "a loading contact with an earlier item above this force (N) is a collision")
+      ->capture_default_str();
+  app.add_option("--guard-force-n", guard_force_n,
+                 "the guarded descent stops and releases above this force (N)")
+      ->capture_default_str();
+  app.add_option("--shape", shape, "collision shapes: decomposition, gimpact or hull")
+      ->capture_default_str();
+  app.add_option("--cache-dir", cache_arg,
+                 "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+  app.add_flag("--no-cache", no_cache, "do not read or write the decomposition cache");
+  app.add_option("--pose-error-m", pose_error_m, "grasp translation error, std dev per axis (m)")
+      ->capture_default_str();
+  app.add_option("--pose-error-rad", pose_error_rad, "grasp rotation error, std dev per axis (rad)")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "seed of the grasp errors")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  const std::string plan_path = tools::ResolveUserPath(plan_arg);
+  tools::PlanExecutionOptions options;
+  packing::Plan plan;
+  std::vector<sim::PlacementToExecute> placements;
+  try {
+    options.shape_mode = tools::CollisionShapeModeByName(shape);
+    if (!(collision_force_n >= 0) || !(collision_depth_m >= 0) || !(guard_force_n > 0)) {
+      throw std::invalid_argument(
+          "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");
+    }
+    options.execution.collision_depth_m = collision_depth_m;
+    options.execution.collision_force_n = collision_force_n;
+    options.execution.guard.max_force_n = guard_force_n;
+    options.pose_error_m = pose_error_m;
+    options.pose_error_rad = pose_error_rad;
+    options.seed = seed;
+    if (no_cache) {
+      if (!cache_arg.empty())
+        throw std::invalid_argument("give at most one of --cache-dir and --no-cache");
+    } else if (!cache_arg.empty()) {
+      const std::filesystem::path dir = tools::ResolveUserPath(cache_arg);
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (!std::filesystem::is_directory(dir)) {
+        throw std::invalid_argument("--cache-dir '" + dir.string() +
+                                    "' is not a directory and cannot be created");
+      }
+      options.execution.world.decomposition_cache_dir = dir;
+    } else if (options.shape_mode == sim::CollisionShapeMode::kConvexDecomposition) {
+      options.execution.world.decomposition_cache_dir = tools::DefaultDecompositionCacheDir();
+    }
+    plan = packing::LoadPlan(plan_path);
+    if (plan.placements.empty()) {
+      throw std::invalid_argument(plan_path + ": the plan has no placements; nothing to simulate");
+    }
+    placements = tools::PlacementsFromPlan(plan, tools::LoadPlanMeshes(plan, plan_path), options);
+  } catch (const std::exception& e) {
+    std::cerr << "simulate: " << e.what() << "\n";
+    return 2;
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::ExecutionReport report;
+  try {
+    report = sim::ExecutePlacements(plan.container_inner_size_m, placements, options.execution);
+  } catch (const std::exception& e) {
+    std::cerr << "simulate: " << plan_path << ": " << e.what() << "\n";
+    return 2;
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::printf(
+      "simulated %zu items of %s in %s (%.3f x %.3f x %.3f m), shapes %s: %.1f s simulated, "
+      "%.1f s wall\n",
+      report.items.size(), plan_path.c_str(), plan.container_id.c_str(),
+      plan.container_inner_size_m.x(), plan.container_inner_size_m.y(),
+      plan.container_inner_size_m.z(), sim::CollisionShapeModeName(options.shape_mode),
+      report.simulated_time_s, wall_s);
+  if (!plan.unplaced.empty()) {
+    std::printf("note: the plan leaves %zu items unplaced; only its placements are simulated\n",
+                plan.unplaced.size());
+  }
+  std::printf("  %4s %-36s %8s %9s %8s %-20s %9s %s\n", "step", "item", "drop_cm", "shift_cm",
+              "rot_deg", "loading_collisions", "contained", "result");
+  for (size_t k = 0; k < report.items.size(); ++k) {
+    const sim::ItemExecutionResult& r = report.items[k];
+    std::printf("  %4zu %-36s %8.2f %9.2f %8.1f %-20s %9s %s%s\n", k, r.name.c_str(),
+                r.drop_from_release_m * 100, r.horizontal_shift_m * 100,
+                r.rotation_error_rad * 180 / M_PI, Names(r.loading_collisions).c_str(),
+                r.contained_at_end ? "yes" : "no", r.placed_ok && r.ok_at_end ? "ok" : "FAIL",
+                r.guarded_stop ? " (guarded stop)" : "");
+  }
+  std::printf("mean drop %.2f cm, mean horizontal shift %.2f cm\n",
+              report.mean_drop_from_release_m * 100, report.mean_horizontal_shift_m * 100);
+  for (const auto& f : report.failures) std::printf("  failure: %s\n", f.c_str());
+
+  int status = 0;
+  if (!report_arg.empty()) {
+    const std::string path = tools::ResolveUserPath(report_arg);
+    std::ofstream out(path);
+    out << sim::ExecutionReportToJson(report);
+    out.close();
+    if (!out) {
+      std::cerr << "simulate: cannot write the report to '" << path << "'\n";
+      status = 2;
+    } else {
+      std::printf("wrote %s\n", path.c_str());
+    }
+  }
+  if (!png_arg.empty()) {
+    const std::filesystem::path dir = tools::ResolveUserPath(png_arg);
+    try {
+      WriteFrames(plan, placements, report, options.execution, dir);
+      std::printf("wrote %zu frames to %s\n", placements.size(), dir.string().c_str());
+    } catch (const std::exception& e) {
+      std::cerr << "simulate: frames: " << e.what() << "\n";
+      status = 2;
+    }
+  }
+  if (report.success) {
+    std::printf(
+        "verdict: SUCCESS: all %zu items placed at their planned transforms without "
+        "collisions, all contained\n",
+        report.items.size());
+  } else {
+    std::printf("verdict: FAILED: %zu problems (see the failures above)\n", report.failures.size());
+  }
+  if (status != 0) return status;
+  return report.success ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# simulate's command line: a plan from `pack --demo` runs end to end (report, frames, verdict);
+# bad plans (missing mesh, unknown item, NaN pose) and bad options exit 2 with a clear message.
+set -euo pipefail
+pack="$1"
+simulate="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+tmp="$TEST_TMPDIR"
+cache="$tmp/hulls"
+
+"$simulate" --help | grep -q "Exit status" || fail "--help does not document the exit status"
+
+"$pack" --demo --out "$tmp/plan.json" > "$tmp/pack.out" 2> "$tmp/pack.err" ||
+  fail "pack --demo failed: $(cat "$tmp/pack.err")"
+[ -s "$tmp/plan.json" ] || fail "pack --demo wrote no plan"
+
+set +e
+"$simulate" --plan "$tmp/plan.json" --report "$tmp/report.json" --png-dir "$tmp/frames" \
+  --cache-dir "$cache" > "$tmp/sim.out" 2> "$tmp/sim.err"
+rc=$?
+set -e
+cat "$tmp/sim.out"
+[ "$rc" -eq 0 ] || [ "$rc" -eq 1 ] || fail "simulate exited $rc: $(cat "$tmp/sim.err")"
+grep -qE "^verdict: (SUCCESS|FAILED)" "$tmp/sim.out" || fail "no verdict line"
+if [ "$rc" -eq 0 ]; then grep -q "^verdict: SUCCESS" "$tmp/sim.out" || fail "exit 0 without SUCCESS"; fi
+if [ "$rc" -eq 1 ]; then grep -q "^verdict: FAILED" "$tmp/sim.out" || fail "exit 1 without FAILED"; fi
+grep -q "ycb_025_mug" "$tmp/sim.out" || fail "the table does not list the mug"
+[ -s "$tmp/report.json" ] || fail "no report"
+grep -q '"format": "packbot-execution-report/1"' "$tmp/report.json" || fail "report format tag"
+n_items=$(grep -c '"name":' "$tmp/report.json")
+[ "$n_items" -eq 5 ] || fail "report lists $n_items items, expected 5"
+if command -v python3 > /dev/null; then
+  python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert len(r['items'])==5" \
+    "$tmp/report.json" || fail "report is not valid JSON"
+fi
+for k in 00 01 02 03 04; do
+  [ -s "$tmp/frames/step_$k.png" ] || fail "missing frame step_$k.png"
+done
+ls "$cache"/*.hulls > /dev/null 2>&1 || fail "no decomposition cached in --cache-dir"
+
+# Bad plans: exit 2 and a message naming what is wrong.
+expect_2() {  # expect_2 NAME PATTERN ARGS...
+  local name="$1" pattern="$2"; shift 2
+  set +e
+  "$simulate" "$@" --cache-dir "$cache" > "$tmp/$name.out" 2> "$tmp/$name.err"
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2"
+  grep -q -- "$pattern" "$tmp/$name.err" || fail "$name: message lacks '$pattern': $(cat "$tmp/$name.err")"
+}
+sed 's#"mesh": "[^"]*ycb_025_mug.ply"#"mesh": "no/such/mug.ply"#' "$tmp/plan.json" > "$tmp/missing_mesh.json"
+expect_2 missing_mesh "item 'ycb_025_mug'" --plan "$tmp/missing_mesh.json"
+grep -q "no/such/mug.ply" "$tmp/missing_mesh.err" || fail "missing mesh: path not named"
+sed 's#"item": "ycb_025_mug"#"item": "no_such_item"#' "$tmp/plan.json" > "$tmp/unknown_item.json"
+expect_2 unknown_item "no_such_item" --plan "$tmp/unknown_item.json"
+sed '0,/"translation_m": \[[-0-9.e]*,/s//"translation_m": [NaN,/' "$tmp/plan.json" > "$tmp/nan_pose.json"
+grep -q NaN "$tmp/nan_pose.json" || fail "could not write the NaN plan"
+expect_2 nan_pose "nan_pose.json" --plan "$tmp/nan_pose.json"
+expect_2 missing_plan "/nonexistent/plan.json" --plan /nonexistent/plan.json
+expect_2 bad_shape "gimpact" --plan "$tmp/plan.json" --shape spheres
+expect_2 bad_pose_error "pose errors" --plan "$tmp/plan.json" --pose-error-m -1
+set +e
+"$simulate" > /dev/null 2>&1; [ $? -eq 2 ] || fail "no arguments should exit 2"
+set -e
+echo "simulate CLI: all checks passed"
