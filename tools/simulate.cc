@@ -103,12 +103,15 @@ int Run(int argc, char** argv) {
       ->required();
   app.add_option("--report", report_arg, "write the execution report JSON here");
   app.add_option("--png-dir", png_arg, "write a top-down frame per item here");
-  double collision_force_n = 1.0, collision_depth_m = 0.001, guard_force_n = 20.0;
+  const packbot::robot::sim::ExecutionOptions execution_defaults;
+  double collision_force_n = execution_defaults.collision_force_n,
+         collision_depth_m = execution_defaults.collision_depth_m,
+         guard_force_n = execution_defaults.guard.max_force_n;
   app.add_option("--collision-depth-m", collision_depth_m,
                  "a loading contact with an earlier item deeper than this (m) is a collision")
       ->capture_default_str();
   app.add_option("--collision-force-n", collision_force_n,
-                 "a loading contact with an earlier item above this force (N) is a collision")
+                 "a loading contact with an earlier item above this force (N) is a collision (default: off)")
       ->capture_default_str();
   app.add_option("--guard-force-n", guard_force_n,
                  "the guarded descent stops and releases above this force (N)")

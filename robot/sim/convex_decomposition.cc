@@ -4,13 +4,17 @@
 #include <LinearMath/btConvexHullComputer.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -64,6 +68,7 @@ void ValidateOptions(const ConvexDecompositionOptions& o) {
     fail("concavity must be finite and > 0 (a fraction of the bounding-box diagonal, e.g. 0.01)");
   }
   if (o.min_hulls < 1) fail("min_hulls must be >= 1");
+  if (o.max_input_faces < 100) fail("max_input_faces must be >= 100");
   if (o.max_hulls < o.min_hulls) fail("max_hulls must be >= min_hulls");
   if (o.max_vertices_per_hull < 4) fail("max_vertices_per_hull must be >= 4");
   if (!std::isfinite(o.compacity_weight) || o.compacity_weight < 0.0) {
@@ -173,8 +178,51 @@ std::vector<ConvexHull> RunHacd(const geometry::TriangleMesh& mesh,
   return hulls;
 }
 
-std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& mesh,
+// Vertex clustering on a uniform grid: every vertex moves to the mean of its cell, faces
+// that collapse are dropped. The cell grows until at most `max_faces` faces are left.
+geometry::TriangleMesh SimplifyByClustering(const geometry::TriangleMesh& mesh, int max_faces) {
+  if (static_cast<int>(mesh.faces.size()) <= max_faces) return mesh;
+  const Eigen::AlignedBox3d box = mesh.Bounds();
+  double cell = box.diagonal().norm() / 200.0;
+  for (int attempt = 0; attempt < 40; ++attempt, cell *= 1.2) {
+    std::map<std::array<int64_t, 3>, int> cluster_of_cell;
+    std::vector<int> cluster(mesh.vertices_m.size());
+    std::vector<Eigen::Vector3d> sum;
+    std::vector<int> count;
+    for (size_t v = 0; v < mesh.vertices_m.size(); ++v) {
+      const Eigen::Vector3d q = (mesh.vertices_m[v] - box.min()) / cell;
+      const std::array<int64_t, 3> key = {static_cast<int64_t>(std::floor(q.x())),
+                                          static_cast<int64_t>(std::floor(q.y())),
+                                          static_cast<int64_t>(std::floor(q.z()))};
+      auto [it, fresh] = cluster_of_cell.emplace(key, static_cast<int>(sum.size()));
+      if (fresh) {
+        sum.push_back(Eigen::Vector3d::Zero());
+        count.push_back(0);
+      }
+      cluster[v] = it->second;
+      sum[it->second] += mesh.vertices_m[v];
+      ++count[it->second];
+    }
+    geometry::TriangleMesh out;
+    for (size_t c = 0; c < sum.size(); ++c) out.vertices_m.push_back(sum[c] / count[c]);
+    std::set<std::array<int, 3>> seen;
+    for (const auto& f : mesh.faces) {
+      const int a = cluster[f[0]], b = cluster[f[1]], c = cluster[f[2]];
+      if (a == b || b == c || a == c) continue;
+      std::array<int, 3> sorted = {a, b, c};
+      std::sort(sorted.begin(), sorted.end());
+      if (!seen.insert(sorted).second) continue;
+      out.faces.emplace_back(a, b, c);
+    }
+    if (static_cast<int>(out.faces.size()) <= max_faces && out.faces.size() >= 4) return out;
+  }
+  return mesh;
+}
+
+std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& full_mesh,
                                   const ConvexDecompositionOptions& options) {
+  const geometry::TriangleMesh simplified = SimplifyByClustering(full_mesh, options.max_input_faces);
+  const geometry::TriangleMesh& mesh = full_mesh;
   const double mesh_volume = geometry::ComputeVolume_m3(mesh);
   const HullGeometry whole = ComputeHull(mesh.vertices_m);
   PB_CHECK_MSG(!whole.vertices.empty(), "a closed mesh with positive volume has a 3D hull");
@@ -184,7 +232,7 @@ std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& mesh,
   double concavity = options.concavity;
   std::vector<ConvexHull> hulls;
   for (int attempt = 0; attempt < 9; ++attempt) {
-    hulls = RunHacd(mesh, options, concavity);
+    hulls = RunHacd(simplified, options, concavity);
     if (static_cast<int>(hulls.size()) <= options.max_hulls) break;
     concavity *= 2.0;
   }
@@ -277,6 +325,7 @@ std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
   hasher.AddValue(options.volume_weight);
   hasher.AddValue(options.convex_volume_tolerance);
   hasher.AddValue(static_cast<uint8_t>(options.add_extra_distance_points));
+  hasher.AddValue(static_cast<int32_t>(options.max_input_faces));
   return hasher.Hex();
 }
 

@@ -40,6 +40,10 @@ struct ConvexDecompositionOptions {
   /// Meshes whose convex hull exceeds their own volume by at most this fraction are
   /// returned as one hull without running HACD (boxes, spheres, cylinders).
   double convex_volume_tolerance = 1e-3;
+  /// HACD's time grows much faster than linearly with the face count (minutes for 5k faces):
+  /// meshes with more faces are first simplified by vertex clustering (a grid coarse enough
+  /// to leave at most this many faces, typically a few millimetres for a hand-sized item).
+  int max_input_faces = 1200;
 };
 
 /// The pieces and where they came from.

@@ -32,11 +32,12 @@ void ValidateOptions(const ExecutionOptions& o) {
   }
   for (double v : {o.settle_max_time_s, o.settle_linear_m_s, o.settle_angular_rad_s,
                    o.settle_still_time_s, o.translation_tolerance_m, o.rotation_tolerance_rad,
-                   o.containment_tolerance_m, o.collision_depth_m, o.collision_force_n,
-                   o.displacement_tolerance_m, o.displacement_rotation_rad,
+                   o.containment_tolerance_m, o.collision_depth_m, o.collision_push_m,
+                   o.collision_push_rad, o.displacement_tolerance_m, o.displacement_rotation_rad,
                    o.guard.max_force_n, o.guard.max_static_penetration_m}) {
     if (!non_negative(v)) fail("settling, tolerance and guard values must be finite and >= 0");
   }
+  if (!(o.collision_force_n >= 0.0)) fail("collision_force_n must be >= 0 (may be infinite)");
 }
 
 std::string Fmt(double value) {
@@ -125,13 +126,23 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
     r.guarded_stop = move.guarded_stop;
     r.guard_reason = move.guard_reason;
     r.max_loading_force_n = move.max_force_n;
+    // Earlier items pushed during the descent (poses at release vs before the step).
+    std::vector<std::string> pushed;
+    for (size_t j = 0; j < before.size(); ++j) {
+      const Eigen::Isometry3d now = world.ItemPose(ids[j]);
+      if ((com_of(j, now) - com_of(j, before[j])).norm() > options.collision_push_m ||
+          geometry::RotationAngleBetween(before[j].linear(), now.linear()) > options.collision_push_rad) {
+        pushed.push_back(placements[j].item.name);
+      }
+    }
     for (const ContactPair& c : move.contacts) {
       const std::string& other = (c.body_a == p.item.name || c.body_a == "gripper") ? c.body_b
                                                                                      : c.body_a;
       if (other == "container") {
         r.loading_container_contact = true;
       } else if (other != p.item.name && other != "gripper") {
-        if (-c.min_distance_m > options.collision_depth_m ||
+        if (move.guarded_stop || -c.min_distance_m > options.collision_depth_m ||
+            std::find(pushed.begin(), pushed.end(), other) != pushed.end() ||
             c.max_impulse_n_s / dt > options.collision_force_n) {
           if (std::find(r.loading_collisions.begin(), r.loading_collisions.end(), other) ==
               r.loading_collisions.end()) {

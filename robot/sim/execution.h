@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,10 +60,18 @@ struct ExecutionOptions {
   /// Containment: every mesh vertex within the inner box grown by this much (metres).
   double containment_tolerance_m = 0.005;
   /// A contact of the gripper or the held item with an earlier item during the descent is a
-  /// loading collision when it penetrates deeper than `collision_depth_m` or carries more
-  /// than `collision_force_n` (grazing contacts of flush neighbours are not collisions).
-  double collision_depth_m = 0.001;
-  double collision_force_n = 1.0;
+  /// loading collision when it
+  ///   - stops the descent (the guard trips on it), or
+  ///   - penetrates deeper than `collision_depth_m` (the plan put the item into another), or
+  ///   - pushes the earlier item: by the end of the descent that item's centre of mass moved
+  ///     more than `collision_push_m` or it turned more than `collision_push_rad`.
+  /// Grazing contacts of flush neighbours (the planner places items touching; convex pieces
+  /// of the decomposition overhang the mesh slightly) are not collisions. A contact carrying
+  /// more than `collision_force_n` is a collision too (default: off, +inf).
+  double collision_depth_m = 0.005;
+  double collision_push_m = 0.003;
+  double collision_push_rad = 0.05;
+  double collision_force_n = std::numeric_limits<double>::infinity();
   /// Earlier items whose centre of mass moved more than this (metres) or turned more
   /// than `displacement_rotation_rad` during a step are listed as displaced by it.
   double displacement_tolerance_m = 0.005;
