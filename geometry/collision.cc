@@ -297,8 +297,9 @@ std::optional<bool> InsideClosedMesh(const Impl& mesh, const Eigen::Vector3d& p)
 
 // A point (world frame) of `inner` that lies inside closed `outer`, if any surface component
 // of inner lies inside outer. Assumes no triangle pair of the two crosses deeply (the caller
-// checked), so each component is wholly inside or wholly outside and one decisive sample per
-// component answers.
+// checked), so each component is wholly inside or wholly outside, up to the touch tolerance:
+// a component resting on outer's surface may have vertices a rounding error inside it. A
+// component therefore counts as contained only when none of its vertices is outside.
 std::optional<Eigen::Vector3d> ContainedPoint(const Impl& inner,
                                               const Eigen::Isometry3d& T_world_inner,
                                               const Impl& outer,
@@ -309,13 +310,19 @@ std::optional<Eigen::Vector3d> ContainedPoint(const Impl& inner,
   for (std::size_t c = 0; c < inner.component_vertices.size(); ++c) {
     // A component wider than outer's bounding box cannot fit inside it.
     if (inner.component_bounds_m[c].sizes().maxCoeff() > outer_diagonal) continue;
+    std::optional<Eigen::Vector3d> witness;
+    bool outside = false;
     for (int v : inner.component_vertices[c]) {
       const Eigen::Vector3d p_outer = T_outer_inner * inner.vertices_m[v];
       const std::optional<bool> inside = InsideClosedMesh(outer, p_outer);
-      if (!inside) continue;  // on outer's surface: try another vertex of this component
-      if (*inside) return T_world_outer * p_outer;
-      break;
+      if (!inside) continue;  // on outer's surface: undecided
+      if (!*inside) {
+        outside = true;
+        break;
+      }
+      if (!witness) witness = T_world_outer * p_outer;
     }
+    if (!outside && witness) return witness;
   }
   return std::nullopt;
 }

@@ -84,3 +84,96 @@ pb_cc_library(
         "//packing/items:container_catalog",
     ],
 )
+
+# QOP (Algs. 7-8, 10, 12): policy trees with plan reuse, classes and buffers.
+pb_cc_library(
+    name = "qop",
+    srcs = ["qop.cc"],
+    hdrs = ["qop.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":cdg",
+        ":ndop",
+        "//geometry:check",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//third_party/eigen",
+    ],
+)
+
+# Executing certificates and policies for arrival sequences; --verify over every order.
+pb_cc_library(
+    name = "replay",
+    srcs = ["replay.cc"],
+    hdrs = ["replay.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":cdg",
+        ":ndop",
+        ":qop",
+        "//geometry:check",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing:plan_checker",
+    ],
+)
+
+# The solver settings recorded in certificate and policy files (and taken by the CLIs).
+pb_cc_library(
+    name = "solver_settings",
+    srcs = ["solver_settings.cc"],
+    hdrs = ["solver_settings.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        "//packing:pack_item",
+        "//packing:planner",
+        "//robot/kinematics:staubli_tx90",
+        "//robot/kinematics:ur5e",
+        "//third_party/nlohmann_json",
+    ],
+)
+
+# Package-private JSON helpers of certificate_io and policy_io (nlohmann stays inside).
+pb_cc_library(
+    name = "json_fields",
+    srcs = ["json_fields.cc"],
+    hdrs = ["json_fields.h"],
+    deps = [
+        ":cdg",
+        "//geometry:pose",
+        "//packing:plan",
+        "//packing/items:container_catalog",
+        "//third_party/eigen",
+        "//third_party/nlohmann_json",
+    ],
+)
+
+# "ndop-certificate/1" files.
+pb_cc_library(
+    name = "certificate_io",
+    srcs = ["certificate_io.cc"],
+    hdrs = ["certificate_io.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":json_fields",
+        ":ndop",
+        ":solver_settings",
+        "//packing/items:container_catalog",
+    ],
+)
+
+# "qop-policy/1" files.
+pb_cc_library(
+    name = "policy_io",
+    srcs = ["policy_io.cc"],
+    hdrs = ["policy_io.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = [
+        ":json_fields",
+        ":qop",
+        ":solver_settings",
+        "//packing/items:container_catalog",
+    ],
+)

@@ -158,3 +158,79 @@ pb_cc_binary(
         "//third_party/cli11",
     ],
 )
+
+# NDOP certificates (Ch. 3, Alg. 6): compute, --verify every arrival order, --arrivals.
+pb_cc_binary(
+    name = "ndop",
+    srcs = ["ndop.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:pose",
+        "//nondeterministic:certificate_io",
+        "//nondeterministic:ndop",
+        "//nondeterministic:replay",
+        "//nondeterministic:solver_settings",
+        "//packing:pack_item",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//third_party/cli11",
+    ],
+)
+
+# QOP policy trees (Ch. 3, Algs. 7-8, 10, 12): compute, --verify every arrival order, --arrivals.
+pb_cc_binary(
+    name = "qop",
+    srcs = ["qop.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:pose",
+        "//nondeterministic:policy_io",
+        "//nondeterministic:qop",
+        "//nondeterministic:replay",
+        "//nondeterministic:solver_settings",
+        "//packing:pack_item",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//third_party/cli11",
+    ],
+)
+
+# Tables 3.1 / 3.2 and Figs. 3.15 / 3.16 (a bench binary, not a test; Fig. 3.14 is
+# //nondeterministic/benchmark:ndop_artificial_bench).
+pb_cc_binary(
+    name = "bench_nondeterministic",
+    srcs = ["bench_nondeterministic.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    deps = [
+        ":cli_util",
+        "//nondeterministic:ndop",
+        "//nondeterministic:qop",
+        "//nondeterministic:solver_settings",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//third_party/cli11",
+    ],
+)

@@ -370,9 +370,35 @@ int Run(int argc, char** argv) {
     ItemsetOptions sample;
     sample.min_items = 3;
     sample.max_items = 5;
-    const auto ids = SampleItemsets(library, sample, small_orders, seed + 1000);
-    std::printf("\nSmall orders: %d orders of 3-5 items, container optimisation over %zu ARC boxes\n",
-                small_orders, arc.size());
+    // Verified like the seed's (Sec. 2.5.2): kept only if some heuristic packs the order under
+    // all constraints into the largest ARC box.
+    const ContainerSpec largest = *std::max_element(arc.begin(), arc.end(), [](const auto& a, const auto& b) {
+      return a.Cost_m() < b.Cost_m();
+    });
+    std::vector<std::vector<std::string>> ids;
+    int drawn = 0;
+    for (int batch = 0; static_cast<int>(ids.size()) < small_orders && batch < 4; ++batch) {
+      const int need = small_orders - static_cast<int>(ids.size());
+      const auto all_ids = SampleItemsets(library, sample, drawn + need, seed + 1000);
+      std::vector<std::vector<std::string>> fresh(all_ids.begin() + drawn, all_ids.end());
+      drawn += need;
+      std::vector<char> ok(fresh.size(), 0);
+      ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
+        const auto items = LoadOrder(library, fresh[k]);
+        for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
+          if (Planner(largest, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches)).Pack(items).success) {
+            ok[k] = 1;
+            break;
+          }
+        }
+      });
+      for (size_t k = 0; k < fresh.size(); ++k) {
+        if (ok[k]) ids.push_back(fresh[k]);
+      }
+    }
+    std::printf("\nSmall orders: %zu orders of 3-5 items (of %d drawn, verified under all constraints in %s), "
+                "container optimisation over %zu ARC boxes\n",
+                ids.size(), drawn, largest.id.c_str(), arc.size());
     for (ConstraintLevel level : {ConstraintLevel::kNonOverlap, ConstraintLevel::kAll}) {
       std::vector<Outcome> out(ids.size());
       ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {

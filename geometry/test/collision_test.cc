@@ -310,6 +310,20 @@ TEST(CollideTest, MicronGapAndMillimetreOverlap) {
   }
 }
 
+TEST(CollideTest, SmallBoxSinkingARoundingErrorIntoABigOneDoesNotCollide) {
+  // The small box's bottom corners lie 0.1 um inside the big box's top face (poses from
+  // single-precision heightmaps): touching within the tolerance, not contained.
+  const CollisionMesh big(MakeBox({0.2, 0.2, 0.1}));
+  const CollisionMesh small(MakeBox({0.05, 0.05, 0.05}));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.02, 0.03, 0.05 + 0.025 - 1e-7);
+  EXPECT_FALSE(Collide(big, Eigen::Isometry3d::Identity(), small, T, 1e-6));
+  EXPECT_FALSE(Collide(small, T, big, Eigen::Isometry3d::Identity(), 1e-6));
+  // Sunk 1 cm it collides.
+  T.translation().z() -= 0.01;
+  EXPECT_TRUE(Collide(big, Eigen::Isometry3d::Identity(), small, T, 1e-6));
+}
+
 TEST(CollideTest, TiltedBoxRestingOnAnEdge) {
   // Box b rotated 45 degrees about y stands on its lower edge on box a's top face. The pose
   // is not exactly representable, so FCL sees a tiny gap or a tiny overlap; either way the

@@ -96,3 +96,26 @@ pb_cc_test(
         "//packing:plan_checker",
     ],
 )
+
+pb_cc_test(
+    name = "qop_test",
+    size = "medium",
+    srcs = ["qop_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//nondeterministic:qop",
+        "//nondeterministic:replay",
+        "//packing:plan_checker",
+    ],
+)
+
+pb_cc_test(
+    name = "policy_files_test",
+    srcs = ["policy_files_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//nondeterministic:certificate_io",
+        "//nondeterministic:policy_io",
+        "//nondeterministic:replay",
+    ],
+)

@@ -82,3 +82,17 @@ pb_cc_test(
         "//tools:plan_execution",
     ],
 )
+
+sh_test(
+    name = "nondeterministic_cli_test",
+    size = "medium",
+    srcs = ["nondeterministic_cli_test.sh"],
+    args = [
+        "$(location //tools:ndop)",
+        "$(location //tools:qop)",
+    ],
+    data = [
+        "//tools:ndop",
+        "//tools:qop",
+    ],
+)

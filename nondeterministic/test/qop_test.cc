@@ -1,0 +1,177 @@
+#include "nondeterministic/qop.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "geometry/primitives.h"
+#include "nondeterministic/replay.h"
+#include "packing/plan_checker.h"
+
+namespace packbot::nondeterministic {
+namespace {
+
+using packing::MakePackItem;
+using packing::PackItem;
+
+packing::ContainerSpec Box(const std::string& id, const Eigen::Vector3d& size) {
+  packing::ContainerSpec c;
+  c.id = id;
+  c.inner_size_m = size;
+  return c;
+}
+
+packing::PlannerOptions Fast() {
+  packing::PlannerOptions o;
+  o.orientations.top_stable_poses = 1;
+  o.orientations.yaw_step_rad = std::numbers::pi / 2;
+  o.orientations.yaw_range_rad = std::numbers::pi;
+  o.max_checked_candidates = 20;
+  o.grasp_mode = packing::GraspMode::kTopCentre;
+  o.fallback = false;
+  return o;
+}
+
+std::vector<PackItem> Column() {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 3; ++k) {
+    items.push_back(MakePackItem("s" + std::to_string(k), geometry::MakeBox({0.09, 0.09, 0.03 + 0.01 * k}), 0.2));
+  }
+  return items;
+}
+
+// Brute force over every arrival order: the policy places every item and the resulting
+// plan passes the independent checks.
+void ExpectEveryOrderPasses(const QopPolicy& policy, const std::vector<PackItem>& items,
+                            const packing::Planner& planner) {
+  const VerifyReport report = VerifyEveryOrder(
+      items, policy.use_classes,
+      [&](const std::vector<std::string>& order) { return ExecuteQopPolicy(policy, items, order); },
+      packing::CheckOptionsFor(planner.options()));
+  EXPECT_TRUE(report.all_passed()) << report.passed << " of " << report.orders << " passed; "
+                                   << (report.failures.empty() ? "" : report.failures[0]);
+}
+
+TEST(Qop, SingleLayerNeedsOnePlanAndTheRootIsALeaf) {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 3; ++k) items.push_back(MakePackItem("b" + std::to_string(k), geometry::MakeBox({0.08, 0.08, 0.05}), 0.2));
+  const packing::Planner planner(Box("wide", {0.3, 0.1, 0.06}), Fast());
+  const QopResult r = SolveQop(planner, items);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_EQ(r.planner_calls, 1);
+  ASSERT_EQ(r.policy.plans.size(), 1u);
+  // The root branches once (the plan is made for the first arrival), then follows plan 0.
+  const auto& root = r.policy.nodes[0];
+  ASSERT_EQ(root.children.size(), 3u);
+  for (int c : root.children) EXPECT_EQ(r.policy.nodes[c].follow_plan, 0);
+  ExpectEveryOrderPasses(r.policy, items, planner);
+  // One arrival order as a cell controller sees it: one placement per arrival.
+  const Execution e = ExecuteQopPolicy(r.policy, items, {"b2", "b0", "b1"});
+  ASSERT_TRUE(e.ok) << e.error;
+  ASSERT_EQ(e.actions.size(), 3u);
+  for (const auto& a : e.actions) {
+    ASSERT_EQ(a.packed.size(), 1u);
+    EXPECT_EQ(a.packed[0].item, a.arrived);
+  }
+}
+
+TEST(Qop, AStackGrowsATreeThatServesEveryOrder) {
+  const std::vector<PackItem> items = Column();
+  const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
+  const QopResult r = SolveQop(planner, items);
+  ASSERT_TRUE(r.success) << r.failure;
+  // A column: the first arrival goes to the bottom; reusing plans, each of the 3 first
+  // arrivals x 2 second arrivals needs at most one new plan.
+  EXPECT_GE(r.planner_calls, 3);
+  EXPECT_LE(r.planner_calls, 6);
+  EXPECT_EQ(r.policy.plans.size(), static_cast<size_t>(r.planner_calls));
+  EXPECT_EQ(r.policy.nodes[0].children.size(), 3u);
+  EXPECT_NO_THROW(ValidateQopPolicy(r.policy, 3));
+  ExpectEveryOrderPasses(r.policy, items, planner);
+  // Every placement a node makes is the arrived item, at one pose per node.
+  for (const auto& node : r.policy.nodes) {
+    if (node.arrival < 0) continue;
+    ASSERT_EQ(node.packed.size(), 1u);
+    EXPECT_EQ(node.packed[0].item, node.arrival);
+  }
+  // An arrival the policy does not know is an error, not a crash.
+  EXPECT_THROW(ExecuteQopPolicy(r.policy, items, {"nope"}), std::invalid_argument);
+  EXPECT_THROW(ExecuteQopPolicy(r.policy, items, {"s0", "s0"}), std::invalid_argument);
+}
+
+TEST(Qop, CopiesOfOneProductNeedOnePlanWithClasses) {
+  std::vector<PackItem> copies;
+  for (int k = 0; k < 3; ++k) {
+    copies.push_back(MakePackItem("c", geometry::MakeBox({0.09, 0.09, 0.04}), 0.2));
+    copies.back().instance_id = k == 0 ? "c" : "c#" + std::to_string(k + 1);
+  }
+  const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
+  QopOptions eq;
+  eq.use_classes = true;
+  const QopResult r = SolveQop(planner, copies, eq);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_EQ(r.planner_calls, 1);
+  // One class: the tree is a path of one arrival per level.
+  for (const auto& node : r.policy.nodes) EXPECT_LE(node.children.size(), 1u);
+  ExpectEveryOrderPasses(r.policy, copies, planner);
+  // Any copy may arrive: "c#3" first is placed where the policy puts the first copy.
+  const Execution e = ExecuteQopPolicy(r.policy, copies, {"c#3", "c", "c#2"});
+  ASSERT_TRUE(e.ok) << e.error;
+  EXPECT_EQ(e.plan.placements.size(), 3u);
+  // Without classes the copies are distinct items and need more plans.
+  const QopResult distinct = SolveQop(planner, copies);
+  ASSERT_TRUE(distinct.success) << distinct.failure;
+  EXPECT_GT(distinct.planner_calls, 1);
+}
+
+TEST(Qop, ABufferLetsOnePlanServeTheStack) {
+  const std::vector<PackItem> items = Column();
+  const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
+  QopOptions buffered;
+  buffered.buffer_size = 2;  // n - 1: hold two, then pack in the plan's order
+  const QopResult r = SolveQop(planner, items, buffered);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_EQ(r.planner_calls, 1);
+  ExpectEveryOrderPasses(r.policy, items, planner);
+  const Execution e = ExecuteQopPolicy(r.policy, items, {"s0", "s1", "s2"});
+  ASSERT_TRUE(e.ok) << e.error;
+  EXPECT_TRUE(e.actions[0].buffered);
+  EXPECT_TRUE(e.actions[1].buffered);
+  EXPECT_EQ(e.actions[2].packed.size(), 3u);  // the last arrival releases the whole stack
+}
+
+TEST(Qop, TheNodeCapFailsCleanly) {
+  const std::vector<PackItem> items = Column();
+  const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
+  QopOptions capped;
+  capped.max_nodes = 3;
+  const QopResult r = SolveQop(planner, items, capped);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("node cap"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.policy.nodes.empty());
+  QopOptions bad;
+  bad.buffer_size = 1;
+  bad.use_classes = true;
+  EXPECT_THROW(SolveQop(planner, items, bad), std::invalid_argument);
+}
+
+TEST(Qop, FailsWithThePrefixNoPlanServes) {
+  // The ball cannot carry the plate in a box one plate wide: QOP fails on "ball first".
+  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 24, 12), 0.1),
+                                 MakePackItem("plate", geometry::MakeBox({0.09, 0.09, 0.01}), 0.2)};
+  packing::PlannerOptions o = Fast();
+  o.stability.container_friction = 0.0;
+  const packing::Planner planner(Box("narrow", {0.1, 0.1, 0.2}), o);
+  const QopResult r = SolveQop(planner, items);
+  EXPECT_FALSE(r.success);
+  ASSERT_FALSE(r.failed_prefix.empty());
+  EXPECT_EQ(r.failed_prefix[0], "ball");
+  // Container optimisation moves on to the wide box.
+  const auto choice = SolveQopSmallestContainer(
+      items, {Box("wide", {0.22, 0.1, 0.07}), Box("narrow", {0.1, 0.1, 0.12})}, o);
+  ASSERT_TRUE(choice.container.has_value());
+  EXPECT_EQ(choice.container->id, "wide");
+}
+
+}  // namespace
+}  // namespace packbot::nondeterministic
