@@ -67,6 +67,25 @@ pb_cc_library(
     ],
 )
 
+# The greedy buffer policy of Sec. 3.6.1 (package-private: NDOP and replay).
+pb_cc_library(
+    name = "greedy_buffer",
+    srcs = ["greedy_buffer.cc"],
+    hdrs = ["greedy_buffer.h"],
+    deps = [":cdg"],
+)
+
+# Cheapest-container-first search shared by NDOP and QOP (package-private, header only).
+pb_cc_library(
+    name = "smallest_container",
+    hdrs = ["smallest_container.h"],
+    deps = [
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+    ],
+)
+
 # NDOP (Alg. 6) on the planner's Offline-Pack: certificates, classes, buffers, containers.
 pb_cc_library(
     name = "ndop",
@@ -77,7 +96,9 @@ pb_cc_library(
         ":cdg",
         ":cdg_builder",
         ":coverage",
+        ":greedy_buffer",
         ":plan_oracle",
+        ":smallest_container",
         "//packing:pack_item",
         "//packing:plan",
         "//packing:planner",
@@ -94,6 +115,7 @@ pb_cc_library(
     deps = [
         ":cdg",
         ":ndop",
+        ":smallest_container",
         "//geometry:check",
         "//packing:pack_item",
         "//packing:plan",
@@ -111,6 +133,7 @@ pb_cc_library(
     visibility = NONDETERMINISTIC_USERS,
     deps = [
         ":cdg",
+        ":greedy_buffer",
         ":ndop",
         ":qop",
         "//geometry:check",

@@ -18,8 +18,7 @@ std::string NdopCertificateToJson(const NdopCertificateFile& file) {
   for (const auto& plan : file.certificate.plans) j["plans"].push_back(internal::PlanToJsonValue(plan));
   j["cdgs"] = Json::array();
   for (const auto& g : file.certificate.cdgs) j["cdgs"].push_back(internal::CdgToJson(g, file.items));
-  j["stats"] = Json::object();
-  for (const auto& [k, v] : file.stats) j["stats"][k] = v;
+  j["stats"] = internal::StatsToJson(file.stats);
   return j.dump(1) + "\n";
 }
 
@@ -42,14 +41,7 @@ NdopCertificateFile ParseNdopCertificate(const std::string& text, const std::str
     file.certificate.cdgs.push_back(internal::CdgFromJson(cdgs[p], file.items, source, "cdgs[" + std::to_string(p) + "]"));
   }
   internal::CheckPlansMatch(file.certificate.plans, file.items, file.container, source);
-  if (j.contains("stats")) {
-    const Json& stats = j.at("stats");
-    if (!stats.is_object()) internal::Bad(source, "stats", "must be an object of numbers");
-    for (const auto& [k, v] : stats.items()) {
-      if (!v.is_number()) internal::Bad(source, "stats." + k, "must be a number");
-      file.stats[k] = v.get<double>();
-    }
-  }
+  file.stats = internal::StatsFromJson(j, source);
   return file;
 }
 

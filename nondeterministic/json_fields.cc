@@ -168,4 +168,23 @@ void CheckPlansMatch(const std::vector<packing::Plan>& plans, const std::vector<
   }
 }
 
+Json StatsToJson(const std::map<std::string, double>& stats) {
+  Json j = Json::object();
+  for (const auto& [k, v] : stats) j[k] = v;
+  return j;
+}
+
+std::map<std::string, double> StatsFromJson(const Json& file, const std::string& source) {
+  std::map<std::string, double> out;
+  if (file.contains("stats")) {
+    const Json& stats = file.at("stats");
+    if (!stats.is_object()) Bad(source, "stats", "must be an object of numbers");
+    for (const auto& [k, v] : stats.items()) {
+      if (!v.is_number()) Bad(source, "stats." + k, "must be a number");
+      out[k] = v.get<double>();
+    }
+  }
+  return out;
+}
+
 }  // namespace packbot::nondeterministic::internal

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ Cdg CdgFromJson(const Json& j, const std::vector<std::string>& ids, const std::s
 /// {"translation_m": [...], "quaternion_wxyz": [...]}.
 Json PoseToJsonValue(const Eigen::Isometry3d& pose);
 Eigen::Isometry3d PoseFromJsonValue(const Json& j, const std::string& source, const std::string& where);
+
+/// "stats": {name: number, ...}. The reader takes the optional "stats" field of the file
+/// object `file` (an empty map when it is absent).
+Json StatsToJson(const std::map<std::string, double>& stats);
+std::map<std::string, double> StatsFromJson(const Json& file, const std::string& source);
 
 /// Checks that every plan places exactly the items `ids` in `container`.
 void CheckPlansMatch(const std::vector<packing::Plan>& plans, const std::vector<std::string>& ids,

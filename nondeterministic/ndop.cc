@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "nondeterministic/cdg_builder.h"
+#include "nondeterministic/greedy_buffer.h"
 #include "nondeterministic/plan_oracle.h"
+#include "nondeterministic/smallest_container.h"
 
 namespace packbot::nondeterministic {
 namespace {
@@ -28,40 +30,6 @@ std::vector<int> ClassLabels(const std::vector<packing::PackItem>& items) {
   std::vector<int> out;
   for (const auto& item : items) out.push_back(label.emplace(item.class_tag, static_cast<int>(label.size())).first->second);
   return out;
-}
-
-// The greedy buffer policy of Sec. 3.6.1 on an arrival prefix: true when the buffer never
-// holds more than k items.
-bool BufferCompatiblePrefix(const Cdg& cdg, const std::vector<int>& prefix, int k) {
-  std::vector<int> waiting(cdg.num_items());
-  for (int v = 0; v < cdg.num_items(); ++v) waiting[v] = static_cast<int>(cdg.predecessors(v).size());
-  std::vector<char> packed(cdg.num_items(), 0);
-  std::vector<int> buffer;
-  std::function<void(int)> pack = [&](int v) {
-    packed[v] = 1;
-    for (int w : cdg.successors(v)) --waiting[w];
-  };
-  for (int v : prefix) {
-    if (waiting[v] == 0) {
-      pack(v);
-      // Clean the buffer, repeatedly.
-      for (bool changed = true; changed;) {
-        changed = false;
-        for (size_t b = 0; b < buffer.size(); ++b) {
-          if (waiting[buffer[b]] == 0) {
-            pack(buffer[b]);
-            buffer.erase(buffer.begin() + b);
-            changed = true;
-            break;
-          }
-        }
-      }
-    } else {
-      buffer.push_back(v);
-      if (static_cast<int>(buffer.size()) > k) return false;
-    }
-  }
-  return true;
 }
 
 CoverageResult Verify(const std::vector<Cdg>& cdgs, int n, const std::vector<int>& classes,
@@ -159,7 +127,7 @@ NdopResult SolveNdop(const packing::Planner& planner, const std::vector<packing:
       const packing::PlannerResult planned = planner.OfflinePack(items, {}, {}, ids);
       if (!planned.success) continue;
       Cdg cdg = CdgOfPlan(planned.plan, items, planner.options());
-      if (options.buffer_size > 0 && !BufferCompatiblePrefix(cdg, prefix, options.buffer_size)) continue;
+      if (options.buffer_size > 0 && !internal::GreedyBuffer(cdg, prefix, options.buffer_size)) continue;
       result.certificate.plans.push_back(planned.plan);
       result.certificate.cdgs.push_back(std::move(cdg));
       added = true;
@@ -214,26 +182,8 @@ NdopContainerChoice SolveNdopSmallestContainer(const std::vector<packing::PackIt
                                                const std::vector<packing::ContainerSpec>& catalog,
                                                const packing::PlannerOptions& planner_options,
                                                const NdopOptions& options) {
-  std::vector<packing::ContainerSpec> sorted = catalog;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.Cost_m() < b.Cost_m(); });
-  double volume = 0.0;
-  for (const auto& item : items) volume += item.volume_m3;
-  NdopContainerChoice choice;
-  double total_s = 0.0;
-  for (const auto& c : sorted) {
-    if (c.Volume_m3() < volume) continue;
-    choice.tried.push_back(c.id);
-    const packing::Planner planner(c, planner_options);
-    choice.result = SolveNdop(planner, items, options);
-    choice.planner_calls += choice.result.planner_calls;
-    total_s += choice.result.time_s;
-    if (choice.result.success) {
-      choice.container = c;
-      break;
-    }
-  }
-  choice.result.time_s = total_s;
-  return choice;
+  return internal::SolveInSmallestContainer<NdopContainerChoice>(
+      items, catalog, planner_options, [&](const packing::Planner& planner) { return SolveNdop(planner, items, options); });
 }
 
 }  // namespace packbot::nondeterministic

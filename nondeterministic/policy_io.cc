@@ -39,8 +39,7 @@ std::string QopPolicyToJson(const QopPolicyFile& file) {
     for (const auto& [a, b] : node.relabel) n["relabel"].push_back({ids.at(a), ids.at(b)});
     j["nodes"].push_back(n);
   }
-  j["stats"] = Json::object();
-  for (const auto& [k, v] : file.stats) j["stats"][k] = v;
+  j["stats"] = internal::StatsToJson(file.stats);
   return j.dump(1) + "\n";
 }
 
@@ -112,14 +111,7 @@ QopPolicyFile ParseQopPolicy(const std::string& text, const std::string& source)
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(source + ": nodes: " + e.what());
   }
-  if (j.contains("stats")) {
-    const Json& stats = j.at("stats");
-    if (!stats.is_object()) internal::Bad(source, "stats", "must be an object of numbers");
-    for (const auto& [k, v] : stats.items()) {
-      if (!v.is_number()) internal::Bad(source, "stats." + k, "must be a number");
-      file.stats[k] = v.get<double>();
-    }
-  }
+  file.stats = internal::StatsFromJson(j, source);
   return file;
 }
 

@@ -8,6 +8,7 @@
 
 #include "geometry/check.h"
 #include "nondeterministic/ndop.h"
+#include "nondeterministic/smallest_container.h"
 
 namespace packbot::nondeterministic {
 namespace {
@@ -333,26 +334,8 @@ QopContainerChoice SolveQopSmallestContainer(const std::vector<packing::PackItem
                                              const std::vector<packing::ContainerSpec>& catalog,
                                              const packing::PlannerOptions& planner_options,
                                              const QopOptions& options) {
-  std::vector<packing::ContainerSpec> sorted = catalog;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.Cost_m() < b.Cost_m(); });
-  double volume = 0.0;
-  for (const auto& item : items) volume += item.volume_m3;
-  QopContainerChoice choice;
-  double total_s = 0.0;
-  for (const auto& c : sorted) {
-    if (c.Volume_m3() < volume) continue;
-    choice.tried.push_back(c.id);
-    const packing::Planner planner(c, planner_options);
-    choice.result = SolveQop(planner, items, options);
-    choice.planner_calls += choice.result.planner_calls;
-    total_s += choice.result.time_s;
-    if (choice.result.success) {
-      choice.container = c;
-      break;
-    }
-  }
-  choice.result.time_s = total_s;
-  return choice;
+  return internal::SolveInSmallestContainer<QopContainerChoice>(
+      items, catalog, planner_options, [&](const packing::Planner& planner) { return SolveQop(planner, items, options); });
 }
 
 void ValidateQopPolicy(const QopPolicy& policy, int num_items) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "geometry/check.h"
+#include "nondeterministic/greedy_buffer.h"
 
 namespace packbot::nondeterministic {
 namespace {
@@ -83,40 +84,6 @@ void Pack(Execution* e, ArrivalAction* action, const std::string& item, const pa
   action->packed.push_back(p);
 }
 
-// The greedy buffer policy of Sec. 3.6.1 on one CDG: per arrival, the items packed (in
-// order), or false when the buffer would exceed k.
-bool GreedyBuffer(const Cdg& g, const std::vector<int>& order, int k, std::vector<std::vector<int>>* packs) {
-  std::vector<int> waiting(g.num_items());
-  for (int v = 0; v < g.num_items(); ++v) waiting[v] = static_cast<int>(g.predecessors(v).size());
-  std::vector<int> buffer;
-  packs->assign(order.size(), {});
-  for (size_t j = 0; j < order.size(); ++j) {
-    const int v = order[j];
-    if (waiting[v] != 0) {
-      buffer.push_back(v);
-      if (static_cast<int>(buffer.size()) > k) return false;
-      continue;
-    }
-    auto pack = [&](int u) {
-      (*packs)[j].push_back(u);
-      for (int w : g.successors(u)) --waiting[w];
-    };
-    pack(v);
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (size_t b = 0; b < buffer.size(); ++b) {
-        if (waiting[buffer[b]] == 0) {
-          pack(buffer[b]);
-          buffer.erase(buffer.begin() + b);
-          changed = true;
-          break;
-        }
-      }
-    }
-  }
-  return true;
-}
-
 std::string Join(const std::vector<std::string>& ids) {
   std::string s;
   for (const auto& id : ids) s += (s.empty() ? "" : ", ") + id;
@@ -144,7 +111,7 @@ Execution ExecuteNdopCertificate(const NdopCertificate& certificate,
     std::vector<std::vector<int>> packs(order.size());  // per arrival: plan items packed
     bool ok = false;
     if (buffer_size > 0) {
-      ok = GreedyBuffer(g, order, buffer_size, &packs);
+      ok = internal::GreedyBuffer(g, order, buffer_size, &packs);
     } else if (!use_classes) {
       ok = g.CompatiblePrefix(order);
       for (size_t j = 0; ok && j < order.size(); ++j) packs[j] = {order[j]};

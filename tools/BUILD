@@ -19,6 +19,25 @@ pb_cc_library(
     hdrs = ["cli_util.h"],
 )
 
+# The options, input loading and --verify / --arrivals runs shared by ndop and qop.
+pb_cc_library(
+    name = "nondeterministic_cli",
+    srcs = ["nondeterministic_cli.cc"],
+    hdrs = ["nondeterministic_cli.h"],
+    deps = [
+        ":cli_util",
+        "//geometry:pose",
+        "//nondeterministic:replay",
+        "//nondeterministic:solver_settings",
+        "//packing:pack_item",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//third_party/cli11",
+    ],
+)
+
 pb_cc_binary(
     name = "meshinfo",
     srcs = ["meshinfo.cc"],
@@ -95,12 +114,25 @@ pb_cc_library(
     ],
 )
 
+# The simulator options shared by simulate and bench_execution.
+pb_cc_library(
+    name = "execution_cli",
+    srcs = ["execution_cli.cc"],
+    hdrs = ["execution_cli.h"],
+    deps = [
+        ":plan_execution",
+        "//robot/sim:execution",
+        "//third_party/cli11",
+    ],
+)
+
 pb_cc_binary(
     name = "simulate",
     srcs = ["simulate.cc"],
     visibility = ["//tools:__subpackages__"],
     deps = [
         ":cli_util",
+        ":execution_cli",
         ":plan_execution",
         "//geometry:image_io",
         "//packing:plan",
@@ -144,6 +176,7 @@ pb_cc_binary(
     visibility = ["//tools:__subpackages__"],
     deps = [
         ":cli_util",
+        ":execution_cli",
         ":plan_execution",
         "//geometry:mesh_io",
         "//packing:pack_item",
@@ -170,17 +203,11 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
-        ":cli_util",
-        "//geometry:pose",
+        ":nondeterministic_cli",
         "//nondeterministic:certificate_io",
         "//nondeterministic:ndop",
         "//nondeterministic:replay",
         "//nondeterministic:solver_settings",
-        "//packing:pack_item",
-        "//packing:plan_checker",
-        "//packing:planner",
-        "//packing/items:container_catalog",
-        "//packing/items:item_library",
         "//third_party/cli11",
     ],
 )
@@ -196,17 +223,11 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
-        ":cli_util",
-        "//geometry:pose",
+        ":nondeterministic_cli",
         "//nondeterministic:policy_io",
         "//nondeterministic:qop",
         "//nondeterministic:replay",
         "//nondeterministic:solver_settings",
-        "//packing:pack_item",
-        "//packing:plan_checker",
-        "//packing:planner",
-        "//packing/items:container_catalog",
-        "//packing/items:item_library",
         "//third_party/cli11",
     ],
 )

@@ -26,6 +26,7 @@
 #include "robot/sim/convex_decomposition.h"
 #include "robot/sim/execution.h"
 #include "tools/cli_util.h"
+#include "tools/execution_cli.h"
 #include "tools/plan_execution.h"
 
 namespace {
@@ -100,8 +101,7 @@ bool ParseRange(const std::string& text, int& lo, int& hi) {
 
 int Run(int argc, char** argv) {
   CLI::App app{kDescription, "bench_execution"};
-  std::string items_path, containers_path, items_text = "10", container_id, shape = "decomposition",
-                                           cache_arg, grasp, only, save_dir;
+  std::string items_path, containers_path, items_text = "10", container_id, grasp, only, save_dir;
   bool optimize = false, verbose = false, warm_cache = false;
   int orders = 20, threads = 1, candidates = 100, max_faces = 0;
   std::uint64_t seed = 1;
@@ -122,23 +122,8 @@ int Run(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
   app.add_option("--threads", threads, "orders planned and simulated in parallel")
       ->capture_default_str();
-  const packbot::robot::sim::ExecutionOptions execution_defaults;
-  double collision_force_n = execution_defaults.collision_force_n,
-         collision_depth_m = execution_defaults.collision_depth_m,
-         guard_force_n = execution_defaults.guard.max_force_n;
-  app.add_option("--collision-depth-m", collision_depth_m,
-                 "a loading contact with an earlier item deeper than this (m) is a collision")
-      ->capture_default_str();
-  app.add_option("--collision-force-n", collision_force_n,
-                 "a loading contact with an earlier item above this force (N) is a collision (default: off)")
-      ->capture_default_str();
-  app.add_option("--guard-force-n", guard_force_n,
-                 "the guarded descent stops and releases above this force (N)")
-      ->capture_default_str();
-  app.add_option("--shape", shape, "collision shapes: decomposition, gimpact or hull")
-      ->capture_default_str();
-  app.add_option("--cache-dir", cache_arg,
-                 "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+  tools::ExecutionFlags execution_flags;
+  tools::AddExecutionFlags(app, &execution_flags);
   app.add_flag("--verbose", verbose, "print every execution failure");
   app.add_option("--max-faces", max_faces,
                  "sample only items whose mesh has at most this many faces (0: all); HACD takes "
@@ -218,20 +203,13 @@ int Run(int argc, char** argv) {
     if (conditions.empty())
       throw std::invalid_argument("--only '" + only + "': use non-overlap or all");
 
-    exec.shape_mode = tools::CollisionShapeModeByName(shape);
-    if (!(collision_force_n >= 0) || !(collision_depth_m >= 0) || !(guard_force_n > 0)) {
-      throw std::invalid_argument(
-          "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");
-    }
-    exec.execution.collision_depth_m = collision_depth_m;
-    exec.execution.collision_force_n = collision_force_n;
-    exec.execution.guard.max_force_n = guard_force_n;
+    tools::ApplyExecutionFlags(execution_flags, &exec);
     if (!save_dir.empty()) {
       save_dir = std::filesystem::absolute(tools::ResolveUserPath(save_dir)).string();
       std::filesystem::create_directories(save_dir);
     }
-    if (!cache_arg.empty()) {
-      const std::filesystem::path dir = tools::ResolveUserPath(cache_arg);
+    if (!execution_flags.cache_dir.empty()) {
+      const std::filesystem::path dir = tools::ResolveUserPath(execution_flags.cache_dir);
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
       if (!std::filesystem::is_directory(dir)) {
@@ -360,7 +338,7 @@ int Run(int argc, char** argv) {
       sim::CollisionShapeModeName(exec.shape_mode));
   std::printf(
       "loading collision above %g N or %g mm deep, guarded descent stops above %g N%s\n",
-      collision_force_n, collision_depth_m * 1e3, guard_force_n,
+      execution_flags.collision_force_n, execution_flags.collision_depth_m * 1e3, execution_flags.guard_force_n,
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
   std::printf("%-12s %7s %9s %9s %8s %15s   %9s %8s %15s\n", "constraints", "plans", "executed",
               "Success%", "Drop cm", "Horiz.shift cm", "seed: S%", "Drop cm", "Horiz.shift cm");

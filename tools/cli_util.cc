@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 namespace packbot::tools {
 
@@ -13,6 +14,15 @@ std::string ResolveUserPath(const std::string& path) {
     return (std::filesystem::path(wd) / p).string();
   }
   return path;
+}
+
+std::vector<std::string> SplitIds(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string id; std::getline(in, id, ',');) {
+    if (!id.empty()) out.push_back(id);
+  }
+  return out;
 }
 
 }  // namespace packbot::tools

@@ -2,6 +2,7 @@
 // Small helpers shared by the command-line tools in tools/.
 
 #include <string>
+#include <vector>
 
 namespace packbot::tools {
 
@@ -9,5 +10,9 @@ namespace packbot::tools {
 /// runfiles tree, so a relative path is taken relative to BUILD_WORKING_DIRECTORY (the
 /// directory the user ran bazel from); otherwise relative to the current directory.
 std::string ResolveUserPath(const std::string& path);
+
+/// The ids of a comma-separated list ("a,b,,c" -> a, b, c): empty entries are dropped, ids
+/// are not trimmed.
+std::vector<std::string> SplitIds(const std::string& text);
 
 }  // namespace packbot::tools

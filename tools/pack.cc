@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include "geometry/image_io.h"
@@ -48,15 +47,6 @@ Exit status: 0 plan found, 1 no plan (the reasons per item are printed), 2 bad i
 
 constexpr char kDemoOrder[] =
     "ycb_004_sugar_box,ycb_005_tomato_soup_can,ycb_025_mug,ycb_036_wood_block,ycb_009_gelatin_box";
-
-std::vector<std::string> SplitIds(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string id; std::getline(in, id, ',');) {
-    if (!id.empty()) out.push_back(id);
-  }
-  return out;
-}
 
 int Run(int argc, char** argv) {
   CLI::App app{kDescription, "pack"};
@@ -140,7 +130,7 @@ int Run(int argc, char** argv) {
     catalog = LoadContainerCatalog(containers_path.empty() ? "tests/data/containers.json"
                                                            : tools::ResolveUserPath(containers_path));
     if (!container_id.empty()) catalog = {FindContainer(catalog, container_id)};
-    items = LoadOrder(library, SplitIds(order_text));
+    items = LoadOrder(library, tools::SplitIds(order_text));
   } catch (const std::exception& e) {
     std::cerr << "pack: " << e.what() << "\n";
     return 2;

@@ -15,6 +15,7 @@
 #include "robot/sim/execution.h"
 #include "robot/sim/execution_report_json.h"
 #include "tools/cli_util.h"
+#include "tools/execution_cli.h"
 #include "tools/plan_execution.h"
 
 namespace {
@@ -95,7 +96,7 @@ void WriteFrames(const packing::Plan& plan, const std::vector<sim::PlacementToEx
 
 int Run(int argc, char** argv) {
   CLI::App app{kDescription, "simulate"};
-  std::string plan_arg, report_arg, png_arg, shape = "decomposition", cache_arg;
+  std::string plan_arg, report_arg, png_arg;
   bool no_cache = false;
   double pose_error_m = 0, pose_error_rad = 0;
   std::uint64_t seed = 0;
@@ -103,23 +104,8 @@ int Run(int argc, char** argv) {
       ->required();
   app.add_option("--report", report_arg, "write the execution report JSON here");
   app.add_option("--png-dir", png_arg, "write a top-down frame per item here");
-  const packbot::robot::sim::ExecutionOptions execution_defaults;
-  double collision_force_n = execution_defaults.collision_force_n,
-         collision_depth_m = execution_defaults.collision_depth_m,
-         guard_force_n = execution_defaults.guard.max_force_n;
-  app.add_option("--collision-depth-m", collision_depth_m,
-                 "a loading contact with an earlier item deeper than this (m) is a collision")
-      ->capture_default_str();
-  app.add_option("--collision-force-n", collision_force_n,
-                 "a loading contact with an earlier item above this force (N) is a collision (default: off)")
-      ->capture_default_str();
-  app.add_option("--guard-force-n", guard_force_n,
-                 "the guarded descent stops and releases above this force (N)")
-      ->capture_default_str();
-  app.add_option("--shape", shape, "collision shapes: decomposition, gimpact or hull")
-      ->capture_default_str();
-  app.add_option("--cache-dir", cache_arg,
-                 "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+  tools::ExecutionFlags execution_flags;
+  tools::AddExecutionFlags(app, &execution_flags);
   app.add_flag("--no-cache", no_cache, "do not read or write the decomposition cache");
   app.add_option("--pose-error-m", pose_error_m, "grasp translation error, std dev per axis (m)")
       ->capture_default_str();
@@ -137,22 +123,15 @@ int Run(int argc, char** argv) {
   packing::Plan plan;
   std::vector<sim::PlacementToExecute> placements;
   try {
-    options.shape_mode = tools::CollisionShapeModeByName(shape);
-    if (!(collision_force_n >= 0) || !(collision_depth_m >= 0) || !(guard_force_n > 0)) {
-      throw std::invalid_argument(
-          "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");
-    }
-    options.execution.collision_depth_m = collision_depth_m;
-    options.execution.collision_force_n = collision_force_n;
-    options.execution.guard.max_force_n = guard_force_n;
+    tools::ApplyExecutionFlags(execution_flags, &options);
     options.pose_error_m = pose_error_m;
     options.pose_error_rad = pose_error_rad;
     options.seed = seed;
     if (no_cache) {
-      if (!cache_arg.empty())
+      if (!execution_flags.cache_dir.empty())
         throw std::invalid_argument("give at most one of --cache-dir and --no-cache");
-    } else if (!cache_arg.empty()) {
-      const std::filesystem::path dir = tools::ResolveUserPath(cache_arg);
+    } else if (!execution_flags.cache_dir.empty()) {
+      const std::filesystem::path dir = tools::ResolveUserPath(execution_flags.cache_dir);
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
       if (!std::filesystem::is_directory(dir)) {

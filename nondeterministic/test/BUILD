@@ -25,6 +25,21 @@ pb_cc_library(
     ],
 )
 
+# Boxes, items and fast planner options of the NDOP, QOP and file tests.
+pb_cc_library(
+    name = "test_fixtures",
+    testonly = True,
+    srcs = ["test_fixtures.cc"],
+    hdrs = ["test_fixtures.h"],
+    deps = [
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//third_party/eigen",
+    ],
+)
+
 pb_cc_library(
     name = "picosat_runner",
     testonly = True,
@@ -91,7 +106,7 @@ pb_cc_test(
     size = "medium",
     srcs = ["ndop_test.cc"],
     deps = [
-        "//geometry:primitives",
+        ":test_fixtures",
         "//nondeterministic:ndop",
         "//packing:plan_checker",
     ],
@@ -102,7 +117,7 @@ pb_cc_test(
     size = "medium",
     srcs = ["qop_test.cc"],
     deps = [
-        "//geometry:primitives",
+        ":test_fixtures",
         "//nondeterministic:qop",
         "//nondeterministic:replay",
         "//packing:plan_checker",
@@ -113,6 +128,7 @@ pb_cc_test(
     name = "policy_files_test",
     srcs = ["policy_files_test.cc"],
     deps = [
+        ":test_fixtures",
         "//geometry:primitives",
         "//nondeterministic:certificate_io",
         "//nondeterministic:policy_io",

@@ -3,34 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <numbers>
 
-#include "geometry/primitives.h"
+#include "nondeterministic/test/test_fixtures.h"
 #include "packing/plan_checker.h"
 
 namespace packbot::nondeterministic {
 namespace {
 
-using packing::MakePackItem;
 using packing::PackItem;
-
-packing::ContainerSpec Box(const std::string& id, const Eigen::Vector3d& size) {
-  packing::ContainerSpec c;
-  c.id = id;
-  c.inner_size_m = size;
-  return c;
-}
-
-packing::PlannerOptions Fast() {
-  packing::PlannerOptions o;
-  o.orientations.top_stable_poses = 1;
-  o.orientations.yaw_step_rad = std::numbers::pi / 2;
-  o.orientations.yaw_range_rad = std::numbers::pi;
-  o.max_checked_candidates = 20;
-  o.grasp_mode = packing::GraspMode::kTopCentre;
-  o.fallback = false;
-  return o;
-}
+using test::BallAndPlate;
+using test::Box;
+using test::Column;
+using test::Copies;
+using test::Fast;
+using test::Row;
 
 // Every arrival order is served: some plan is compatible, and that plan, replayed in the
 // arrival order, passes the independent checks.
@@ -61,8 +47,7 @@ void ExpectEveryOrderServed(const NdopResult& r, const std::vector<PackItem>& it
 }
 
 TEST(Ndop, ItemsSideBySideNeedOnePlan) {
-  std::vector<PackItem> items;
-  for (int k = 0; k < 3; ++k) items.push_back(MakePackItem("b" + std::to_string(k), geometry::MakeBox({0.08, 0.08, 0.05}), 0.2));
+  const std::vector<PackItem> items = Row();
   const packing::Planner planner(Box("wide", {0.3, 0.1, 0.06}), Fast());
   const NdopResult r = SolveNdop(planner, items);
   ASSERT_TRUE(r.success) << r.failure;
@@ -73,10 +58,7 @@ TEST(Ndop, ItemsSideBySideNeedOnePlan) {
 
 TEST(Ndop, AStackNeedsAPlanPerOrder) {
   // A column one item wide: every order stacks differently, all 3! orders need a plan.
-  std::vector<PackItem> items;
-  for (int k = 0; k < 3; ++k) {
-    items.push_back(MakePackItem("s" + std::to_string(k), geometry::MakeBox({0.09, 0.09, 0.03 + 0.01 * k}), 0.2));
-  }
+  const std::vector<PackItem> items = Column();
   const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
   const NdopResult r = SolveNdop(planner, items);
   ASSERT_TRUE(r.success) << r.failure;
@@ -85,11 +67,7 @@ TEST(Ndop, AStackNeedsAPlanPerOrder) {
   for (const auto& g : r.certificate.cdgs) EXPECT_EQ(g.Edges().size(), 2u);  // a chain
   ExpectEveryOrderServed(r, items, planner, false);
   // Copies of one product in the column: with classes one plan covers every order.
-  std::vector<PackItem> copies;
-  for (int k = 0; k < 3; ++k) {
-    copies.push_back(MakePackItem("c", geometry::MakeBox({0.09, 0.09, 0.04}), 0.2));
-    copies.back().instance_id = k == 0 ? "c" : "c#" + std::to_string(k + 1);
-  }
+  const std::vector<PackItem> copies = Copies();
   NdopOptions eq;
   eq.use_classes = true;
   const NdopResult same = SolveNdop(planner, copies, eq);
@@ -99,10 +77,7 @@ TEST(Ndop, AStackNeedsAPlanPerOrder) {
 }
 
 TEST(Ndop, ABufferNeedsFewerPlans) {
-  std::vector<PackItem> items;
-  for (int k = 0; k < 3; ++k) {
-    items.push_back(MakePackItem("s" + std::to_string(k), geometry::MakeBox({0.09, 0.09, 0.03 + 0.01 * k}), 0.2));
-  }
+  const std::vector<PackItem> items = Column();
   const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
   NdopOptions buffered;
   buffered.buffer_size = 2;  // n - 1: any single plan works with the buffer
@@ -117,8 +92,7 @@ TEST(Ndop, ABufferNeedsFewerPlans) {
 TEST(Ndop, FailsWithThePrefixNoPlanStartsWith) {
   // Two plates that only fit flat, on top of each other, in a box one plate wide, with
   // a ball that cannot carry anything: any order starting with the ball fails.
-  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 24, 12), 0.1),
-                                 MakePackItem("plate", geometry::MakeBox({0.09, 0.09, 0.01}), 0.2)};
+  const std::vector<PackItem> items = BallAndPlate();
   packing::PlannerOptions o = Fast();
   o.stability.container_friction = 0.0;
   const packing::Planner planner(Box("narrow", {0.1, 0.1, 0.2}), o);
@@ -130,8 +104,7 @@ TEST(Ndop, FailsWithThePrefixNoPlanStartsWith) {
 }
 
 TEST(Ndop, ContainerOptimisationSkipsBoxesThatOnlyWorkForSomeOrders) {
-  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 24, 12), 0.1),
-                                 MakePackItem("plate", geometry::MakeBox({0.09, 0.09, 0.01}), 0.2)};
+  const std::vector<PackItem> items = BallAndPlate();
   packing::PlannerOptions o = Fast();
   o.stability.container_friction = 0.0;
   // narrow costs 0.54 m (length + girth), wide 0.56 m: narrow is tried first.

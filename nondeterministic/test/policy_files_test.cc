@@ -1,29 +1,18 @@
 // Round trips and strict parsing of "ndop-certificate/1" and "qop-policy/1" files.
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include "geometry/primitives.h"
 #include "nondeterministic/certificate_io.h"
 #include "nondeterministic/policy_io.h"
 #include "nondeterministic/replay.h"
+#include "nondeterministic/test/test_fixtures.h"
 
 namespace packbot::nondeterministic {
 namespace {
 
 using packing::MakePackItem;
 using packing::PackItem;
-
-packing::PlannerOptions Fast() {
-  packing::PlannerOptions o;
-  o.orientations.top_stable_poses = 1;
-  o.orientations.yaw_step_rad = std::numbers::pi / 2;
-  o.orientations.yaw_range_rad = std::numbers::pi;
-  o.max_checked_candidates = 20;
-  o.grasp_mode = packing::GraspMode::kTopCentre;
-  o.fallback = false;
-  return o;
-}
+using test::Fast;
 
 struct Fixture {
   std::vector<PackItem> items;

@@ -2,43 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
-#include "geometry/primitives.h"
 #include "nondeterministic/replay.h"
+#include "nondeterministic/test/test_fixtures.h"
 #include "packing/plan_checker.h"
 
 namespace packbot::nondeterministic {
 namespace {
 
-using packing::MakePackItem;
 using packing::PackItem;
-
-packing::ContainerSpec Box(const std::string& id, const Eigen::Vector3d& size) {
-  packing::ContainerSpec c;
-  c.id = id;
-  c.inner_size_m = size;
-  return c;
-}
-
-packing::PlannerOptions Fast() {
-  packing::PlannerOptions o;
-  o.orientations.top_stable_poses = 1;
-  o.orientations.yaw_step_rad = std::numbers::pi / 2;
-  o.orientations.yaw_range_rad = std::numbers::pi;
-  o.max_checked_candidates = 20;
-  o.grasp_mode = packing::GraspMode::kTopCentre;
-  o.fallback = false;
-  return o;
-}
-
-std::vector<PackItem> Column() {
-  std::vector<PackItem> items;
-  for (int k = 0; k < 3; ++k) {
-    items.push_back(MakePackItem("s" + std::to_string(k), geometry::MakeBox({0.09, 0.09, 0.03 + 0.01 * k}), 0.2));
-  }
-  return items;
-}
+using test::BallAndPlate;
+using test::Box;
+using test::Column;
+using test::Copies;
+using test::Fast;
+using test::Row;
 
 // Brute force over every arrival order: the policy places every item and the resulting
 // plan passes the independent checks.
@@ -53,8 +30,7 @@ void ExpectEveryOrderPasses(const QopPolicy& policy, const std::vector<PackItem>
 }
 
 TEST(Qop, SingleLayerNeedsOnePlanAndTheRootIsALeaf) {
-  std::vector<PackItem> items;
-  for (int k = 0; k < 3; ++k) items.push_back(MakePackItem("b" + std::to_string(k), geometry::MakeBox({0.08, 0.08, 0.05}), 0.2));
+  const std::vector<PackItem> items = Row();
   const packing::Planner planner(Box("wide", {0.3, 0.1, 0.06}), Fast());
   const QopResult r = SolveQop(planner, items);
   ASSERT_TRUE(r.success) << r.failure;
@@ -100,11 +76,7 @@ TEST(Qop, AStackGrowsATreeThatServesEveryOrder) {
 }
 
 TEST(Qop, CopiesOfOneProductNeedOnePlanWithClasses) {
-  std::vector<PackItem> copies;
-  for (int k = 0; k < 3; ++k) {
-    copies.push_back(MakePackItem("c", geometry::MakeBox({0.09, 0.09, 0.04}), 0.2));
-    copies.back().instance_id = k == 0 ? "c" : "c#" + std::to_string(k + 1);
-  }
+  const std::vector<PackItem> copies = Copies();
   const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
   QopOptions eq;
   eq.use_classes = true;
@@ -157,8 +129,7 @@ TEST(Qop, TheNodeCapFailsCleanly) {
 
 TEST(Qop, FailsWithThePrefixNoPlanServes) {
   // The ball cannot carry the plate in a box one plate wide: QOP fails on "ball first".
-  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 24, 12), 0.1),
-                                 MakePackItem("plate", geometry::MakeBox({0.09, 0.09, 0.01}), 0.2)};
+  const std::vector<PackItem> items = BallAndPlate();
   packing::PlannerOptions o = Fast();
   o.stability.container_friction = 0.0;
   const packing::Planner planner(Box("narrow", {0.1, 0.1, 0.2}), o);

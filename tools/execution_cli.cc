@@ -1,0 +1,41 @@
+#include "tools/execution_cli.h"
+
+#include <stdexcept>
+
+namespace packbot::tools {
+
+ExecutionFlags::ExecutionFlags() {
+  const robot::sim::ExecutionOptions defaults;
+  collision_depth_m = defaults.collision_depth_m;
+  collision_force_n = defaults.collision_force_n;
+  guard_force_n = defaults.guard.max_force_n;
+}
+
+void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags) {
+  app.add_option("--collision-depth-m", flags->collision_depth_m,
+                 "a loading contact with an earlier item deeper than this (m) is a collision")
+      ->capture_default_str();
+  app.add_option("--collision-force-n", flags->collision_force_n,
+                 "a loading contact with an earlier item above this force (N) is a collision (default: off)")
+      ->capture_default_str();
+  app.add_option("--guard-force-n", flags->guard_force_n,
+                 "the guarded descent stops and releases above this force (N)")
+      ->capture_default_str();
+  app.add_option("--shape", flags->shape, "collision shapes: decomposition, gimpact or hull")
+      ->capture_default_str();
+  app.add_option("--cache-dir", flags->cache_dir,
+                 "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+}
+
+void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* options) {
+  options->shape_mode = CollisionShapeModeByName(flags.shape);
+  if (!(flags.collision_force_n >= 0) || !(flags.collision_depth_m >= 0) || !(flags.guard_force_n > 0)) {
+    throw std::invalid_argument(
+        "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");
+  }
+  options->execution.collision_depth_m = flags.collision_depth_m;
+  options->execution.collision_force_n = flags.collision_force_n;
+  options->execution.guard.max_force_n = flags.guard_force_n;
+}
+
+}  // namespace packbot::tools

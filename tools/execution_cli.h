@@ -1,0 +1,37 @@
+#pragma once
+// The simulator options shared by the simulate and bench_execution tools: collision
+// thresholds, the guarded descent's force limit, the collision shapes and the decomposition
+// cache directory, registered on a CLI11 app and checked into PlanExecutionOptions.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "tools/plan_execution.h"
+
+namespace packbot::tools {
+
+/// The options as given; the thresholds default to robot::sim::ExecutionOptions'.
+struct ExecutionFlags {
+  /// A loading contact with an earlier item deeper than this is a collision (m).
+  double collision_depth_m;
+  /// A loading contact with an earlier item above this force is a collision (N).
+  double collision_force_n;
+  /// The guarded descent stops and releases above this force (N).
+  double guard_force_n;
+  /// "decomposition", "gimpact" or "hull".
+  std::string shape = "decomposition";
+  /// --cache-dir as given ("" for the default).
+  std::string cache_dir;
+
+  ExecutionFlags();
+};
+
+/// Adds --collision-depth-m, --collision-force-n, --guard-force-n, --shape and --cache-dir.
+void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags);
+
+/// Sets the shape mode and the thresholds of `options` from `flags` (the cache directory is
+/// left to the caller). Throws std::invalid_argument for an unknown shape or a negative
+/// threshold.
+void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* options);
+
+}  // namespace packbot::tools
