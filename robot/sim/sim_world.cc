@@ -107,6 +107,10 @@ void ValidateOptions(const SimWorldOptions& o) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(o.wall_thickness_m)) fail("wall_thickness_m must be finite and > 0");
   if (!std::isfinite(o.friction) || o.friction < 0.0) fail("friction must be finite and >= 0");
+  if (!std::isfinite(o.rolling_friction) || o.rolling_friction < 0.0 || !std::isfinite(o.spinning_friction) ||
+      o.spinning_friction < 0.0) {
+    fail("rolling_friction and spinning_friction must be finite and >= 0");
+  }
   if (!std::isfinite(o.restitution) || o.restitution < 0.0 || o.restitution > 1.0) {
     fail("restitution must be in [0, 1]");
   }
@@ -202,6 +206,8 @@ struct SimWorld::Impl {
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, container->shape.get());
     info.m_friction = body_friction();
     info.m_restitution = body_restitution();
+    info.m_rollingFriction = static_cast<btScalar>(options.rolling_friction);
+    info.m_spinningFriction = static_cast<btScalar>(options.spinning_friction);
     container->rigid = std::make_unique<btRigidBody>(info);
     container->rigid->setUserPointer(container.get());
     world->addRigidBody(container->rigid.get(), kGroupContainer, kMaskContainer);
@@ -383,6 +389,8 @@ ItemId SimWorld::AddItem(const SimItemSpec& spec, const Eigen::Isometry3d& T_wor
                                                 body->local_inertia);
   info.m_friction = w.body_friction();
   info.m_restitution = w.body_restitution();
+  info.m_rollingFriction = static_cast<btScalar>(w.options.rolling_friction);
+  info.m_spinningFriction = static_cast<btScalar>(w.options.spinning_friction);
   body->rigid = std::make_unique<btRigidBody>(info);
   body->rigid->setActivationState(DISABLE_DEACTIVATION);
   body->rigid->setUserPointer(body.get());

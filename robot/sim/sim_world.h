@@ -59,6 +59,14 @@ struct SimWorldOptions {
   /// Coulomb friction coefficient of every contact (item-item and item-container). Bullet
   /// multiplies the two bodies' coefficients, so each body gets sqrt(friction).
   double friction = 0.7;
+  /// Rolling and spinning friction of items (Bullet's coefficients, per body; a contact
+  /// combines them as r_a f_b + r_b f_a, about 1.7 x the value here). Real items deform at
+  /// their contacts and resist rolling and turning in place; without it a ball on a flat
+  /// floor rolls away after a 1 cm drop and rocking items keep turning. Rolling friction acts
+  /// like a lever of about 1.7 x its value (metres) at each contact, so keep it far below the
+  /// overhangs that should tip (0.001: 1.7 mm).
+  double rolling_friction = 0.001;
+  double spinning_friction = 0.01;
   /// Coefficient of restitution of every contact (0: no bounce).
   double restitution = 0.0;
   double gravity_m_s2 = 9.81;
