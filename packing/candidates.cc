@@ -102,7 +102,8 @@ std::vector<ItemOrientation> ComputeOrientations(
 std::vector<Candidate> GenerateCandidates(const geometry::Heightmap& container,
                                           double container_height_m,
                                           const std::vector<ItemOrientation>& orientations,
-                                          const CandidateOptions& options) {
+                                          const CandidateOptions& options, int* positions) {
+  if (positions) *positions = 0;
   if (!(options.xy_step_m > 0.0)) throw std::invalid_argument("xy_step_m must be > 0");
   if (!(container_height_m > 0.0)) throw std::invalid_argument("container height must be > 0");
   const int step =
@@ -111,6 +112,7 @@ std::vector<Candidate> GenerateCandidates(const geometry::Heightmap& container,
   for (int o = 0; o < static_cast<int>(orientations.size()); ++o) {
     const auto& maps = orientations[o].maps;
     const geometry::Heightmap z = geometry::LowestZGrid(container, maps.bottom, step);
+    if (positions) *positions += z.empty() ? 1 : z.nx() * z.ny();
     const double height = maps.bbox_size_m.z();
     for (int a = 0; a < z.nx(); ++a) {
       for (int b = 0; b < z.ny(); ++b) {

@@ -66,10 +66,13 @@ struct Candidate {
 /// Alg. 2 over `orientations` against the container map `container` (H_c, of the same
 /// resolution) of a container `container_height_m` tall: every grid translation whose
 /// oriented item fits under the container's top. Throws std::invalid_argument for a bad
-/// step or mismatched resolutions.
+/// step or mismatched resolutions. When `positions` is given, it is set to the number of
+/// grid positions considered (an orientation wider than the container counts as one), so
+/// positions - result.size() were rejected for sticking out of the box.
 std::vector<Candidate> GenerateCandidates(const geometry::Heightmap& container,
                                           double container_height_m,
                                           const std::vector<ItemOrientation>& orientations,
-                                          const CandidateOptions& options = {});
+                                          const CandidateOptions& options = {},
+                                          int* positions = nullptr);
 
 }  // namespace packbot::packing

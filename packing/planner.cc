@@ -320,14 +320,9 @@ struct Planner::Impl {
     }
     auto t0 = Clock::now();
     const double height = container.inner_size_m.z();
-    const int step = std::max(
-        1, static_cast<int>(std::lround(options.candidates.xy_step_m / pile->map.resolution_m())));
     int positions = 0;
-    for (const auto& o : orientations) {
-      const int nx = pile->map.nx() - o.maps.bottom.nx(), ny = pile->map.ny() - o.maps.bottom.ny();
-      positions += (nx < 0 || ny < 0) ? 1 : (nx / step + 1) * (ny / step + 1);
-    }
-    const auto candidates = GenerateCandidates(pile->map, height, orientations, options.candidates);
+    const auto candidates =
+        GenerateCandidates(pile->map, height, orientations, options.candidates, &positions);
     times->candidates_s += Seconds(t0);
     counts->positions += positions;
     counts->containment += positions - static_cast<int>(candidates.size());

@@ -185,10 +185,11 @@ int Run(int argc, char** argv) {
     }
     for (auto& item : plan.items) item.mesh = ResolvePlanMeshPath(out, item);
   }
-  if (!png_dir.empty() && !plan.placements.empty()) {
+  // H_c after every step: the PNGs and the pile height below.
+  const auto maps = PileHeightmaps(plan, items, options.orientations.resolution_m);
+  if (!png_dir.empty() && !maps.empty()) {
     const std::string dir = tools::ResolveUserPath(png_dir);
     std::filesystem::create_directories(dir);
-    const auto maps = PileHeightmaps(plan, items, options.orientations.resolution_m);
     for (size_t k = 0; k < maps.size(); ++k) {
       char name[32];
       std::snprintf(name, sizeof(name), "step_%02zu.png", k);
@@ -212,14 +213,10 @@ int Run(int argc, char** argv) {
               constraints.c_str(), choice.result.planning_time_s,
               choice.result.fallback_items ? " (5D fallback used)" : "");
   if (optimize) std::printf("containers tried: %s\n", tried.c_str());
-  double height = 0;
+  const double height = maps.empty() ? 0.0 : maps.back().MaxFinite();
   for (const auto& p : plan.placements) {
     const Eigen::Vector3d t = p.T_container_item.translation();
     std::printf("  %2d %-40s at (%.3f, %.3f, %.3f) m\n", p.step, p.item.c_str(), t.x(), t.y(), t.z());
-  }
-  if (!plan.placements.empty()) {
-    const auto maps = PileHeightmaps(plan, items, options.orientations.resolution_m);
-    height = maps.back().MaxFinite();
   }
   std::printf("pile height %.3f m of %.3f m\n", height, plan.container_inner_size_m.z());
   if (check) {
