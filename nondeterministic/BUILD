@@ -93,6 +93,7 @@ pb_cc_library(
     hdrs = ["ndop.h"],
     visibility = NONDETERMINISTIC_USERS,
     deps = [
+        ":item_index",
         ":cdg",
         ":cdg_builder",
         ":coverage",
@@ -113,6 +114,7 @@ pb_cc_library(
     hdrs = ["qop.h"],
     visibility = NONDETERMINISTIC_USERS,
     deps = [
+        ":item_index",
         ":cdg",
         ":ndop",
         ":smallest_container",
@@ -132,6 +134,7 @@ pb_cc_library(
     hdrs = ["replay.h"],
     visibility = NONDETERMINISTIC_USERS,
     deps = [
+        ":item_index",
         ":cdg",
         ":greedy_buffer",
         ":ndop",
@@ -199,4 +202,13 @@ pb_cc_library(
         ":solver_settings",
         "//packing/items:container_catalog",
     ],
+)
+
+# Numbering of an order's items (instance ids, class labels).
+pb_cc_library(
+    name = "item_index",
+    srcs = ["item_index.cc"],
+    hdrs = ["item_index.h"],
+    visibility = NONDETERMINISTIC_USERS,
+    deps = ["//packing:pack_item"],
 )

@@ -8,29 +8,13 @@
 #include <stdexcept>
 
 #include "nondeterministic/cdg_builder.h"
+#include "nondeterministic/item_index.h"
 #include "nondeterministic/greedy_buffer.h"
 #include "nondeterministic/plan_oracle.h"
 #include "nondeterministic/smallest_container.h"
 
 namespace packbot::nondeterministic {
 namespace {
-
-std::map<std::string, int> IndexOf(const std::vector<packing::PackItem>& items) {
-  std::map<std::string, int> index;
-  for (int k = 0; k < static_cast<int>(items.size()); ++k) {
-    if (!index.emplace(items[k].instance_id, k).second) {
-      throw std::invalid_argument("item instance id '" + items[k].instance_id + "' appears twice");
-    }
-  }
-  return index;
-}
-
-std::vector<int> ClassLabels(const std::vector<packing::PackItem>& items) {
-  std::map<std::string, int> label;
-  std::vector<int> out;
-  for (const auto& item : items) out.push_back(label.emplace(item.class_tag, static_cast<int>(label.size())).first->second);
-  return out;
-}
 
 CoverageResult Verify(const std::vector<Cdg>& cdgs, int n, const std::vector<int>& classes,
                       const NdopOptions& options) {
@@ -43,7 +27,7 @@ CoverageResult Verify(const std::vector<Cdg>& cdgs, int n, const std::vector<int
 
 Cdg CdgOfPlan(const packing::Plan& plan, const std::vector<packing::PackItem>& items,
               const packing::PlannerOptions& options) {
-  const auto index = IndexOf(items);
+  const auto index = IndexItems(items).index;
   if (plan.placements.size() != items.size()) {
     throw std::invalid_argument("a dependency graph needs a plan that places every item");
   }
@@ -68,8 +52,7 @@ NdopResult SolveNdop(const packing::Planner& planner, const std::vector<packing:
   }
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(items.size());
-  (void)IndexOf(items);
-  const std::vector<int> classes = ClassLabels(items);
+  const std::vector<int> classes = IndexItems(items).classes;
   NdopResult result;
   auto finish = [&]() {
     result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -144,14 +127,14 @@ NdopResult SolveNdop(const packing::Planner& planner, const std::vector<packing:
 
 int CompatiblePlan(const NdopCertificate& certificate, const std::vector<packing::PackItem>& items,
                    const std::vector<std::string>& arrived, bool use_classes) {
-  const auto index = IndexOf(items);
+  const auto index = IndexItems(items).index;
   std::vector<int> order;
   for (const auto& id : arrived) {
     auto it = index.find(id);
     if (it == index.end()) throw std::invalid_argument("unknown arrived item '" + id + "'");
     order.push_back(it->second);
   }
-  const std::vector<int> classes = ClassLabels(items);
+  const std::vector<int> classes = IndexItems(items).classes;
   for (int p = 0; p < static_cast<int>(certificate.cdgs.size()); ++p) {
     const Cdg& g = certificate.cdgs[p];
     if (!use_classes) {

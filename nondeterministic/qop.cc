@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "geometry/check.h"
+#include "nondeterministic/item_index.h"
 #include "nondeterministic/ndop.h"
 #include "nondeterministic/smallest_container.h"
 
@@ -34,14 +35,9 @@ class QopSearch {
   QopSearch(const packing::Planner& planner, const std::vector<packing::PackItem>& items,
             const QopOptions& options)
       : planner_(planner), items_(items), options_(options), n_(static_cast<int>(items.size())) {
-    std::map<std::string, int> label;
-    for (int k = 0; k < n_; ++k) {
-      if (!index_.emplace(items[k].instance_id, k).second) {
-        throw std::invalid_argument("item instance id '" + items[k].instance_id + "' appears twice");
-      }
-      classes_.push_back(
-          options.use_classes ? label.emplace(items[k].class_tag, static_cast<int>(label.size())).first->second : k);
-    }
+    ItemIndex numbered = IndexItems(items);
+    index_ = std::move(numbered.index);
+    for (int k = 0; k < n_; ++k) classes_.push_back(options.use_classes ? numbered.classes[k] : k);
   }
 
   QopResult Run() {

@@ -10,27 +10,13 @@
 #include <stdexcept>
 
 #include "geometry/check.h"
+#include "nondeterministic/item_index.h"
 #include "nondeterministic/greedy_buffer.h"
 
 namespace packbot::nondeterministic {
 namespace {
 
-struct Order {
-  std::map<std::string, int> index;
-  std::vector<int> classes;  // label per item
-};
-
-Order IndexItems(const std::vector<packing::PackItem>& items) {
-  Order o;
-  std::map<std::string, int> label;
-  for (int k = 0; k < static_cast<int>(items.size()); ++k) {
-    if (!o.index.emplace(items[k].instance_id, k).second) {
-      throw std::invalid_argument("item instance id '" + items[k].instance_id + "' appears twice");
-    }
-    o.classes.push_back(label.emplace(items[k].class_tag, static_cast<int>(label.size())).first->second);
-  }
-  return o;
-}
+using Order = ItemIndex;
 
 std::vector<int> ArrivalIndices(const Order& o, const std::vector<packing::PackItem>& items,
                                 const std::vector<std::string>& arrivals) {
