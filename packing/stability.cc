@@ -414,6 +414,13 @@ void ValidateStabilityOptions(const StabilityOptions& o) {
   if (!std::isfinite(o.hull_simplify_tolerance_m) || o.hull_simplify_tolerance_m < 0.0) {
     fail("hull_simplify_tolerance_m", Str(o.hull_simplify_tolerance_m), "finite and >= 0");
   }
+  if (!std::isfinite(o.disturbance_fraction) || !(o.disturbance_fraction >= 0.0) ||
+      !(o.disturbance_fraction < 1.0)) {
+    fail("disturbance_fraction", Str(o.disturbance_fraction), "in [0, 1) (0: off)");
+  }
+  if (o.disturbance_directions < 1) {
+    fail("disturbance_directions", std::to_string(o.disturbance_directions), ">= 1");
+  }
   if (o.max_raw_contacts_per_pair < 1) {
     fail("max_raw_contacts_per_pair", std::to_string(o.max_raw_contacts_per_pair), ">= 1");
   }
@@ -608,14 +615,43 @@ struct PileStability::Impl {
     model.setMaximumIterations(options.max_lp_iterations);
     // Primal simplex: with a zero objective this is phase 1 only, the fastest on these LPs.
     model.primal();
-    if (model.isProvenOptimal()) {
-      report.stable = true;
-    } else if (model.isProvenPrimalInfeasible()) {
+    if (model.isProvenPrimalInfeasible()) {
       report.reason = "no equilibrium forces (LP infeasible)";
-    } else {
+      return report;
+    }
+    if (!model.isProvenOptimal()) {
       report.reason = "stability LP not solved (Clp status " + std::to_string(model.status()) +
                       "); treated as unstable";
+      return report;
     }
+    if (options.disturbance_fraction > 0.0) {
+      // The same LP with the last body's force rows shifted by the push (contact forces
+      // must cancel gravity and the push; a push at the centre of mass has no torque),
+      // warm-started from the previous solution.
+      int last = n - 1;
+      while (!included[last]) --last;
+      const double a = options.disturbance_fraction;
+      const int directions = options.disturbance_directions;
+      for (int d = 0; d < directions; ++d) {
+        const double angle = 2.0 * std::numbers::pi * d / directions;
+        const double push[2] = {a * std::cos(angle), a * std::sin(angle)};
+        for (int r = 0; r < 2; ++r) {
+          model.setRowLower(block[last] + r, -push[r] - tol);
+          model.setRowUpper(block[last] + r, -push[r] + tol);
+        }
+        model.primal();
+        if (!model.isProvenOptimal()) {
+          std::ostringstream out;
+          out.precision(3);
+          out << BodyName(*all_bodies[last], last) << " is not in equilibrium under a horizontal push of "
+              << a << " x its weight towards (" << std::cos(angle) << ", " << std::sin(angle)
+              << ") (StabilityOptions::disturbance_fraction)";
+          report.reason = out.str();
+          return report;
+        }
+      }
+    }
+    report.stable = true;
     return report;
   }
 

@@ -28,7 +28,13 @@ namespace packbot::packing {
 struct StabilityOptions {
   /// Each item's geometry is scaled by this factor about its centre of mass to find its
   /// contacts (Sec. 2.5). Must be >= 1 (1 finds only exactly touching surfaces).
-  double contact_scale = 1.03;
+  /// The dissertation's 1.03 counts every surface within about 3 % of an item's size as
+  /// touching: on a curved or faceted bottom that is a strip of up to a centimetre around
+  /// the true support, so tipping and rolling items pass. The planner places items exactly
+  /// touching (heightmap drop), so a small scale finds the real supports: with 1.005 the
+  /// share of 10-item all-constraint plans that execute in the simulator went from 0 % to
+  /// 17 % (8 orders, `bench_execution --contact-scale`), for one plan in 8 fewer found.
+  double contact_scale = 1.005;
   /// Edges of the pyramidal friction cone (inscribed in the Coulomb cone, so conservative).
   /// Must be >= 4.
   int friction_cone_edges = 4;
@@ -60,6 +66,21 @@ struct StabilityOptions {
   double equilibrium_tolerance = 1e-6;
   /// Simplex iteration limit; reaching it reports the pile unstable with the reason.
   int max_lp_iterations = 100000;
+
+  // Robustness (beyond the dissertation's static check).
+  /// When > 0, the last body of every check (the item being placed: the body added last, or
+  /// the `CheckWith` item, or the highest index of a `CheckSubset`) must also stay in
+  /// equilibrium under a horizontal push of this fraction of its weight at its centre of
+  /// mass, in each of `disturbance_directions` directions (evenly spaced, starting along
+  /// +x). Static equilibrium alone accepts a box balanced on a peak, a ball on a flat lid
+  /// or a tall thin item on its end; all of these fall at the first knock (the 1 cm release
+  /// drop, a neighbour's placement). A push of fraction a rejects a support whose contact
+  /// polygon is closer than a x (height of the centre of mass above it) to the point below
+  /// the centre of mass, and a ball whose pocket is flatter than atan(a). 0: off (the
+  /// dissertation's check). Must be in [0, 1).
+  double disturbance_fraction = 0.0;
+  /// Number of push directions (>= 1) when disturbance_fraction > 0.
+  int disturbance_directions = 8;
 };
 
 /// Throws std::invalid_argument naming the field and the allowed range when `options` is not
@@ -68,7 +89,8 @@ void ValidateStabilityOptions(const StabilityOptions& options);
 
 /// Result of a stability check.
 struct StabilityReport {
-  /// True when equilibrium forces exist for every body checked.
+  /// True when equilibrium forces exist for every body checked (and, with
+  /// StabilityOptions::disturbance_fraction > 0, for the last body under every push).
   bool stable = false;
   /// Bodies in the check (excluding the container).
   int num_bodies = 0;

@@ -104,6 +104,7 @@ int Run(int argc, char** argv) {
   std::string items_path, containers_path, items_text = "10", container_id, grasp, only, save_dir;
   bool optimize = false, verbose = false, warm_cache = false;
   int orders = 20, threads = 1, candidates = 100, max_faces = 0;
+  double disturbance = 0.0, contact_scale = StabilityOptions{}.contact_scale;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
                  "items.json of the item library (default: the shipped one)");
@@ -117,6 +118,14 @@ int Run(int argc, char** argv) {
   app.add_option("--grasp", grasp,
                  "flat or top-centre (default: top-centre for >= 10 items, else flat)");
   app.add_option("--candidates", candidates, "N: candidates checked per item")
+      ->capture_default_str();
+  app.add_option("--disturbance", disturbance,
+                 "all constraints: the placed item must also resist a horizontal push of this "
+                 "fraction of its weight (StabilityOptions::disturbance_fraction)")
+      ->capture_default_str();
+  app.add_option("--contact-scale", contact_scale,
+                 "all constraints: geometry scale that finds stability contacts "
+                 "(StabilityOptions::contact_scale)")
       ->capture_default_str();
   app.add_option("--only", only, "run one condition only: non-overlap or all");
   app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
@@ -195,6 +204,8 @@ int Run(int argc, char** argv) {
     non_overlap.constraints = ConstraintLevel::kNonOverlap;
     all.constraints = ConstraintLevel::kAll;
     all.arm = std::make_shared<robot::StaubliTx90>();
+    all.stability.disturbance_fraction = disturbance;
+    all.stability.contact_scale = contact_scale;
     ValidatePlannerOptions(non_overlap);
     ValidatePlannerOptions(all);
     if (only.empty() || only == "non-overlap")

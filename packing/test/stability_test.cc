@@ -259,6 +259,42 @@ TEST(PileStabilityTest, BadOptionsThrow) {
   EXPECT_NO_THROW(PileStability(kContainer, options));
 }
 
+// With a disturbance, the item placed last must also resist a horizontal push of a fraction
+// of its weight: a slab 2 cm thick standing on its 2 cm x 10 cm edge, 20 cm tall, tips under
+// a push of 0.2 x its weight across its thin side (1 cm lever at the base vs 0.2 x 10 cm at
+// the centre of mass), while a cube does not; the push is on the last body only.
+TEST(PileStabilityTest, DisturbanceRejectsTallThinItemsAndKeepsWideOnes) {
+  StabilityOptions options;
+  options.disturbance_fraction = 0.2;
+  const PackItem slab = Box("slab", Vector3d(0.02, 0.1, 0.2), 0.5);
+  const PackItem cube = Box("cube", Vector3d(0.1, 0.1, 0.1), 0.5);
+  PileStability plain(kContainer);
+  plain.Add(slab, At(0.25, 0.2, 0.1));
+  EXPECT_TRUE(plain.Check().stable) << plain.Check().reason;
+
+  PileStability robust(kContainer, options);
+  EXPECT_TRUE(robust.CheckWith(cube, At(0.1, 0.1, 0.05)).stable);
+  const StabilityReport tall = robust.CheckWith(slab, At(0.25, 0.2, 0.1));
+  EXPECT_FALSE(tall.stable);
+  EXPECT_NE(tall.reason.find("push of 0.2"), std::string::npos) << tall.reason;
+  EXPECT_NE(tall.reason.find("'slab'"), std::string::npos) << tall.reason;
+  // The same slab under a cube placed last: only the cube is pushed, and the cube rests on
+  // the floor beside it.
+  robust.Add(slab, At(0.25, 0.2, 0.1));
+  robust.Add(cube, At(0.1, 0.1, 0.05));
+  EXPECT_TRUE(robust.Check().stable) << robust.Check().reason;
+  // A friction coefficient below the push cannot hold it either.
+  const PackItem slippery = Box("slippery", Vector3d(0.1, 0.1, 0.05), 0.5, 0.1);
+  PileStability low_friction(kContainer, options);
+  EXPECT_FALSE(low_friction.CheckWith(slippery, At(0.1, 0.1, 0.025)).stable);
+
+  options.disturbance_fraction = 1.0;
+  EXPECT_THROW(PileStability(kContainer, options), std::invalid_argument);
+  options.disturbance_fraction = 0.1;
+  options.disturbance_directions = 0;
+  EXPECT_THROW(PileStability(kContainer, options), std::invalid_argument);
+}
+
 TEST(PileStabilityTest, BadItemsThrow) {
   PileStability pile(kContainer);
   PackItem no_mesh;

@@ -27,9 +27,11 @@ void ValidateOptions(const ExecutionOptions& o) {
   if (!non_negative(o.release_height_m) || o.release_height_m > o.approach_height_m) {
     fail("release_height_m must be in [0, approach_height_m]");
   }
-  if (!std::isfinite(o.descent_speed_m_s) || o.descent_speed_m_s <= 0.0) {
-    fail("descent_speed_m_s must be finite and > 0");
+  if (!std::isfinite(o.descent_speed_m_s) || o.descent_speed_m_s <= 0.0 ||
+      !std::isfinite(o.approach_speed_m_s) || o.approach_speed_m_s <= 0.0) {
+    fail("approach_speed_m_s and descent_speed_m_s must be finite and > 0");
   }
+  if (!non_negative(o.slow_zone_m)) fail("slow_zone_m must be finite and >= 0");
   for (double v : {o.settle_max_time_s, o.settle_linear_m_s, o.settle_angular_rad_s,
                    o.settle_still_time_s, o.translation_tolerance_m, o.rotation_tolerance_rad,
                    o.containment_tolerance_m, o.collision_depth_m, o.collision_push_m,
@@ -118,8 +120,31 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
     world.Attach(id, T_gripper_item_actual.inverse());
     const Eigen::Vector3d target = T_container_gripper_planned.translation() +
                                    Eigen::Vector3d(0, 0, options.release_height_m);
-    const GripperMoveResult move =
-        world.MoveGripperStraight(target, options.descent_speed_m_s, options.guard);
+    // Fast to the top of the slow zone, then slow to the release point; the guard watches
+    // both legs, and the contacts and peak force of both are reported.
+    const double slow_start_z =
+        std::min(target.z() + options.slow_zone_m, T_container_gripper_start.translation().z());
+    GripperMoveResult move = world.MoveGripperStraight(
+        Eigen::Vector3d(target.x(), target.y(), slow_start_z), options.approach_speed_m_s,
+        options.guard);
+    if (move.reached_target) {
+      GripperMoveResult slow =
+          world.MoveGripperStraight(target, options.descent_speed_m_s, options.guard);
+      slow.max_force_n = std::max(slow.max_force_n, move.max_force_n);
+      slow.duration_s += move.duration_s;
+      for (const ContactPair& c : move.contacts) {
+        auto same = [&](const ContactPair& d) { return d.body_a == c.body_a && d.body_b == c.body_b; };
+        auto it = std::find_if(slow.contacts.begin(), slow.contacts.end(), same);
+        if (it == slow.contacts.end()) {
+          slow.contacts.push_back(c);
+        } else {
+          it->num_points += c.num_points;
+          it->min_distance_m = std::min(it->min_distance_m, c.min_distance_m);
+          it->max_impulse_n_s = std::max(it->max_impulse_n_s, c.max_impulse_n_s);
+        }
+      }
+      move = std::move(slow);
+    }
     world.RemoveGripper();  // releases the item if the guard has not
     const Eigen::Isometry3d T_release = world.ItemPose(id);
 

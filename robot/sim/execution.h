@@ -39,7 +39,11 @@ struct ExecutionOptions {
   double approach_height_m = 0.30;
   /// ... and is released this far above it (the seed's 1 cm).
   double release_height_m = 0.01;
-  /// Constant speed of the top-down approach (m/s).
+  /// The top-down approach moves at `approach_speed_m_s` until it is `slow_zone_m` above
+  /// the release point, then at `descent_speed_m_s` (a robot's fast approach and slow
+  /// guarded final descent). Both are constant speeds (m/s).
+  double approach_speed_m_s = 0.30;
+  double slow_zone_m = 0.05;
   double descent_speed_m_s = 0.10;
   /// Guarded move: stop and release early above 20 N.
   GuardedMoveOptions guard;
