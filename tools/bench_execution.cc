@@ -104,7 +104,11 @@ int Run(int argc, char** argv) {
   std::string items_path, containers_path, items_text = "10", container_id, grasp, only, save_dir;
   bool optimize = false, verbose = false, warm_cache = false;
   int orders = 20, threads = 1, candidates = 100, max_faces = 0;
-  double disturbance = 0.0, contact_scale = StabilityOptions{}.contact_scale;
+  // The "all constraints" planner of the closing run: the placed item must resist a push of
+  // 0.1 x its weight, and placements keep 5 mm from their neighbours where they can.
+  double disturbance = 0.1, contact_scale = StabilityOptions{}.contact_scale;
+  double robust_margin = 0.005, robust_weight = 1.0;
+  int robust_steps = 1;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
                  "items.json of the item library (default: the shipped one)");
@@ -126,6 +130,17 @@ int Run(int argc, char** argv) {
   app.add_option("--contact-scale", contact_scale,
                  "all constraints: geometry scale that finds stability contacts "
                  "(StabilityOptions::contact_scale)")
+      ->capture_default_str();
+  app.add_option("--robust-margin", robust_margin,
+                 "all constraints: robust margin delta of eq. 5.6 (m; 0: off), keeping items "
+                 "apart horizontally (PlannerOptions::robust_margin_m)")
+      ->capture_default_str();
+  app.add_option("--robust-weight", robust_weight,
+                 "all constraints: the constant C of eq. 5.6 (PlannerOptions::robust_margin_weight)")
+      ->capture_default_str();
+  app.add_option("--robust-steps", robust_steps,
+                 "all constraints: replans with a smaller margin after a failure, down to 0 "
+                 "(PlannerOptions::robust_margin_steps)")
       ->capture_default_str();
   app.add_option("--only", only, "run one condition only: non-overlap or all");
   app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
@@ -206,6 +221,9 @@ int Run(int argc, char** argv) {
     all.arm = std::make_shared<robot::StaubliTx90>();
     all.stability.disturbance_fraction = disturbance;
     all.stability.contact_scale = contact_scale;
+    all.robust_margin_m = robust_margin;
+    all.robust_margin_weight = robust_weight;
+    all.robust_margin_steps = robust_steps;
     ValidatePlannerOptions(non_overlap);
     ValidatePlannerOptions(all);
     if (only.empty() || only == "non-overlap")
@@ -351,6 +369,12 @@ int Run(int argc, char** argv) {
       "loading collision above %g N or %g mm deep, guarded descent stops above %g N%s\n",
       execution_flags.collision_force_n, execution_flags.collision_depth_m * 1e3, execution_flags.guard_force_n,
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
+  std::printf(
+      "all constraints: stability contacts at scale %g, push %g x weight, robust margin %g mm "
+      "(C %g, %d replan steps); sim friction %g, rolling %g, damping %g/%g\n",
+      contact_scale, disturbance, robust_margin * 1e3, robust_weight, robust_steps,
+      exec.execution.world.friction, exec.execution.world.rolling_friction,
+      exec.execution.world.linear_damping, exec.execution.world.angular_damping);
   std::printf("%-12s %7s %9s %9s %8s %15s   %9s %8s %15s\n", "constraints", "plans", "executed",
               "Success%", "Drop cm", "Horiz.shift cm", "seed: S%", "Drop cm", "Horiz.shift cm");
   struct Totals {

@@ -9,6 +9,11 @@ ExecutionFlags::ExecutionFlags() {
   collision_depth_m = defaults.collision_depth_m;
   collision_force_n = defaults.collision_force_n;
   guard_force_n = defaults.guard.max_force_n;
+  friction = defaults.world.friction;
+  rolling_friction = defaults.world.rolling_friction;
+  spinning_friction = defaults.world.spinning_friction;
+  linear_damping = defaults.world.linear_damping;
+  angular_damping = defaults.world.angular_damping;
 }
 
 void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags) {
@@ -20,6 +25,20 @@ void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags) {
       ->capture_default_str();
   app.add_option("--guard-force-n", flags->guard_force_n,
                  "the guarded descent stops and releases above this force (N)")
+      ->capture_default_str();
+  app.add_option("--friction", flags->friction, "Coulomb friction of every contact")
+      ->capture_default_str();
+  app.add_option("--rolling-friction", flags->rolling_friction,
+                 "rolling friction of items (Bullet's coefficient)")
+      ->capture_default_str();
+  app.add_option("--spinning-friction", flags->spinning_friction,
+                 "spinning friction of items (Bullet's coefficient)")
+      ->capture_default_str();
+  app.add_option("--linear-damping", flags->linear_damping,
+                 "velocity damping of items, per second, in [0, 1]")
+      ->capture_default_str();
+  app.add_option("--angular-damping", flags->angular_damping,
+                 "angular velocity damping of items, per second, in [0, 1]")
       ->capture_default_str();
   app.add_option("--shape", flags->shape, "collision shapes: decomposition, gimpact or hull")
       ->capture_default_str();
@@ -36,6 +55,11 @@ void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* opti
   options->execution.collision_depth_m = flags.collision_depth_m;
   options->execution.collision_force_n = flags.collision_force_n;
   options->execution.guard.max_force_n = flags.guard_force_n;
+  options->execution.world.friction = flags.friction;
+  options->execution.world.rolling_friction = flags.rolling_friction;
+  options->execution.world.spinning_friction = flags.spinning_friction;
+  options->execution.world.linear_damping = flags.linear_damping;
+  options->execution.world.angular_damping = flags.angular_damping;
 }
 
 }  // namespace packbot::tools

@@ -18,6 +18,12 @@ struct ExecutionFlags {
   double collision_force_n;
   /// The guarded descent stops and releases above this force (N).
   double guard_force_n;
+  /// Contact and body parameters of the simulator (robot::sim::SimWorldOptions).
+  double friction;
+  double rolling_friction;
+  double spinning_friction;
+  double linear_damping;
+  double angular_damping;
   /// "decomposition", "gimpact" or "hull".
   std::string shape = "decomposition";
   /// --cache-dir as given ("" for the default).
@@ -26,12 +32,14 @@ struct ExecutionFlags {
   ExecutionFlags();
 };
 
-/// Adds --collision-depth-m, --collision-force-n, --guard-force-n, --shape and --cache-dir.
+/// Adds --collision-depth-m, --collision-force-n, --guard-force-n, --friction,
+/// --rolling-friction, --spinning-friction, --linear-damping, --angular-damping, --shape and
+/// --cache-dir.
 void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags);
 
 /// Sets the shape mode and the thresholds of `options` from `flags` (the cache directory is
 /// left to the caller). Throws std::invalid_argument for an unknown shape or a negative
-/// threshold.
+/// threshold (the world parameters are checked when the simulator starts).
 void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* options);
 
 }  // namespace packbot::tools

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -76,6 +77,9 @@ void ValidateOptions(const ConvexDecompositionOptions& o) {
   }
   if (!std::isfinite(o.volume_weight) || o.volume_weight < 0.0) {
     fail("volume_weight must be finite and >= 0");
+  }
+  if (!std::isfinite(o.cover_tolerance) || o.cover_tolerance <= 0.0) {
+    fail("cover_tolerance must be finite and > 0 (a fraction of the bounding-box diagonal)");
   }
   if (!std::isfinite(o.convex_volume_tolerance) || o.convex_volume_tolerance < 0.0) {
     fail("convex_volume_tolerance must be finite and >= 0");
@@ -303,6 +307,35 @@ std::vector<ConvexHull> ReadCacheFile(const std::filesystem::path& path, const s
   return hulls;
 }
 
+// Adds every vertex of `mesh` that lies more than `tolerance_m` outside all hulls to the
+// hull it is least outside of, and recomputes those hulls.
+void CoverVertices(const geometry::TriangleMesh& mesh, double tolerance_m,
+                   std::vector<ConvexHull>* hulls) {
+  std::vector<std::vector<Eigen::Vector4d>> planes;
+  for (const auto& hull : *hulls) planes.push_back(ConvexHullHalfspaces(hull.vertices_m));
+  std::vector<std::vector<Eigen::Vector3d>> extra(hulls->size());
+  for (const auto& v : mesh.vertices_m) {
+    double best = std::numeric_limits<double>::infinity();
+    size_t best_hull = 0;
+    for (size_t h = 0; h < planes.size() && best > tolerance_m; ++h) {
+      double outside = -std::numeric_limits<double>::infinity();
+      for (const auto& plane : planes[h]) {
+        outside = std::max(outside, plane.head<3>().dot(v) - plane.w());
+        if (outside >= best) break;
+      }
+      if (outside < best) best = outside, best_hull = h;
+    }
+    if (best > tolerance_m) extra[best_hull].push_back(v);
+  }
+  for (size_t h = 0; h < hulls->size(); ++h) {
+    if (extra[h].empty()) continue;
+    std::vector<Eigen::Vector3d> points = (*hulls)[h].vertices_m;
+    points.insert(points.end(), extra[h].begin(), extra[h].end());
+    HullGeometry hull = ComputeHull(points);
+    if (!hull.vertices.empty()) (*hulls)[h].vertices_m = std::move(hull.vertices);
+  }
+}
+
 }  // namespace
 
 std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
@@ -341,8 +374,10 @@ ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
                                 "2-manifold:" + problems);
   }
   ConvexDecomposition result;
+  const double cover_m = options.cover_tolerance * mesh.Bounds().diagonal().norm();
   if (cache_dir.empty()) {
     result.hulls = Decompose(mesh, options);
+    CoverVertices(mesh, cover_m, &result.hulls);
     return result;
   }
   const std::string key = ConvexDecompositionCacheKey(mesh, options);
@@ -350,6 +385,7 @@ ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
   if (std::filesystem::exists(path)) {
     result.hulls = ReadCacheFile(path, key);
     result.from_cache = true;
+    CoverVertices(mesh, cover_m, &result.hulls);
     return result;
   }
   std::error_code error;
@@ -360,6 +396,7 @@ ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
   }
   result.hulls = Decompose(mesh, options);
   WriteCacheFile(path, key, result.hulls);
+  CoverVertices(mesh, cover_m, &result.hulls);
   return result;
 }
 

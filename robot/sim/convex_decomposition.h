@@ -44,6 +44,12 @@ struct ConvexDecompositionOptions {
   /// meshes with more faces are first simplified by vertex clustering (a grid coarse enough
   /// to leave at most this many faces, typically a few millimetres for a hand-sized item).
   int max_input_faces = 1200;
+  /// After HACD (and after reading the cache), every mesh vertex farther than this fraction
+  /// of the bounding-box diagonal outside all pieces is added to the piece it is nearest to,
+  /// so the pieces reach the mesh's extremities (tips and edges that the simplification and
+  /// HACD's per-hull vertex limit cut off, which an item would otherwise rest on or sink
+  /// by). Not part of the cache key: the cache holds HACD's pieces. Must be > 0.
+  double cover_tolerance = 0.005;
 };
 
 /// The pieces and where they came from.
@@ -54,7 +60,8 @@ struct ConvexDecomposition {
 };
 
 /// Decomposes `mesh` (a closed, outward-oriented 2-manifold in its own frame) into convex
-/// hulls whose union approximates the solid. The result is deterministic for identical
+/// hulls whose union approximates the solid and contains every mesh vertex (to within
+/// `cover_tolerance`). The result is deterministic for identical
 /// inputs. With a non-empty `cache_dir` (created if missing), the result is looked up in and
 /// stored to `<cache_dir>/<key>.hulls`, where the key hashes the mesh's vertex and face
 /// bytes, the options and the format version; files are written to a temporary name first

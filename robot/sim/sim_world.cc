@@ -111,6 +111,11 @@ void ValidateOptions(const SimWorldOptions& o) {
       o.spinning_friction < 0.0) {
     fail("rolling_friction and spinning_friction must be finite and >= 0");
   }
+  for (double damping : {o.linear_damping, o.angular_damping}) {
+    if (!std::isfinite(damping) || damping < 0.0 || damping > 1.0) {
+      fail("linear_damping and angular_damping must be in [0, 1]");
+    }
+  }
   if (!std::isfinite(o.restitution) || o.restitution < 0.0 || o.restitution > 1.0) {
     fail("restitution must be in [0, 1]");
   }
@@ -391,6 +396,8 @@ ItemId SimWorld::AddItem(const SimItemSpec& spec, const Eigen::Isometry3d& T_wor
   info.m_restitution = w.body_restitution();
   info.m_rollingFriction = static_cast<btScalar>(w.options.rolling_friction);
   info.m_spinningFriction = static_cast<btScalar>(w.options.spinning_friction);
+  info.m_linearDamping = static_cast<btScalar>(w.options.linear_damping);
+  info.m_angularDamping = static_cast<btScalar>(w.options.angular_damping);
   body->rigid = std::make_unique<btRigidBody>(info);
   body->rigid->setActivationState(DISABLE_DEACTIVATION);
   body->rigid->setUserPointer(body.get());

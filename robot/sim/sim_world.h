@@ -63,10 +63,17 @@ struct SimWorldOptions {
   /// combines them as r_a f_b + r_b f_a, about 1.7 x the value here). Real items deform at
   /// their contacts and resist rolling and turning in place; without it a ball on a flat
   /// floor rolls away after a 1 cm drop and rocking items keep turning. Rolling friction acts
-  /// like a lever of about 1.7 x its value (metres) at each contact, so keep it far below the
-  /// overhangs that should tip (0.001: 1.7 mm).
-  double rolling_friction = 0.001;
+  /// like a lever of about 1.7 x its value (metres) at each contact, so keep it below the
+  /// overhangs that should tip (0.005: 8.5 mm). With 0.001 soft, rounded items (plush toys,
+  /// fruit) rocked onto a neighbouring facet after the drop and settled 1 cm and 0.2 rad off
+  /// their plan; 0.005 took 10-item all-constraint executions from 17 % to 33 % (8 orders).
+  double rolling_friction = 0.005;
   double spinning_friction = 0.01;
+  /// Velocity damping of items (Bullet's per-body damping, fraction of the velocity lost
+  /// per second, in [0, 1]): air drag and the energy real items lose in their contacts.
+  /// PyBullet's defaults (0.04).
+  double linear_damping = 0.04;
+  double angular_damping = 0.04;
   /// Coefficient of restitution of every contact (0: no bounce).
   double restitution = 0.0;
   double gravity_m_s2 = 9.81;
