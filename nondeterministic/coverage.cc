@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -38,7 +39,9 @@ void CheckMaskSize(int num_items, const char* function) {
   }
 }
 
-enum class Outcome { kCovered, kFound, kAborted };
+// kRestart: a level above must redo its search; kRetry: this level must (incremental
+// verification only; neither leaves the verifier).
+enum class Outcome { kCovered, kFound, kAborted, kRestart, kRetry };
 
 // A set of fixed-width keys (words of a bit set) in one flat array, open addressing: about
 // 8 * (width + 2) bytes per key, no allocation per key.
@@ -103,6 +106,10 @@ CoverageResult MakeResult(Outcome outcome, std::vector<int> path, int64_t calls)
     case Outcome::kAborted:
       result.status = CoverageStatus::kCallLimitReached;
       break;
+    case Outcome::kRestart:
+    case Outcome::kRetry:
+      PB_CHECK_MSG(false, "a restart escaped the verifier's top level");
+      break;
   }
   return result;
 }
@@ -114,38 +121,107 @@ class StandardVerifier {
  public:
   StandardVerifier(const std::vector<Cdg>& graphs, int n, const std::vector<int>& items,
                    const CoverageOptions& options)
-      : n_(n), m_(static_cast<int>(graphs.size())), options_(options) {
-    std::vector<char> in_items(n, 0);
-    for (int v : items) in_items[v] = 1;
-    successors_.assign(m_, std::vector<std::vector<int>>(n));
-    indegree_.assign(static_cast<size_t>(m_) * n, 0);
-    degree_.assign(static_cast<size_t>(m_) * n, 0);
-    edges_.assign(m_, 0);
-    for (int g = 0; g < m_; ++g) {
-      for (const auto& [u, v] : graphs[g].Edges()) {
-        if (!in_items[u] || !in_items[v]) continue;
-        successors_[g][u].push_back(v);
-        ++indegree_[Index(g, v)];
-        ++degree_[Index(g, u)];
-        ++degree_[Index(g, v)];
-        ++edges_[g];
-      }
-    }
+      : n_(n), m_(0), options_(options), in_items_(n, 0) {
+    for (int v : items) in_items_[v] = 1;
+    for (const Cdg& graph : graphs) AddGraphArrays(graph);
     items_.assign(n + 2, {});
     graphs_.assign(n + 2, {});
     order_.assign(n + 2, {});
+    pruned_.assign(n + 2, {});
+    covered_states_ = FlatKeySet((static_cast<size_t>(n_) + 63) / 64 + (static_cast<size_t>(m_) + 63) / 64);
     items_[0] = items;
     for (int g = 0; g < m_; ++g) graphs_[0].push_back(g);
     placed_.assign(n, 0);
   }
 
+  /// With an oracle, each uncovered prefix is offered to it first (see
+  /// VerifyCdgCoverageIncremental); without, the search stops there.
+  void SetOracle(const CoverageOracle* oracle) { oracle_ = oracle; }
+
   CoverageResult Run() {
-    const Outcome outcome = Recurse(0);
+    Outcome outcome;
+    if (oracle_ != nullptr && items_[0].empty() && m_ == 0) {
+      // No items and no graphs: only a graph can cover the empty order.
+      ++calls_;
+      std::optional<Cdg> graph = (*oracle_)(path_);
+      outcome = Outcome::kFound;
+      if (graph) {
+        CheckOracleGraph(*graph);
+        AddGraphArrays(*graph);
+        ++graphs_added_;
+        outcome = Outcome::kCovered;
+      }
+    } else {
+      outcome = Recurse(0);
+    }
     return MakeResult(outcome, path_, calls_);
   }
 
+  int graphs_added() const { return graphs_added_; }
+
  private:
   size_t Index(int g, int v) const { return static_cast<size_t>(g) * n_ + v; }
+
+  // Appends graph m_ (restricted to the items) to the counters.
+  void AddGraphArrays(const Cdg& graph) {
+    const int g = m_++;
+    successors_.emplace_back(n_);
+    indegree_.resize(static_cast<size_t>(m_) * n_, 0);
+    degree_.resize(static_cast<size_t>(m_) * n_, 0);
+    edges_.push_back(0);
+    for (const auto& [u, v] : graph.Edges()) {
+      if (!in_items_[u] || !in_items_[v]) continue;
+      successors_[g][u].push_back(v);
+      ++indegree_[Index(g, v)];
+      ++degree_[Index(g, u)];
+      ++degree_[Index(g, v)];
+      ++edges_[g];
+    }
+  }
+
+  void CheckOracleGraph(const Cdg& graph) const {
+    if (graph.num_items() != n_) {
+      throw std::invalid_argument("VerifyCdgCoverageIncremental: the oracle returned a graph on " +
+                                  std::to_string(graph.num_items()) + " items, expected " +
+                                  std::to_string(n_));
+    }
+  }
+
+  // The prefix path_ (depth items) plus the uncovered item path_.back() is offered to the
+  // oracle. A graph it returns joins the search as if it had been there from the start: it
+  // is added to the compatible graphs of every active level, with the prefix's roots
+  // removed level by level. Returns false when the oracle has none. When a level above
+  // pruned an item as a singleton that is not one in the new graph, that level's pruning
+  // is void: restart_depth_ is set to the shallowest such level, which redoes its search.
+  bool AskOracle(int depth) {
+    std::optional<Cdg> graph = (*oracle_)(path_);
+    if (!graph) return false;
+    CheckOracleGraph(*graph);
+    const int g = m_;
+    AddGraphArrays(*graph);
+    ++graphs_added_;
+    restart_depth_ = -1;
+    for (int level = 0; level <= depth; ++level) {
+      if (restart_depth_ < 0) {
+        for (int u : pruned_[level]) {
+          if (degree_[Index(g, u)] != 0) {
+            restart_depth_ = level;
+            break;
+          }
+        }
+      }
+      graphs_[level].push_back(g);
+      const int v = path_[level];
+      if (indegree_[Index(g, v)] != 0) {
+        throw std::invalid_argument(
+            "VerifyCdgCoverageIncremental: the oracle's graph is not compatible with the prefix "
+            "it was asked for (item " + std::to_string(v) + " has an earlier predecessor)");
+      }
+      if (level < depth) RemoveRoot(g, v);
+    }
+    path_.pop_back();
+    return true;
+  }
 
   void RemoveRoot(int g, int v) {
     for (int w : successors_[g][v]) {
@@ -195,8 +271,17 @@ class StandardVerifier {
   }
 
   Outcome Expand(int depth, const std::vector<int>& items, const std::vector<int>& graphs) {
+    while (true) {
+      const Outcome outcome = ExpandOnce(depth, items, graphs);
+      if (outcome != Outcome::kRetry) return outcome;
+    }
+  }
+
+  Outcome ExpandOnce(int depth, const std::vector<int>& items, const std::vector<int>& graphs) {
+    pruned_[depth].clear();
     // Base case 1: an item that is a root of no graph starts a counterexample.
-    for (int v : items) {
+    for (size_t i = 0; i < items.size(); ++i) {
+      const int v = items[i];
       bool root_somewhere = false;
       for (int g : graphs) {
         if (indegree_[Index(g, v)] == 0) {
@@ -206,7 +291,11 @@ class StandardVerifier {
       }
       if (!root_somewhere) {
         path_.push_back(v);
-        return Outcome::kFound;
+        if (oracle_ == nullptr || !AskOracle(depth)) return Outcome::kFound;
+        if (restart_depth_ >= 0 && restart_depth_ < depth) return Outcome::kRestart;
+        restart_depth_ = -1;
+        // v is a root of the new graph now; `graphs` (this level's list) has grown.
+        return Outcome::kRetry;
       }
     }
     // Base case 2: a graph without edges is compatible with every order of the rest.
@@ -216,6 +305,7 @@ class StandardVerifier {
     // Singleton pruning and root-count ordering.
     std::vector<int>& order = order_[depth];
     order.clear();
+    pruned_[depth].clear();
     for (int v : items) {
       if (options_.prune_singletons) {
         bool singleton_everywhere = true;
@@ -225,7 +315,10 @@ class StandardVerifier {
             break;
           }
         }
-        if (singleton_everywhere) continue;
+        if (singleton_everywhere) {
+          pruned_[depth].push_back(v);
+          continue;
+        }
       }
       order.push_back(v);
     }
@@ -240,7 +333,9 @@ class StandardVerifier {
       std::sort(keyed.begin(), keyed.end());
       for (size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
     }
-    for (int v : order) {
+    // `order` is only read here: a restart below returns before it is rebuilt.
+    for (size_t i = 0; i < order.size(); ++i) {
+      const int v = order[i];
       std::vector<int>& child_graphs = graphs_[depth + 1];
       child_graphs.clear();
       for (int g : graphs) {
@@ -258,6 +353,14 @@ class StandardVerifier {
       placed_[v] = 0;
       // Deeper levels write only at depth + 2 and beyond: the child list is intact.
       for (int g : graphs_[depth + 1]) RestoreRoot(g, v);
+      if (outcome == Outcome::kRestart) {
+        path_.pop_back();
+        if (restart_depth_ < depth) return Outcome::kRestart;
+        // This level pruned an item the new graph constrains: search it again, new graph
+        // included (the subtrees already searched stay covered; they are searched again).
+        restart_depth_ = -1;
+        return Outcome::kRetry;
+      }
       if (outcome != Outcome::kCovered) return outcome;
       path_.pop_back();
     }
@@ -274,11 +377,15 @@ class StandardVerifier {
   std::vector<std::vector<int>> items_;   // per depth: unassigned items
   std::vector<std::vector<int>> graphs_;  // per depth: graphs compatible with the prefix
   std::vector<std::vector<int>> order_;   // per depth: items to branch on, in order
+  std::vector<std::vector<int>> pruned_;  // per depth: items pruned as singletons
   std::vector<int> path_;
   std::vector<char> placed_;  // items of path_
-  FlatKeySet covered_states_{(static_cast<size_t>(n_) + 63) / 64 +
-                             (static_cast<size_t>(m_) + 63) / 64};
+  std::vector<char> in_items_;
+  FlatKeySet covered_states_{1};
   int64_t calls_ = 0;
+  const CoverageOracle* oracle_ = nullptr;
+  int graphs_added_ = 0;
+  int restart_depth_ = -1;
 };
 
 // Bit masks of predecessors and neighbours of each item in each graph, restricted to a universe.
@@ -671,6 +778,24 @@ CoverageResult VerifyCdgCoverageOfItems(const std::vector<Cdg>& graphs, int num_
   if (EmptyAndUncovered(items.size(), graphs)) return EmptyOrderUncovered();
   StandardVerifier verifier(graphs, num_items, items, options);
   return verifier.Run();
+}
+
+IncrementalCoverageResult VerifyCdgCoverageIncremental(const std::vector<Cdg>& graphs,
+                                                       int num_items,
+                                                       const CoverageOracle& oracle,
+                                                       const CoverageOptions& options) {
+  CheckGraphs(graphs, num_items, "VerifyCdgCoverageIncremental");
+  PB_CHECK_MSG(static_cast<bool>(oracle), "VerifyCdgCoverageIncremental needs an oracle");
+  std::vector<int> items(num_items);
+  for (int v = 0; v < num_items; ++v) items[v] = v;
+  CoverageOptions incremental = options;
+  incremental.memoize_covered_states = false;
+  StandardVerifier verifier(graphs, num_items, items, incremental);
+  verifier.SetOracle(&oracle);
+  IncrementalCoverageResult result;
+  result.coverage = verifier.Run();
+  result.graphs_added = verifier.graphs_added();
+  return result;
 }
 
 CoverageResult VerifyCdgCoverage(const std::vector<Cdg>& graphs, int num_items,

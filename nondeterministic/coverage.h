@@ -10,6 +10,8 @@
 // worst case (Fig. 3.6a), so a call limit can stop it.
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "nondeterministic/cdg.h"
@@ -83,6 +85,38 @@ CoverageResult VerifyCdgCoverage(const std::vector<Cdg>& graphs, int num_items,
 CoverageResult VerifyCdgCoverageOfItems(const std::vector<Cdg>& graphs, int num_items,
                                         const std::vector<int>& items,
                                         const CoverageOptions& options = {});
+
+/// An oracle for incremental verification: given an uncovered arrival prefix (distinct
+/// items), a graph compatible with it (e.g. the CDG of a plan that starts with it), or
+/// nullopt when there is none.
+using CoverageOracle = std::function<std::optional<Cdg>(const std::vector<int>& prefix)>;
+
+struct IncrementalCoverageResult {
+  /// kCovered: every order is compatible with one of the initial graphs or of those the
+  /// oracle returned; kCounterexample: the oracle had no graph for `counterexample`.
+  CoverageResult coverage;
+  /// Graphs the oracle returned, in the order it returned them.
+  int graphs_added = 0;
+};
+
+/// Alg. 6's loop around Alg. 5 with the search resumed instead of restarted (not in the
+/// dissertation): Alg. 6 reruns Verify-CDG-Coverage from scratch after every new plan, so
+/// it searches the covered part of the order tree once per plan; here the search calls
+/// `oracle` where it finds an uncovered prefix, adds the graph it returns to the graphs
+/// compatible with every level of the current prefix, and goes on from there. The subtrees
+/// already searched stay covered (a graph only adds compatible orders), so each part of the
+/// tree is searched about once. A level that pruned an item as a singleton (line 3) that the
+/// new graph constrains searches its subtree again. kCovered means every order is
+/// compatible with one of the graphs (initial and added); kCounterexample means no graph is
+/// compatible with any order starting with `counterexample`, the prefix the oracle had no
+/// graph for. Alg. 6 asks for the same kind of prefixes, though not always the same ones.
+/// options.memoize_covered_states is not used (the state keys grow with the graphs).
+/// @throws std::invalid_argument for mismatched graphs, or when the oracle returns a graph
+///   on another number of items or one not compatible with the prefix it was asked for.
+IncrementalCoverageResult VerifyCdgCoverageIncremental(const std::vector<Cdg>& graphs,
+                                                       int num_items,
+                                                       const CoverageOracle& oracle,
+                                                       const CoverageOptions& options = {});
 
 /// Alg. 9, Verify-CDG-Coverage-Eq: `item_classes[v]` is the class label (any int) of item v;
 /// arrival orders are sequences of class labels. A graph is compatible with such a sequence if

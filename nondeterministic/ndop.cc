@@ -58,6 +58,41 @@ NdopResult SolveNdop(const packing::Planner& planner, const std::vector<packing:
     result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   };
+  if (options.incremental && !options.use_classes && options.buffer_size == 0) {
+    bool capped = false;
+    const CoverageOracle oracle = [&](const std::vector<int>& counterexample) -> std::optional<Cdg> {
+      if (static_cast<int>(result.certificate.plans.size()) >= options.max_plans) {
+        capped = true;
+        return std::nullopt;
+      }
+      std::vector<std::string> ids;
+      for (int v : counterexample) ids.push_back(items[v].instance_id);
+      result.failed_prefix = ids;
+      ++result.planner_calls;
+      const packing::PlannerResult planned = planner.OfflinePack(items, {}, {}, ids);
+      if (!planned.success) return std::nullopt;
+      Cdg cdg = CdgOfPlan(planned.plan, items, planner.options());
+      result.certificate.plans.push_back(planned.plan);
+      result.certificate.cdgs.push_back(cdg);
+      return cdg;
+    };
+    const IncrementalCoverageResult cov =
+        VerifyCdgCoverageIncremental(result.certificate.cdgs, n, oracle, options.coverage);
+    result.coverage_calls = cov.coverage.recursive_calls;
+    if (cov.coverage.covered()) {
+      result.success = true;
+      result.failed_prefix.clear();
+    } else if (cov.coverage.status == CoverageStatus::kCallLimitReached) {
+      result.failure = "coverage verification reached its call limit";
+    } else if (capped) {
+      result.failure = "more than " + std::to_string(options.max_plans) + " plans needed";
+    } else {
+      std::string text;
+      for (const auto& id : result.failed_prefix) text += (text.empty() ? "" : ", ") + id;
+      result.failure = "no plan starts with the arrivals " + text;
+    }
+    return finish();
+  }
   while (true) {
     const CoverageResult cov = Verify(result.certificate.cdgs, n, classes, options);
     result.coverage_calls += cov.recursive_calls;

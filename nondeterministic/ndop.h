@@ -31,6 +31,9 @@ struct NdopOptions {
   int buffer_size = 0;
   /// The loop of Alg. 6 stops with failure after this many plans (Sec. 3.4.3).
   int max_plans = 200;
+  /// Without classes and buffer: resume the coverage search after each new plan
+  /// (VerifyCdgCoverageIncremental) instead of rerunning it from scratch as Alg. 6 does.
+  bool incremental = true;
   CoverageOptions coverage;
 };
 

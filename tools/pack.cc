@@ -57,6 +57,7 @@ int Run(int argc, char** argv) {
   bool optimize = false, demo = false, given_order = false, no_fallback = false, check = false;
   int candidates = 100, top_poses = 4;
   double yaw_step_deg = 45, yaw_range_deg = 360, xy_step_m = 0.01, dc_weight = 0, robust_m = 0;
+  double robust_weight = PlannerOptions{}.robust_margin_weight, disturbance = 0;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
   app.add_option("--containers", containers_path, "container catalog JSON (default: the shipped one)");
   app.add_option("--order", order_text, "comma-separated item ids");
@@ -76,6 +77,13 @@ int Run(int argc, char** argv) {
   app.add_flag("--no-fallback", no_fallback, "disable the 5D fallback");
   app.add_option("--dc-weight", dc_weight, "weight of the dependency-count heuristic")->capture_default_str();
   app.add_option("--robust-margin", robust_m, "delta (m) of the robust margin term, eq. 5.6")
+      ->capture_default_str();
+  app.add_option("--robust-weight", robust_weight, "the constant C of eq. 5.6 (1 with --robust-margin "
+                 "0.005 is what bench_execution uses)")
+      ->capture_default_str();
+  app.add_option("--disturbance", disturbance,
+                 "the placed item must also resist a horizontal push of this fraction of its "
+                 "weight (0.1 for plans that survive execution; 0: static equilibrium only)")
       ->capture_default_str();
   app.add_flag("--check", check, "re-check the plan step by step with the independent checker");
   app.add_option("--out", out_path, "write the plan JSON here");
@@ -115,6 +123,8 @@ int Run(int argc, char** argv) {
     options.fallback = !no_fallback;
     options.dependency_weight = dc_weight;
     options.robust_margin_m = robust_m;
+    options.robust_margin_weight = robust_weight;
+    options.stability.disturbance_fraction = disturbance;
     if (arm_name == "tx90") {
       options.arm = std::make_shared<robot::StaubliTx90>();
     } else if (arm_name == "ur5e") {

@@ -27,9 +27,15 @@ constexpr char kDescription[] = R"(simulate --plan plan.json [options]
 
 Executes a packing plan (the "packing-plan/1" JSON that `pack --out` writes) in a Bullet
 physics simulation, the way the dissertation's Sec. 2.5.4 does: each item in turn is held by
-the 2 cm vacuum tool, lowered top-down from 30 cm above its planned pose, released 1 cm above
-it (earlier if the guarded move feels more than 20 N) and left to settle for up to 20 s
-simulated. Items are solid with the plan's masses (uniform density), friction 0.7.
+the 2 cm vacuum tool, lowered top-down from 30 cm above its planned pose (at 0.3 m/s, the
+last 5 cm at 0.1 m/s), released 1 cm above it (earlier if the guarded move feels more than
+20 N) and left to settle for up to 20 s simulated. Items are solid with the plan's masses
+(uniform density), friction 0.7, rolling friction 0.005 and PyBullet's damping (0.04); the
+--friction, --rolling-friction, --spinning-friction and --*-damping flags change them.
+
+Plans from `pack --robust-margin 0.005 --robust-weight 1 --disturbance 0.1` keep a few
+millimetres from their neighbours and reject placements a small knock would topple; they
+execute far more often than plans that are only statically stable (see bench_execution).
 
   simulate --plan plan.json                      the table and the verdict on stdout
   simulate --plan plan.json --report r.json      also the full report as JSON

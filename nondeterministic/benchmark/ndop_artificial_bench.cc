@@ -4,16 +4,20 @@
 // depends on every earlier item of the plan), each edge kept with probability p. Prints, per
 // dependency model, verifier variant and n: oracle calls (plans) and total verification time.
 //
-//   bazel run -c opt //nondeterministic/benchmark:ndop_artificial_bench -- [cap_s] [max_n] [seed]
+//   bazel run -c opt //nondeterministic/benchmark:ndop_artificial_bench -- [cap_s] [max_n] [seed] [variant]
 //
+// variant (optional) runs only the variant of that name, e.g. "incremental".
 // cap_s (default 20) bounds each (model, variant, n) cell like the seed's 10-minute cap
-// (cap_s = 600); a variant stops growing n after its first timeout.
+// (cap_s = 600); a variant stops growing n after its first timeout. "incremental" resumes
+// one coverage search across oracle calls (VerifyCdgCoverageIncremental) where Alg. 6 as
+// printed ("standard") verifies from scratch after each.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -29,6 +33,7 @@ struct Variant {
   int buffer = 0;       // k
   int classes = 0;      // 0: all items distinct
   bool memoize = false;
+  bool incremental = false;  // VerifyCdgCoverageIncremental instead of Alg. 6's restarts
 };
 
 struct Cell {
@@ -68,6 +73,22 @@ Cell RunNdop(const Variant& variant, int n, double p, double cap_s, uint64_t see
   std::vector<Cdg> graphs;
   Cell cell;
   const auto start = std::chrono::steady_clock::now();
+  if (variant.incremental) {
+    // One resumed search; the oracle is timed with it (it only draws a random graph).
+    const CoverageOracle oracle = [&](const std::vector<int>& prefix) -> std::optional<Cdg> {
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > cap_s) {
+        cell.timed_out = true;
+        return std::nullopt;
+      }
+      ++cell.oracle_calls;
+      return ArtificialPlanCdg(prefix, n, p, rng);
+    };
+    const IncrementalCoverageResult r = VerifyCdgCoverageIncremental({}, n, oracle, options);
+    cell.verify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cell.recursive_calls = r.coverage.recursive_calls;
+    if (r.coverage.status == CoverageStatus::kCallLimitReached) cell.timed_out = true;
+    return cell;
+  }
   while (true) {
     const auto t0 = std::chrono::steady_clock::now();
     CoverageResult r;
@@ -97,15 +118,25 @@ int Main(int argc, char** argv) {
   const double cap_s = argc > 1 ? std::atof(argv[1]) : 20.0;
   const int max_n = argc > 2 ? std::atoi(argv[2]) : 12;
   const uint64_t seed = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1;
+  const std::string only = argc > 4 ? argv[4] : "";
   if (cap_s <= 0 || max_n < 1) {
-    std::fprintf(stderr, "usage: ndop_artificial_bench [cap_s > 0] [max_n >= 1] [seed]\n");
+    std::fprintf(stderr,
+                 "usage: ndop_artificial_bench [cap_s > 0] [max_n >= 1] [seed] [variant]\n");
     return 2;
   }
   const std::vector<Variant> variants = {
-      {"standard", 0, 0, false}, {"standard+memo", 0, 0, true}, {"buffer k=1", 1, 0, false},
+      {"standard", 0, 0, false}, {"standard+memo", 0, 0, true},
+      {"incremental", 0, 0, false, true}, {"buffer k=1", 1, 0, false},
       {"buffer k=2", 2, 0, false}, {"buffer k=3", 3, 0, false}, {"equiv 2", 0, 2, false},
       {"equiv 3", 0, 3, false},   {"equiv 4", 0, 4, false},
   };
+  if (!only.empty() && std::none_of(variants.begin(), variants.end(),
+                                     [&](const Variant& v) { return v.name == only; })) {
+    std::string names;
+    for (const Variant& v : variants) names += " '" + v.name + "'";
+    std::fprintf(stderr, "unknown variant '%s'; the variants are%s\n", only.c_str(), names.c_str());
+    return 2;
+  }
   std::printf("Fig. 3.14, artificial oracle; cap %.0f s per cell, seed %llu\n", cap_s,
               static_cast<unsigned long long>(seed));
   std::printf("%-22s %-14s %3s %12s %12s %14s\n", "model", "variant", "n", "oracle_calls",
@@ -113,6 +144,7 @@ int Main(int argc, char** argv) {
   for (const auto& [model, p] : {std::pair<const char*, double>{"(a) fully dependent", 1.0},
                                  std::pair<const char*, double>{"(b) 50% dependencies", 0.5}}) {
     for (const Variant& variant : variants) {
+      if (!only.empty() && variant.name != only) continue;
       for (int n = 2; n <= max_n; ++n) {
         const Cell cell = RunNdop(variant, n, p, cap_s, seed * 1000 + n);
         std::printf("%-22s %-14s %3d %12lld %12.4f %14lld%s\n", model, variant.name.c_str(), n,

@@ -2,6 +2,8 @@
 // enumeration, and every counterexample it returns is really uncovered. 300 cases per property
 // by default; PACKBOT_PROPERTY_CASES=N runs N.
 
+#include <algorithm>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -88,6 +90,113 @@ TEST(CoveragePropertyTest, StandardAgreesWithBruteForce) {
   // The generator must exercise both answers.
   EXPECT_GT(covered, cases / 10);
   EXPECT_LT(covered, cases - cases / 10);
+}
+
+// A random oracle for the incremental verifier: a DAG that starts with the asked prefix
+// (the prefix in order, then a random order of the rest, forward edges kept with a random
+// probability), or, with probability `refuse`, none.
+struct RandomPrefixOracle {
+  int n;
+  double refuse;
+  std::mt19937_64* rng;
+  std::vector<std::vector<int>> asked;
+
+  std::optional<Cdg> operator()(const std::vector<int>& prefix) {
+    asked.push_back(prefix);
+    if (std::bernoulli_distribution(refuse)(*rng)) return std::nullopt;
+    std::vector<int> order = prefix;
+    std::vector<char> used(n, 0);
+    for (int v : prefix) used[v] = 1;
+    std::vector<int> rest;
+    for (int v = 0; v < n; ++v) {
+      if (!used[v]) rest.push_back(v);
+    }
+    std::shuffle(rest.begin(), rest.end(), *rng);
+    order.insert(order.end(), rest.begin(), rest.end());
+    const double p = std::uniform_real_distribution<double>(0.1, 1.0)(*rng);
+    std::vector<std::pair<int, int>> edges;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (std::bernoulli_distribution(p)(*rng)) edges.emplace_back(order[i], order[j]);
+      }
+    }
+    return Cdg(n, edges);
+  }
+};
+
+// Incremental verification: "covered" means the initial graphs and the oracle's cover every
+// order (brute force), and a counterexample is a prefix the oracle refused that none of them
+// covers; every graph the oracle gave is compatible with the prefix it was asked for.
+TEST(CoveragePropertyTest, IncrementalAgreesWithBruteForce) {
+  std::mt19937_64 rng(20190602);
+  const int cases = PropertyCases(kDefaultCases);
+  int covered = 0, refused = 0;
+  for (int t = 0; t < cases; ++t) {
+    const Case c = RandomCase(rng, 6);
+    for (const CoverageOptions& options : AllOptions()) {
+      for (double refuse : {0.0, 0.1}) {
+        std::vector<Cdg> all = c.graphs;
+        RandomPrefixOracle random{c.n, refuse, &rng, {}};
+        const CoverageOracle oracle = [&](const std::vector<int>& prefix) {
+          std::optional<Cdg> g = random(prefix);
+          if (g) all.push_back(*g);
+          return g;
+        };
+        const IncrementalCoverageResult r =
+            VerifyCdgCoverageIncremental(c.graphs, c.n, oracle, options);
+        ASSERT_EQ(r.graphs_added, static_cast<int>(all.size() - c.graphs.size()));
+        for (size_t g = c.graphs.size(); g < all.size(); ++g) {
+          ASSERT_TRUE(all[g].CompatiblePrefix(random.asked[g - c.graphs.size()])) << "case " << t;
+        }
+        if (r.coverage.covered()) {
+          ++covered;
+          ASSERT_TRUE(BruteForceCoverage(all, c.n).covered) << "case " << t << " " << Describe(all);
+        } else {
+          ++refused;
+          ASSERT_EQ(r.coverage.status, CoverageStatus::kCounterexample);
+          ASSERT_EQ(r.coverage.counterexample, random.asked.back());
+          ASSERT_TRUE(PrefixUncovered(all, c.n, r.coverage.counterexample))
+              << "case " << t << " " << Describe(all);
+        }
+      }
+    }
+  }
+  EXPECT_GT(covered, 0);
+  EXPECT_GT(refused, 0);
+}
+
+// With a fully dependent oracle (chains) every order needs its own graph: n! of them, each
+// asked for once.
+TEST(CoveragePropertyTest, IncrementalNeedsOneChainPerOrder) {
+  for (int n = 1; n <= 6; ++n) {
+    int asked = 0;
+    const CoverageOracle chain = [&](const std::vector<int>& prefix) -> std::optional<Cdg> {
+      ++asked;
+      std::vector<int> order = prefix;
+      for (int v = 0; v < n; ++v) {
+        if (std::find(order.begin(), order.end(), v) == order.end()) order.push_back(v);
+      }
+      std::vector<std::pair<int, int>> edges;
+      for (int i = 0; i + 1 < n; ++i) edges.emplace_back(order[i], order[i + 1]);
+      return Cdg(n, edges);
+    };
+    const IncrementalCoverageResult r = VerifyCdgCoverageIncremental({}, n, chain);
+    ASSERT_TRUE(r.coverage.covered());
+    int factorial = 1;
+    for (int k = 2; k <= n; ++k) factorial *= k;
+    EXPECT_EQ(r.graphs_added, factorial) << "n=" << n;
+    EXPECT_EQ(asked, factorial);
+  }
+  // No items: the oracle is asked for the empty order.
+  const CoverageOracle none = [](const std::vector<int>&) -> std::optional<Cdg> { return std::nullopt; };
+  EXPECT_EQ(VerifyCdgCoverageIncremental({}, 0, none).coverage.status, CoverageStatus::kCounterexample);
+  const CoverageOracle empty = [](const std::vector<int>&) -> std::optional<Cdg> { return Cdg(0); };
+  EXPECT_TRUE(VerifyCdgCoverageIncremental({}, 0, empty).coverage.covered());
+  // A graph that does not start with the prefix is an error.
+  const CoverageOracle wrong = [](const std::vector<int>& prefix) -> std::optional<Cdg> {
+    return Cdg(2, {{1 - prefix[0], prefix[0]}});
+  };
+  EXPECT_THROW(VerifyCdgCoverageIncremental({}, 2, wrong), std::invalid_argument);
 }
 
 TEST(CoveragePropertyTest, EquivalenceClassesAgreeWithBruteForce) {

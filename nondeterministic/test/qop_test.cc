@@ -112,6 +112,34 @@ TEST(Qop, ABufferLetsOnePlanServeTheStack) {
   EXPECT_EQ(e.actions[2].packed.size(), 3u);  // the last arrival releases the whole stack
 }
 
+// k = 1 (Alg. 12) on the stack: brute force over all 3! orders, each replayed through the
+// policy and re-checked; holding one item never needs more plans than holding none.
+TEST(Qop, ABufferOfOneServesEveryOrderOfAStack) {
+  const std::vector<PackItem> items = Column();
+  const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());
+  QopOptions one;
+  one.buffer_size = 1;
+  const QopResult r = SolveQop(planner, items, one);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_NO_THROW(ValidateQopPolicy(r.policy, 3));
+  ExpectEveryOrderPasses(r.policy, items, planner);
+  const QopResult unbuffered = SolveQop(planner, items);
+  ASSERT_TRUE(unbuffered.success) << unbuffered.failure;
+  EXPECT_LE(r.planner_calls, unbuffered.planner_calls);
+  // The buffer never holds more than one item in any order.
+  for (const auto& order : std::vector<std::vector<std::string>>{
+           {"s0", "s1", "s2"}, {"s2", "s1", "s0"}, {"s1", "s2", "s0"}}) {
+    const Execution e = ExecuteQopPolicy(r.policy, items, order);
+    ASSERT_TRUE(e.ok) << e.error;
+    int held = 0;
+    for (const auto& a : e.actions) {
+      held += 1 - static_cast<int>(a.packed.size());
+      EXPECT_LE(held, 1);
+    }
+    EXPECT_EQ(held, 0);
+  }
+}
+
 TEST(Qop, TheNodeCapFailsCleanly) {
   const std::vector<PackItem> items = Column();
   const packing::Planner planner(Box("column", {0.1, 0.1, 0.2}), Fast());

@@ -6,7 +6,7 @@ library="$2"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 [ "$("$itemgen" --list | wc -l)" -ge 90 ] || fail "--list shows fewer than 90 items"
-"$itemgen" --help | grep -q "dims_source" || fail "--help does not document items.json"
+grep -q "dims_source" <<<"$("$itemgen" --help)" || fail "--help does not document items.json"
 
 a="$("$itemgen" --library "$library" --sample 20 --items 3-5 --seed 4)"
 b="$("$itemgen" --library "$library" --sample 20 --items 3-5 --seed 4)"

@@ -42,5 +42,5 @@ set +e
 "$meshinfo" "$sample" --resolution-m -1 > /dev/null 2>&1; [ $? -eq 2 ] || fail "bad flag value"
 "$meshinfo" --no-such-flag > /dev/null 2>&1; [ $? -eq 2 ] || fail "unknown flag"
 set -e
-"$meshinfo" --help | grep -q "Exit status" || fail "--help does not explain exit codes"
+grep -q "Exit status" <<<"$("$meshinfo" --help)" || fail "--help does not explain exit codes"
 echo "meshinfo CLI: all checks passed"

@@ -8,8 +8,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 order=ycb_004_sugar_box,ycb_009_gelatin_box,ycb_036_wood_block
 t="$TEST_TMPDIR"
 
-"$ndop" --help | grep -q -- "--verify" || fail "ndop --help does not list --verify"
-"$qop" --help | grep -q -- "--arrivals" || fail "qop --help does not list --arrivals"
+grep -q -- "--verify" <<<"$("$ndop" --help)" || fail "ndop --help does not list --verify"
+grep -q -- "--arrivals" <<<"$("$qop" --help)" || fail "qop --help does not list --arrivals"
 
 for tool in ndop qop; do
   bin="${!tool}"

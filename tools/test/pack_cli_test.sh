@@ -4,7 +4,7 @@ set -euo pipefail
 pack="$1"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$pack" --help | grep -q -- "--optimize-container" || fail "--help does not list --optimize-container"
+grep -q -- "--optimize-container" <<<"$("$pack" --help)" || fail "--help does not list --optimize-container"
 
 out="$("$pack" --demo --out "$TEST_TMPDIR/plan.json" --png-dir "$TEST_TMPDIR/png" --check 2> "$TEST_TMPDIR/err")" ||
   fail "--demo did not find a plan: $out $(cat "$TEST_TMPDIR/err")"

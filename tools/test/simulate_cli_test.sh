@@ -8,7 +8,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp="$TEST_TMPDIR"
 cache="$tmp/hulls"
 
-"$simulate" --help | grep -q "Exit status" || fail "--help does not document the exit status"
+grep -q "Exit status" <<<"$("$simulate" --help)" || fail "--help does not document the exit status"
 
 "$pack" --demo --out "$tmp/plan.json" > "$tmp/pack.out" 2> "$tmp/pack.err" ||
   fail "pack --demo failed: $(cat "$tmp/pack.err")"
