@@ -28,13 +28,15 @@ namespace packbot::packing {
 struct StabilityOptions {
   /// Each item's geometry is scaled by this factor about its centre of mass to find its
   /// contacts (Sec. 2.5). Must be >= 1 (1 finds only exactly touching surfaces).
-  /// The dissertation's 1.03 counts every surface within about 3 % of an item's size as
-  /// touching: on a curved or faceted bottom that is a strip of up to a centimetre around
-  /// the true support, so tipping and rolling items pass. The planner places items exactly
-  /// touching (heightmap drop), so a small scale finds the real supports: with 1.005 the
-  /// share of 10-item all-constraint plans that execute in the simulator went from 0 % to
-  /// 17 % (8 orders, `bench_execution --contact-scale`), for one plan in 8 fewer found.
-  double contact_scale = 1.005;
+  /// The dissertation's 1.03 (the default) counts every surface within about 3 % of an
+  /// item's size as touching: on a curved or faceted bottom that is a strip of up to a
+  /// centimetre around the true support, so some items that tip, rock or roll pass. The
+  /// planner places items exactly touching (heightmap drop), so a small scale finds the real
+  /// supports: with 1.005 the share of 10-item all-constraint plans that execute in the
+  /// simulator went from 0 % to 17 % (8 orders, `bench_execution --contact-scale`), but
+  /// fewer orders get a plan (Table 2.1, HM all constraints: 88 % instead of 95 %). Plans
+  /// meant for execution: 1.005 (what bench_execution uses).
+  double contact_scale = 1.03;
   /// Edges of the pyramidal friction cone (inscribed in the Coulomb cone, so conservative).
   /// Must be >= 4.
   int friction_cone_edges = 4;

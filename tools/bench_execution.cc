@@ -104,9 +104,10 @@ int Run(int argc, char** argv) {
   std::string items_path, containers_path, items_text = "10", container_id, grasp, only, save_dir;
   bool optimize = false, verbose = false, warm_cache = false;
   int orders = 20, threads = 1, candidates = 100, max_faces = 0;
-  // The "all constraints" planner of the closing run: the placed item must resist a push of
-  // 0.1 x its weight, and placements keep 5 mm from their neighbours where they can.
-  double disturbance = 0.1, contact_scale = StabilityOptions{}.contact_scale;
+  // The "all constraints" planner of the closing run: supports from geometry scaled 1.005
+  // (not 1.03), the placed item must resist a push of 0.1 x its weight, and placements keep
+  // 5 mm from their neighbours where they can.
+  double disturbance = 0.1, contact_scale = 1.005;
   double robust_margin = 0.005, robust_weight = 1.0;
   int robust_steps = 1;
   std::uint64_t seed = 1;

@@ -58,6 +58,7 @@ int Run(int argc, char** argv) {
   int candidates = 100, top_poses = 4;
   double yaw_step_deg = 45, yaw_range_deg = 360, xy_step_m = 0.01, dc_weight = 0, robust_m = 0;
   double robust_weight = PlannerOptions{}.robust_margin_weight, disturbance = 0;
+  double contact_scale = StabilityOptions{}.contact_scale;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
   app.add_option("--containers", containers_path, "container catalog JSON (default: the shipped one)");
   app.add_option("--order", order_text, "comma-separated item ids");
@@ -80,6 +81,10 @@ int Run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--robust-weight", robust_weight, "the constant C of eq. 5.6 (1 with --robust-margin "
                  "0.005 is what bench_execution uses)")
+      ->capture_default_str();
+  app.add_option("--contact-scale", contact_scale,
+                 "stability contacts from geometry scaled by this (1.005 for plans that survive "
+                 "execution: fewer plans, but no items resting on near-misses)")
       ->capture_default_str();
   app.add_option("--disturbance", disturbance,
                  "the placed item must also resist a horizontal push of this fraction of its "
@@ -125,6 +130,7 @@ int Run(int argc, char** argv) {
     options.robust_margin_m = robust_m;
     options.robust_margin_weight = robust_weight;
     options.stability.disturbance_fraction = disturbance;
+    options.stability.contact_scale = contact_scale;
     if (arm_name == "tx90") {
       options.arm = std::make_shared<robot::StaubliTx90>();
     } else if (arm_name == "ur5e") {
