@@ -99,17 +99,6 @@ struct Row {
   }
 };
 
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) {
-    pool.emplace_back([&] {
-      for (int k = next++; k < n; k = next++) fn(k);
-    });
-  }
-  for (auto& th : pool) th.join();
-}
-
 // Planner options whose progress callback throws TimeCap after `cap_s` from now.
 packing::PlannerOptions WithCap(packing::PlannerOptions o, double cap_s) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap_s));
@@ -136,7 +125,7 @@ std::vector<ItemSet> VerifiedSets(const packing::ItemLibrary& library, packing::
   for (int batch = 0; static_cast<int>(out.size()) < count && drawn < static_cast<int>(ids.size()); ++batch) {
     const int need = std::min(count - static_cast<int>(out.size()), static_cast<int>(ids.size()) - drawn);
     std::vector<std::optional<ItemSet>> fresh(need);
-    ParallelFor(need, threads, [&](int k) {
+    tools::ParallelFor(need, threads, [&](int k) {
       ItemSet set;
       set.items = packing::LoadOrder(library, ids[drawn + k]);
       const auto choice = packing::PackSmallestContainer(set.items, arc, options);
@@ -306,7 +295,7 @@ int Run(int argc, char** argv) {
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
-      ParallelFor(static_cast<int>(list.size()), threads,
+      tools::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunNdop(list[k], arc, options, NdopOptions{}, cap_s); });
       PrintRow(r.label, row, r.seed31);
       std::map<std::string, int> boxes, offline;
@@ -324,7 +313,7 @@ int Run(int argc, char** argv) {
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
-      ParallelFor(static_cast<int>(list.size()), threads,
+      tools::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunQop(list[k], largest, options, cap_s); });
       PrintRow(r.label, row, r.seed32);
     }
@@ -344,7 +333,7 @@ int Run(int argc, char** argv) {
       nd.use_classes = classes;
       Row row;
       row.outcomes.resize(list.size());
-      ParallelFor(static_cast<int>(list.size()), threads,
+      tools::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunNdop(list[k], {list[k].offline_box}, options, nd, cap_s); });
       std::printf("  %-24s oracle calls mean %6.2f max %4d  success %5.1f%%  time mean %7.2f s   [seed %s]%s\n",
                   classes ? "with equivalence classes" : "without (distinct items)", row.MeanCalls(), row.MaxCalls(),
@@ -363,7 +352,7 @@ int Run(int argc, char** argv) {
         nd.buffer_size = k;
         Row row;
         row.outcomes.resize(list.size());
-        ParallelFor(static_cast<int>(list.size()), threads,
+        tools::ParallelFor(static_cast<int>(list.size()), threads,
                     [&](int j) { row.outcomes[j] = RunNdop(list[j], {list[j].offline_box}, options, nd, cap_s); });
         std::printf("  %2s items, k = %d: oracle calls mean %6.2f max %4d  success %5.1f%%  time mean %7.2f s%s\n",
                     r.label, k, row.MeanCalls(), row.MaxCalls(), row.Success(), row.MeanTime(),

@@ -83,18 +83,6 @@ struct Row {
   }
 };
 
-// Runs fn(k) for k in [0, n) on `threads` threads; fn must be thread-safe.
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) {
-    pool.emplace_back([&] {
-      for (int k = next++; k < n; k = next++) fn(k);
-    });
-  }
-  for (auto& th : pool) th.join();
-}
-
 PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp) {
   PlannerOptions o;
   o.heuristic = h;
@@ -222,7 +210,7 @@ int Run(int argc, char** argv) {
       drawn += need;
       std::vector<std::map<Heuristic, Outcome>> results(fresh.size());
       std::vector<std::vector<PackItem>> loaded(fresh.size());
-      ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
+      tools::ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
         loaded[k] = LoadOrder(library, fresh[k]);
         double volume = 0;
         for (const auto& item : loaded[k]) volume += item.volume_m3;
@@ -270,7 +258,7 @@ int Run(int argc, char** argv) {
       std::map<Heuristic, Row> all;
       for (Heuristic h : heuristics) {
         std::vector<Outcome> out(n);
-        ParallelFor(n, threads, [&](int k) {
+        tools::ParallelFor(n, threads, [&](int k) {
           out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre));
         });
         for (const auto& o : out) all[h].Add(o);
@@ -278,7 +266,7 @@ int Run(int argc, char** argv) {
       Row gls;
       if (!no_gls) {
         std::vector<Outcome> out(n);
-        ParallelFor(n, threads, [&](int k) {
+        tools::ParallelFor(n, threads, [&](int k) {
           GlsOptions g;
           g.restarts = gls_restarts;
           g.time_cap_per_restart_s = gls_cap_s;
@@ -347,7 +335,7 @@ int Run(int argc, char** argv) {
       std::printf("\nTable 2.2: HM, all constraints, ours [seed]\n");
       for (const auto& c : configs) {
         std::vector<Outcome> out(n);
-        ParallelFor(n, threads, [&](int k) {
+        tools::ParallelFor(n, threads, [&](int k) {
           PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre);
           o.orientations.yaw_step_rad = c.dr;
           o.fallback_step_rad = c.dr;
@@ -383,7 +371,7 @@ int Run(int argc, char** argv) {
       std::vector<std::vector<std::string>> fresh(all_ids.begin() + drawn, all_ids.end());
       drawn += need;
       std::vector<char> ok(fresh.size(), 0);
-      ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
+      tools::ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
         const auto items = LoadOrder(library, fresh[k]);
         for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
           if (Planner(largest, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches)).Pack(items).success) {
@@ -401,7 +389,7 @@ int Run(int argc, char** argv) {
                 ids.size(), drawn, largest.id.c_str(), arc.size());
     for (ConstraintLevel level : {ConstraintLevel::kNonOverlap, ConstraintLevel::kAll}) {
       std::vector<Outcome> out(ids.size());
-      ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
+      tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
         const auto items = LoadOrder(library, ids[k]);
         const auto t0 = Clock::now();
         const ContainerChoice choice =

@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by the command-line tools in tools/.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,5 +15,9 @@ std::string ResolveUserPath(const std::string& path);
 /// The ids of a comma-separated list ("a,b,,c" -> a, b, c): empty entries are dropped, ids
 /// are not trimmed.
 std::vector<std::string> SplitIds(const std::string& text);
+
+/// Runs fn(k) for every k in [0, n) on max(1, threads) threads, each taking the next k as it
+/// finishes one; fn must be thread-safe. Returns when all are done.
+void ParallelFor(int n, int threads, const std::function<void(int)>& fn);
 
 }  // namespace packbot::tools
