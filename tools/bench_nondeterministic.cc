@@ -63,7 +63,21 @@ struct Outcome {
   double time_s = 0.0;
   int planner_calls = 0;
   std::string container;
+  std::string cause;  // on failure: why, in one of the categories Causes() counts
+  int prefix_length = 0;  // on "no plan" failures: arrivals before the one no plan served
 };
+
+// A solver's failure message reduced to a category the note can count.
+std::string CauseOf(const std::string& failure) {
+  if (failure.rfind("no plan", 0) == 0) return "no plan for an arrival prefix";
+  if (failure.find("plans needed") != std::string::npos || failure.find("planner calls needed") != std::string::npos ||
+      failure.find("node cap") != std::string::npos) {
+    return "plan/node cap";
+  }
+  if (failure.find("call limit") != std::string::npos) return "verifier call limit";
+  if (failure.find("time limit") != std::string::npos) return "time cap";
+  return failure.empty() ? "other" : failure;
+}
 
 struct Row {
   std::vector<Outcome> outcomes;
@@ -91,6 +105,23 @@ struct Row {
     int c = 0;
     for (const auto& o : outcomes) c = std::max(c, o.planner_calls);
     return c;
+  }
+  // "3 no plan for an arrival prefix (mean prefix 2.3), 1 time cap", or "" without failures.
+  std::string Causes() const {
+    std::map<std::string, int> count;
+    int no_plan = 0, prefix = 0;
+    for (const auto& o : outcomes) {
+      if (o.success) continue;
+      ++count[o.cause];
+      if (o.cause == "no plan for an arrival prefix") ++no_plan, prefix += o.prefix_length;
+    }
+    std::string text;
+    for (const auto& [cause, c] : count) {
+      char mean[64] = "";
+      if (cause == "no plan for an arrival prefix") std::snprintf(mean, sizeof(mean), " (mean prefix %.1f)", 1.0 * prefix / no_plan);
+      text += (text.empty() ? "" : ", ") + std::to_string(c) + " " + cause + mean;
+    }
+    return text;
   }
   int TimedOut() const {
     int c = 0;
@@ -151,11 +182,16 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
     o.success = choice.container.has_value();
     o.planner_calls = choice.planner_calls;
     o.container = choice.container ? choice.container->id : "none";
+    if (!o.success) {
+      o.cause = CauseOf(choice.result.failure);
+      o.prefix_length = static_cast<int>(choice.result.failed_prefix.size());
+    }
   } catch (const TimeCap&) {
     o.timed_out = true;
   }
   o.time_s = Since(t0);
   if (o.time_s > cap_s) o.success = false, o.timed_out = true;
+  if (o.timed_out) o.cause = "time cap";
   return o;
 }
 
@@ -171,11 +207,21 @@ Outcome RunQop(const ItemSet& set, const packing::ContainerSpec& box, const pack
     o.success = r.success;
     o.planner_calls = r.planner_calls;
     o.timed_out = !r.success && r.failure.find("time limit") != std::string::npos;
+    if (!r.success) {
+      o.cause = CauseOf(r.failure);
+      o.prefix_length = static_cast<int>(r.failed_prefix.size());
+    }
   } catch (const TimeCap&) {
     o.timed_out = true;
   }
   o.time_s = Since(t0);
+  if (o.timed_out) o.cause = "time cap";
   return o;
+}
+
+void PrintCauses(const Row& row) {
+  const std::string causes = row.Causes();
+  if (!causes.empty()) std::printf("         failures: %s\n", causes.c_str());
 }
 
 void PrintRow(const char* label, const Row& row, const char* seed) {
@@ -184,6 +230,7 @@ void PrintRow(const char* label, const Row& row, const char* seed) {
                 row.MaxTime(), row.MeanCalls(), row.MaxCalls());
   std::printf("  %-6s %4zu  %s   [%s]%s\n", label, row.outcomes.size(), ours, seed,
               row.TimedOut() ? (" (" + std::to_string(row.TimedOut()) + " past the cap)").c_str() : "");
+  PrintCauses(row);
 }
 
 int Run(int argc, char** argv) {
@@ -339,6 +386,7 @@ int Run(int argc, char** argv) {
                   classes ? "with equivalence classes" : "without (distinct items)", row.MeanCalls(), row.MaxCalls(),
                   row.Success(), row.MeanTime(), classes ? "1.65 / 7" : "14.45 / 239",
                   row.TimedOut() ? (" (" + std::to_string(row.TimedOut()) + " past the cap)").c_str() : "");
+      PrintCauses(row);
     }
   }
   if (want("3.16")) {
@@ -357,6 +405,7 @@ int Run(int argc, char** argv) {
         std::printf("  %2s items, k = %d: oracle calls mean %6.2f max %4d  success %5.1f%%  time mean %7.2f s%s\n",
                     r.label, k, row.MeanCalls(), row.MaxCalls(), row.Success(), row.MeanTime(),
                     row.TimedOut() ? (" (" + std::to_string(row.TimedOut()) + " past the cap)").c_str() : "");
+        PrintCauses(row);
       }
     }
   }
