@@ -98,6 +98,8 @@ struct Product {
   std::vector<std::pair<double, double>> stable_roll_pitch;
   std::vector<VacuumGrasp> grasps;
   std::unique_ptr<geometry::ItemHeightmapper> mapper;
+  // Every orientation that fits the box was dropped for want of a grasp.
+  bool all_ungraspable = false;
 };
 
 // The pile while a plan is being built.
@@ -162,9 +164,27 @@ struct Planner::Impl {
     if (options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches) {
       product->grasps = ComputeVacuumGrasps(*item.mesh, options.cup);
     }
+    const bool any = !product->orientations.empty();
+    DropUngraspable(item, *product, &product->orientations);
+    product->all_ungraspable = any && product->orientations.empty();
     times->orientations_s += Seconds(t0);
     std::lock_guard<std::mutex> lock(mutex);
     return products.emplace(item.item_id, std::move(product)).first->second;
+  }
+
+  // Drops the orientations in which the gripper has no grasp on `item`, so that the N
+  // candidates checked per item (Alg. 3) are not spent on poses that fail the grasp check at
+  // every position: both grasp modes depend on the item's rotation only (top-centre: the
+  // oriented top map; flat patches: cup tilt and centre-of-mass offset).
+  void DropUngraspable(const PackItem& item, const Product& product, std::vector<ItemOrientation>* orientations) const {
+    if (options.constraints == ConstraintLevel::kNonOverlap) return;
+    std::erase_if(*orientations, [&](const ItemOrientation& o) {
+      const Eigen::Isometry3d T = geometry::PlacementPose(o.maps, 0, 0, 0.0);
+      if (options.grasp_mode == GraspMode::kTopCentre) {
+        return !TopCentreGrasp(o.maps, T, options.cup.cup_radius_m).has_value();
+      }
+      return CompatibleGrasps(product.grasps, T, item.com_mesh_m, options.grasp_selection).empty();
+    });
   }
 
   // Robot-feasibility and stability of one placement (ConstraintLevel::kAll); on success the
@@ -313,9 +333,13 @@ struct Planner::Impl {
                const std::vector<ItemOrientation>& orientations, double robust_delta_m,
                RejectionCounts* counts, StageTimes* times) const {
     if (orientations.empty()) {
-      // No searched orientation fits the box's inner size at all.
+      // No searched orientation fits the box's inner size, or none can be grasped.
       ++counts->positions;
-      ++counts->containment;
+      if (product.all_ungraspable) {
+        ++counts->no_grasp;
+      } else {
+        ++counts->containment;
+      }
       return false;
     }
     auto t0 = Clock::now();
@@ -444,7 +468,8 @@ struct Planner::Impl {
             perturbed.emplace_back(roll + a * options.fallback_step_rad, pitch + b * options.fallback_step_rad);
           }
           const auto t0 = Clock::now();
-          const auto orientations = ComputeOrientations(items[k], perturbed, options.orientations);
+          auto orientations = ComputeOrientations(items[k], perturbed, options.orientations);
+          DropUngraspable(items[k], *product[k], &orientations);
           result.times.orientations_s += Seconds(t0);
           if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
                       &result.rejections[items[k].instance_id], &result.times)) {

@@ -65,6 +65,7 @@ struct Outcome {
   std::string container;
   std::string cause;  // on failure: why, in one of the categories Causes() counts
   int prefix_length = 0;  // on "no plan" failures: arrivals before the one no plan served
+  std::string message;    // on failure: the solver's own message (printed by --verbose)
 };
 
 // A solver's failure message reduced to a category the note can count.
@@ -184,6 +185,9 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
     o.container = choice.container ? choice.container->id : "none";
     if (!o.success) {
       o.cause = CauseOf(choice.result.failure);
+      o.message = choice.result.failure + " (last box tried: " +
+                  (choice.tried.empty() ? std::string("none, the items' volume exceeds every box") : choice.tried.back()) +
+                  ")";
       o.prefix_length = static_cast<int>(choice.result.failed_prefix.size());
     }
   } catch (const TimeCap&) {
@@ -191,7 +195,7 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
   }
   o.time_s = Since(t0);
   if (o.time_s > cap_s) o.success = false, o.timed_out = true;
-  if (o.timed_out) o.cause = "time cap";
+  if (o.timed_out) o.cause = "time cap", o.message = "past the time cap";
   return o;
 }
 
@@ -209,19 +213,31 @@ Outcome RunQop(const ItemSet& set, const packing::ContainerSpec& box, const pack
     o.timed_out = !r.success && r.failure.find("time limit") != std::string::npos;
     if (!r.success) {
       o.cause = CauseOf(r.failure);
+      o.message = r.failure;
       o.prefix_length = static_cast<int>(r.failed_prefix.size());
     }
   } catch (const TimeCap&) {
     o.timed_out = true;
   }
   o.time_s = Since(t0);
-  if (o.timed_out) o.cause = "time cap";
+  if (o.timed_out) o.cause = "time cap", o.message = "past the time cap";
   return o;
 }
 
 void PrintCauses(const Row& row) {
   const std::string causes = row.Causes();
   if (!causes.empty()) std::printf("         failures: %s\n", causes.c_str());
+}
+
+// --verbose: every failed set with its items and the solver's message.
+template <typename Sets>
+void PrintFailures(const Row& row, const Sets& list) {
+  for (size_t k = 0; k < row.outcomes.size(); ++k) {
+    if (row.outcomes[k].success) continue;
+    std::string ids;
+    for (const auto& item : list[k].items) ids += (ids.empty() ? "" : " ") + item.instance_id;
+    std::printf("         set %zu [%s]: %s\n", k, ids.c_str(), row.outcomes[k].message.c_str());
+  }
 }
 
 void PrintRow(const char* label, const Row& row, const char* seed) {
@@ -241,7 +257,8 @@ int Run(int argc, char** argv) {
   double cap_s = 120.0;
   uint64_t seed = 1;
   SolverSettings s;
-  bool no_fallback = false;
+  bool no_fallback = false, verbose = false;
+  std::string row_filter = "2-5,5,10";
   app.add_option("--items", items_path, "items.json")->capture_default_str();
   app.add_option("--containers", containers_path, "container catalog")->capture_default_str();
   app.add_option("--tables", tables, "comma-separated: 3.1, 3.2, 3.15, 3.16")->capture_default_str();
@@ -256,7 +273,10 @@ int Run(int argc, char** argv) {
   app.add_option("--top-poses", s.top_poses, "planar-stable poses per item")->capture_default_str();
   app.add_option("--dc-weight", s.dependency_weight, "dependency-count heuristic weight (Sec. 3.4.1)")
       ->capture_default_str();
+  app.add_option("--rows", row_filter, "Tables 3.1, 3.2 and Fig. 3.16: comma-separated item-count rows")
+      ->capture_default_str();
   app.add_flag("--no-fallback", no_fallback, "disable the planner's 5D fallback");
+  app.add_flag("--verbose", verbose, "print every failed set: its items and the solver's message");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -264,10 +284,27 @@ int Run(int argc, char** argv) {
   }
   s.fallback = !no_fallback;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they finish
-  auto want = [&](const char* t) {
-    const std::string key = std::string(",") + tables + ",";
-    return key.find(std::string(",") + t + ",") != std::string::npos;
+  auto listed = [](const std::string& list, const std::string& t) {
+    return ("," + list + ",").find("," + t + ",") != std::string::npos;
   };
+  auto want = [&](const char* t) { return listed(tables, t); };
+  {
+    std::string rest = tables + ",", unknown;
+    for (size_t at = 0; (at = rest.find(',')) != std::string::npos; rest.erase(0, at + 1)) {
+      const std::string t = rest.substr(0, at);
+      if (!t.empty() && t != "3.1" && t != "3.2" && t != "3.15" && t != "3.16") unknown += " " + t;
+    }
+    rest = row_filter + ",";
+    for (size_t at = 0; (at = rest.find(',')) != std::string::npos; rest.erase(0, at + 1)) {
+      const std::string t = rest.substr(0, at);
+      if (!t.empty() && t != "2-5" && t != "5" && t != "10") unknown += " " + t;
+    }
+    if (!unknown.empty()) {
+      std::cerr << "bench_nondeterministic: unknown table or row:" << unknown
+                << " (tables are 3.1, 3.2, 3.15, 3.16; rows are 2-5, 5, 10)\n";
+      return 2;
+    }
+  }
   if (sets < 1 || threads < 1 || !(cap_s > 0)) {
     std::cerr << "bench_nondeterministic: --sets and --threads must be >= 1 and --cap-s > 0\n";
     return 2;
@@ -339,12 +376,14 @@ int Run(int argc, char** argv) {
     std::printf("  %-6s %4s  %-9s %-23s %-12s   [seed: success, time mean / max s, calls mean / max]\n", "Items",
                 "Sets", "Success%", "Time mean / max (s)", "Calls");
     for (const auto& r : rows) {
+      if (!listed(row_filter, r.label)) continue;
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
       tools::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunNdop(list[k], arc, options, NdopOptions{}, cap_s); });
       PrintRow(r.label, row, r.seed31);
+      if (verbose) PrintFailures(row, list);
       std::map<std::string, int> boxes, offline;
       for (size_t k = 0; k < list.size(); ++k) ++boxes[row.outcomes[k].container], ++offline[list[k].offline_box.id];
       std::printf("         boxes (NDOP / offline):");
@@ -357,12 +396,14 @@ int Run(int argc, char** argv) {
     std::printf("  %-6s %4s  %-9s %-23s %-12s   [seed: success, time mean / max s, calls mean / max]\n", "Items",
                 "Sets", "Success%", "Time mean / max (s)", "Calls");
     for (const auto& r : rows) {
+      if (!listed(row_filter, r.label)) continue;
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
       tools::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunQop(list[k], largest, options, cap_s); });
       PrintRow(r.label, row, r.seed32);
+      if (verbose) PrintFailures(row, list);
     }
   }
   if (want("3.15")) {
@@ -387,12 +428,14 @@ int Run(int argc, char** argv) {
                   row.Success(), row.MeanTime(), classes ? "1.65 / 7" : "14.45 / 239",
                   row.TimedOut() ? (" (" + std::to_string(row.TimedOut()) + " past the cap)").c_str() : "");
       PrintCauses(row);
+      if (verbose) PrintFailures(row, list);
     }
   }
   if (want("3.16")) {
     std::printf("\nFig. 3.16: buffered NDOP, in the cheapest box with an offline plan, ours [seed: calls fall to ~1 "
                 "and success rises with k]\n");
     for (const auto& r : rows) {
+      if (!listed(row_filter, r.label)) continue;
       if (r.min_items == 2) continue;
       const auto& list = sets_for(r);
       for (int k = 0; k <= 3; ++k) {
@@ -406,6 +449,7 @@ int Run(int argc, char** argv) {
                     r.label, k, row.MeanCalls(), row.MaxCalls(), row.Success(), row.MeanTime(),
                     row.TimedOut() ? (" (" + std::to_string(row.TimedOut()) + " past the cap)").c_str() : "");
         PrintCauses(row);
+        if (verbose) PrintFailures(row, list);
       }
     }
   }
