@@ -131,6 +131,49 @@ TEST(Planner, StabilityRejectsAPlateOnABall) {
   EXPECT_GT(t.plan.placements[1].T_container_item.translation().z(), 0.05);  // on the ball
 }
 
+// A square frame of four bars, `side_m` across, lying in the xy plane.
+geometry::TriangleMesh Frame(double side_m, double bar_m, double thick_m) {
+  geometry::TriangleMesh out;
+  const double c = 0.5 * (side_m - bar_m);
+  const std::vector<std::pair<Vector3d, Vector3d>> bars = {
+      {{side_m, bar_m, thick_m}, {0, c, 0}},
+      {{side_m, bar_m, thick_m}, {0, -c, 0}},
+      {{bar_m, side_m - 2 * bar_m, thick_m}, {c, 0, 0}},
+      {{bar_m, side_m - 2 * bar_m, thick_m}, {-c, 0, 0}}};
+  for (const auto& [size, at] : bars) {
+    const auto bar = geometry::MakeBox(size).Transformed(Eigen::Isometry3d(Eigen::Translation3d(at)));
+    const int base = static_cast<int>(out.vertices_m.size());
+    out.vertices_m.insert(out.vertices_m.end(), bar.vertices_m.begin(), bar.vertices_m.end());
+    for (const auto& f : bar.faces) out.faces.push_back(f + Eigen::Vector3i::Constant(base));
+  }
+  return out;
+}
+
+TEST(Planner, UngraspablePosesDoNotUseUpTheCandidatesChecked) {
+  // Lying flat (the lowest, best-scored pose) a frame has nothing under the top-centre cup;
+  // on its edge it has. With only 5 candidates checked and no fallback, the planner must
+  // still find the standing pose, which it can only do by skipping the flat one.
+  const std::vector<PackItem> items = {MakePackItem("frame", Frame(0.10, 0.015, 0.03), 0.1)};
+  PlannerOptions o = Fast();
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.fallback = false;
+  o.max_checked_candidates = 5;
+  o.orientations.top_stable_poses = 6;  // flat both ways, then the four edges
+  const Planner planner(Box("b", {0.20, 0.20, 0.15}), o);
+  const PlannerResult r = planner.Pack(items);
+  ASSERT_TRUE(r.success) << (r.plan.unplaced.empty() ? "" : r.plan.unplaced[0].reason);
+  // Standing: the frame's 10 cm side is vertical.
+  const Vector3d normal = r.plan.placements[0].T_container_item.linear() * Vector3d::UnitZ();
+  EXPECT_LT(std::abs(normal.z()), 0.1) << normal.transpose();
+  ExpectValid(r, items, o, planner);
+  // Non-overlap needs no grasp: the flat pose wins.
+  PlannerOptions loose = o;
+  loose.constraints = ConstraintLevel::kNonOverlap;
+  const PlannerResult t = Planner(Box("b", {0.20, 0.20, 0.15}), loose).Pack(items);
+  ASSERT_TRUE(t.success);
+  EXPECT_GT(std::abs((t.plan.placements[0].T_container_item.linear() * Vector3d::UnitZ()).z()), 0.9);
+}
+
 TEST(Planner, OfflinePackKeepsFixedItemsAndReusesPriorPoses) {
   std::vector<PackItem> items;
   for (int k = 0; k < 4; ++k) {
