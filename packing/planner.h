@@ -79,7 +79,8 @@ struct PlannerOptions {
   OrientationOptions orientations;
   CandidateOptions candidates;
   /// N of Alg. 3: how many of the best-ranked candidates are checked per item and
-  /// orientation set.
+  /// orientation set. Orientations in which the gripper has no grasp (with
+  /// ConstraintLevel::kAll) are dropped before ranking, so they never use up N.
   int max_checked_candidates = 100;
   /// Sequence by non-increasing bounding-box volume (Sec. 2.3.1); otherwise the given order.
   bool sort_by_volume = true;
