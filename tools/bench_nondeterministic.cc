@@ -288,17 +288,18 @@ int Run(int argc, char** argv) {
     return ("," + list + ",").find("," + t + ",") != std::string::npos;
   };
   auto want = [&](const char* t) { return listed(tables, t); };
+  // The comma-separated entries of `list` that are not in `allowed`, each after a space.
+  auto unknown_in = [](const std::string& list, const std::vector<std::string>& allowed) {
+    std::string rest = list + ",", unknown;
+    for (size_t at = 0; (at = rest.find(',')) != std::string::npos; rest.erase(0, at + 1)) {
+      const std::string t = rest.substr(0, at);
+      if (!t.empty() && std::find(allowed.begin(), allowed.end(), t) == allowed.end()) unknown += " " + t;
+    }
+    return unknown;
+  };
   {
-    std::string rest = tables + ",", unknown;
-    for (size_t at = 0; (at = rest.find(',')) != std::string::npos; rest.erase(0, at + 1)) {
-      const std::string t = rest.substr(0, at);
-      if (!t.empty() && t != "3.1" && t != "3.2" && t != "3.15" && t != "3.16") unknown += " " + t;
-    }
-    rest = row_filter + ",";
-    for (size_t at = 0; (at = rest.find(',')) != std::string::npos; rest.erase(0, at + 1)) {
-      const std::string t = rest.substr(0, at);
-      if (!t.empty() && t != "2-5" && t != "5" && t != "10") unknown += " " + t;
-    }
+    const std::string unknown =
+        unknown_in(tables, {"3.1", "3.2", "3.15", "3.16"}) + unknown_in(row_filter, {"2-5", "5", "10"});
     if (!unknown.empty()) {
       std::cerr << "bench_nondeterministic: unknown table or row:" << unknown
                 << " (tables are 3.1, 3.2, 3.15, 3.16; rows are 2-5, 5, 10)\n";
