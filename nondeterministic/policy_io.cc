@@ -37,6 +37,7 @@ std::string QopPolicyToJson(const QopPolicyFile& file) {
     n["follow_plan"] = node.follow_plan;
     n["relabel"] = Json::array();
     for (const auto& [a, b] : node.relabel) n["relabel"].push_back({ids.at(a), ids.at(b)});
+    n["continue_at"] = node.continue_at;
     j["nodes"].push_back(n);
   }
   j["stats"] = internal::StatsToJson(file.stats);
@@ -104,6 +105,8 @@ QopPolicyFile ParseQopPolicy(const std::string& text, const std::string& source)
       if (!relabel[r].is_array() || relabel[r].size() != 2) internal::Bad(source, at, "must be a pair [item, plan item]");
       node.relabel.emplace_back(item(relabel[r][0], at), item(relabel[r][1], at));
     }
+    // Optional: policies written before nodes were merged have no merged nodes.
+    if (n.contains("continue_at")) node.continue_at = internal::IntField(n, "continue_at", source, where);
     file.policy.nodes.push_back(node);
   }
   try {

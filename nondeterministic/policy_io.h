@@ -8,10 +8,11 @@
 //   "plans": [<"packing-plan/1" object>, ...],
 //   "cdgs": [[["before", "after"], ...], ...],
 //   "nodes": [{"parent": -1, "arrival": null, "packed": [], "children": [1, 2],
-//              "follow_plan": -1, "relabel": []},
+//              "follow_plan": -1, "relabel": [], "continue_at": -1},
 //             {"parent": 0, "arrival": "id",
 //              "packed": [{"item": "id", "T_container_item": {...}, "grasp": {"T_item_gripper": {...}}}],
-//              "children": [], "follow_plan": 0, "relabel": [["id", "plan id"]]}, ...],
+//              "children": [], "follow_plan": 0, "relabel": [["id", "plan id"]],
+//              "continue_at": -1}, ...],          (optional; -1, or the node a merged node goes on at)
 //   "stats": {"planner_calls": n, "time_s": t, "nodes": m} }
 
 #include <map>

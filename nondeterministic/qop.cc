@@ -246,9 +246,14 @@ class QopSearch {
       for (int t = 0; t < n_; ++t) {
         if (v.to_plan[t] != t) leaf.relabel.emplace_back(t, v.to_plan[t]);
       }
+      Remember(node);
       return true;
     }
     PB_CHECK_MSG(!all_arrived, "no plan is a leaf once every item arrived");
+    if (const int same = FindSameState(); same >= 0) {
+      result_.policy.nodes[node].continue_at = same;
+      return true;
+    }
     // Branch on every possible next arrival: items, or classes (their first unarrived item).
     std::vector<int> branches;
     for (int a = 0; a < n_; ++a) {
@@ -287,7 +292,41 @@ class QopSearch {
       arrived_[a] = 0;
       if (!ok) return false;
     }
+    Remember(node);
     return true;
+  }
+
+  // The cell state of the node being expanded: which items arrived and which are packed
+  // (the key), and the packed placements by item.
+  std::string StateKey() const {
+    std::string key(arrived_.begin(), arrived_.end());
+    key.append(packed_.begin(), packed_.end());
+    return key;
+  }
+  std::vector<QopPlacement> PackedByItem() const {
+    std::vector<QopPlacement> by_item = packed_placements_;
+    std::sort(by_item.begin(), by_item.end(), [](const QopPlacement& x, const QopPlacement& y) { return x.item < y.item; });
+    return by_item;
+  }
+
+  // A finished node (its subtree solved) whose state is the current one, or -1.
+  int FindSameState() const {
+    if (!options_.merge_states) return -1;
+    const auto it = finished_.find(StateKey());
+    if (it == finished_.end()) return -1;
+    const std::vector<QopPlacement> here = PackedByItem();
+    for (const auto& [node, placed] : it->second) {
+      bool same = true;
+      for (size_t j = 0; j < placed.size() && same; ++j) {
+        same = SamePose(placed[j].T_container_item, here[j].T_container_item, options_);
+      }
+      if (same) return node;
+    }
+    return -1;
+  }
+
+  void Remember(int node) {
+    if (options_.merge_states && node > 0) finished_[StateKey()].emplace_back(node, PackedByItem());
   }
 
   const packing::Planner& planner_;
@@ -304,6 +343,8 @@ class QopSearch {
   std::vector<QopPlacement> packed_placements_;  // in packing order
   std::vector<int> buffer_;
   std::vector<int> arrivals_;
+  // Finished nodes by StateKey(), with their packed placements by item (for merging).
+  std::map<std::string, std::vector<std::pair<int, std::vector<QopPlacement>>>> finished_;
   Clock::time_point start_;
 };
 
@@ -344,17 +385,41 @@ void ValidateQopPolicy(const QopPolicy& policy, int num_items) {
   }
   const int count = static_cast<int>(policy.nodes.size());
   if (policy.nodes[0].parent != -1 || policy.nodes[0].arrival != -1) bad("node 0 is not a root");
+  // Per node: the items arrived and packed on the way from the root (parents come first).
+  std::vector<std::vector<char>> arrived(count, std::vector<char>(num_items, 0)), packed = arrived;
   for (int i = 0; i < count; ++i) {
     const QopNode& node = policy.nodes[i];
     const std::string where = "node " + std::to_string(i) + ": ";
-    if (i > 0 && (node.parent < 0 || node.parent >= count || node.arrival < 0 || node.arrival >= num_items)) {
-      bad(where + "parent or arrival out of range");
+    if (i > 0 && (node.parent < 0 || node.parent >= i || node.arrival < 0 || node.arrival >= num_items)) {
+      bad(where + "parent (an earlier node) or arrival out of range");
+    }
+    if (i > 0) {
+      arrived[i] = arrived[node.parent];
+      packed[i] = packed[node.parent];
+      if (arrived[i][node.arrival]) bad(where + "its arrival arrived before");
+      arrived[i][node.arrival] = 1;
     }
     for (const auto& p : node.packed) {
       if (p.item < 0 || p.item >= num_items) bad(where + "packs an item out of range");
+      if (packed[i][p.item]) bad(where + "packs an item packed before");
+      if (!arrived[i][p.item]) bad(where + "packs an item that has not arrived");
+      packed[i][p.item] = 1;
     }
     if (node.follow_plan >= static_cast<int>(policy.plans.size()) || node.follow_plan < -1) {
       bad(where + "follows a plan that does not exist");
+    }
+    if (node.continue_at != -1) {
+      if (node.continue_at < 1 || node.continue_at >= i) bad(where + "continues at a node that is not an earlier one");
+      const QopNode& same = policy.nodes[node.continue_at];
+      if (same.continue_at != -1) bad(where + "continues at a node that is itself merged");
+      if (node.follow_plan >= 0 || !node.children.empty() || !node.relabel.empty()) {
+        bad(where + "is merged but has a plan, children or a relabelling");
+      }
+      if (arrived[i] != arrived[node.continue_at] || packed[i] != packed[node.continue_at]) {
+        bad(where + "continues at node " + std::to_string(node.continue_at) +
+            ", which was reached by other arrivals or packed other items");
+      }
+      continue;
     }
     if (node.follow_plan >= 0 && !node.children.empty()) bad(where + "is a leaf with children");
     if (node.follow_plan < 0 && node.children.empty()) bad(where + "is neither a leaf nor has children");
@@ -362,7 +427,7 @@ void ValidateQopPolicy(const QopPolicy& policy, int num_items) {
       if (a < 0 || a >= num_items || b < 0 || b >= num_items) bad(where + "relabels an item out of range");
     }
     for (int c : node.children) {
-      if (c <= 0 || c >= count || policy.nodes[c].parent != i) bad(where + "has an inconsistent child link");
+      if (c <= i || c >= count || policy.nodes[c].parent != i) bad(where + "has an inconsistent child link");
     }
   }
 }

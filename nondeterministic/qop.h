@@ -14,6 +14,13 @@
 // arrivals are classes, items with equal PackItem::class_tag are interchangeable) and a
 // buffer of k items (Alg. 12: an arrival may be set aside; when the buffer is full one of
 // the held items or the arrival is packed).
+//
+// The tree is stored as a DAG where arrival prefixes meet (Sec. 3.4.3 caps its size): two
+// prefixes that arrived the same items and packed the same items at the same poses leave the
+// cell in the same state, so the later node only names the earlier one (QopNode::continue_at)
+// instead of growing its own copy of the subtree. Prefixes that are permutations of each other
+// and were served from the same plans meet this way; it is what keeps 10-item policies under
+// the node cap.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -37,6 +44,9 @@ struct QopOptions {
   int buffer_size = 0;
   /// Break the recursion with failure once the tree has more nodes than this (Sec. 3.4.3).
   int max_nodes = 20000;
+  /// Merge nodes whose cell state is equal (QopNode::continue_at); false grows the plain tree
+  /// of Algs. 7-8 (for comparison).
+  bool merge_states = true;
   /// Fail after this many Offline-Pack calls (0: no limit).
   int max_planner_calls = 0;
   /// Fail once the search has run this long (s; 0: no limit). Checked between planner calls.
@@ -72,6 +82,11 @@ struct QopNode {
   /// With classes: the leaf's plan places plan item `second` where this policy's item
   /// `first` goes (same class); items not listed map to themselves.
   std::vector<std::pair<int, int>> relabel;
+  /// A merged node (-1 otherwise): after this node's packing the cell is in the state of the
+  /// earlier node `continue_at` (the same items arrived; the same items packed at the same
+  /// poses), so the policy goes on from there, with that node's children or leaf plan. A
+  /// merged node has no children and no plan of its own.
+  int continue_at = -1;
 };
 
 /// A QOP policy over the items of an order (item i is items[i]).
@@ -115,8 +130,10 @@ QopContainerChoice SolveQopSmallestContainer(const std::vector<packing::PackItem
                                              const QopOptions& options = {});
 
 /// Checks the tree's structure against `num_items` items (indices in range, parent/child
-/// links consistent, leaves naming existing plans, relabels within range). Throws
-/// std::invalid_argument describing the first problem.
+/// links consistent, leaves naming existing plans, relabels within range, a merged node
+/// naming an earlier unmerged node reached by the same arrived items with the same items
+/// packed). Throws std::invalid_argument describing the first problem. (That the merged
+/// states' poses agree is left to the replay's plan checks, nondeterministic/replay.h.)
 void ValidateQopPolicy(const QopPolicy& policy, int num_items);
 
 }  // namespace packbot::nondeterministic

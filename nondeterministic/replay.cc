@@ -229,7 +229,9 @@ Execution ExecuteQopPolicy(const QopPolicy& policy, const std::vector<packing::P
         q.T_item_gripper = p.T_item_gripper;
         Pack(&e, &action, items[p.item].instance_id, q);
       }
-      if (c.follow_plan >= 0) enter_leaf(&action);
+      // A merged node: the cell is now in the state of an earlier node; go on from there.
+      if (c.continue_at >= 0) node = c.continue_at;
+      if (policy.nodes[node].follow_plan >= 0) enter_leaf(&action);
       action.buffered = std::find(buffer.begin(), buffer.end(), stand_in) != buffer.end();
     } else {
       // Following the leaf's plan: a same-class stand-in that has not arrived yet.

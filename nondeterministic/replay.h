@@ -49,8 +49,8 @@ Execution ExecuteNdopCertificate(const NdopCertificate& certificate,
                                  const std::vector<std::string>& arrivals, bool use_classes,
                                  int buffer_size);
 
-/// QOP: walks the policy tree arrival by arrival (with classes by the arrival's class), then
-/// follows the leaf's plan. Throws like ExecuteNdopCertificate.
+/// QOP: walks the policy tree arrival by arrival (with classes by the arrival's class; at a
+/// merged node on from the node it continues at), then follows the leaf's plan. Throws like ExecuteNdopCertificate.
 Execution ExecuteQopPolicy(const QopPolicy& policy, const std::vector<packing::PackItem>& items,
                            const std::vector<std::string>& arrivals);
 

@@ -49,7 +49,8 @@ Fig. 3.14 (artificial oracle, oracle calls and verification time vs n) is a sepa
 Every item set is first verified, as in the seed, to have an offline plan in some ARC box
 (sets without one are redrawn, at most 4x as many drawn). A set that runs past --cap-s is
 a failure (the seed capped at 24 h); a plan cap of 200 (NDOP) and a node cap of 20000 (QOP)
-apply (Sec. 3.4.3). Planner settings default to the seed's (HM, all constraints, vacuum
+apply (Sec. 3.4.3). QOP merges arrival prefixes that leave the cell in the same state (one
+subtree for both); --qop-no-merge grows the plain tree instead. Planner settings default to the seed's (HM, all constraints, vacuum
 grasps on flat patches, TX90 arm, dr = pi/4 over [0, pi), top 4 poses, N = 100); the seed
 averaged 1000 sets per row on a 48-core machine, so use --sets and --threads to scale.
 Run optimised: bazel run -c opt //tools:bench_nondeterministic -- ...)";
@@ -66,6 +67,7 @@ struct Outcome {
   std::string cause;  // on failure: why, in one of the categories Causes() counts
   int prefix_length = 0;  // on "no plan" failures: arrivals before the one no plan served
   std::string message;    // on failure: the solver's own message (printed by --verbose)
+  int nodes = 0, merged = 0;  // QOP successes: policy nodes, of which merged
 };
 
 // A solver's failure message reduced to a category the note can count.
@@ -200,17 +202,20 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
 }
 
 Outcome RunQop(const ItemSet& set, const packing::ContainerSpec& box, const packing::PlannerOptions& options,
-               double cap_s) {
+               double cap_s, bool merge_states) {
   Outcome o;
   const auto t0 = Clock::now();
   QopOptions qo;
   qo.time_limit_s = cap_s;
+  qo.merge_states = merge_states;
   try {
     const packing::Planner planner(box, WithCap(options, cap_s));
     const QopResult r = SolveQop(planner, set.items, qo);
     o.success = r.success;
     o.planner_calls = r.planner_calls;
     o.timed_out = !r.success && r.failure.find("time limit") != std::string::npos;
+    o.nodes = static_cast<int>(r.policy.nodes.size());
+    for (const auto& node : r.policy.nodes) o.merged += node.continue_at >= 0;
     if (!r.success) {
       o.cause = CauseOf(r.failure);
       o.message = r.failure;
@@ -257,7 +262,7 @@ int Run(int argc, char** argv) {
   double cap_s = 120.0;
   uint64_t seed = 1;
   SolverSettings s;
-  bool no_fallback = false, verbose = false;
+  bool no_fallback = false, verbose = false, qop_no_merge = false;
   std::string row_filter = "2-5,5,10";
   app.add_option("--items", items_path, "items.json")->capture_default_str();
   app.add_option("--containers", containers_path, "container catalog")->capture_default_str();
@@ -276,6 +281,8 @@ int Run(int argc, char** argv) {
   app.add_option("--rows", row_filter, "Tables 3.1, 3.2 and Fig. 3.16: comma-separated item-count rows")
       ->capture_default_str();
   app.add_flag("--no-fallback", no_fallback, "disable the planner's 5D fallback");
+  app.add_flag("--qop-no-merge", qop_no_merge,
+               "Table 3.2: grow QOP's plain tree (no merged nodes), for comparison");
   app.add_flag("--verbose", verbose, "print every failed set: its items and the solver's message");
   try {
     app.parse(argc, argv);
@@ -402,8 +409,16 @@ int Run(int argc, char** argv) {
       Row row;
       row.outcomes.resize(list.size());
       tools::ParallelFor(static_cast<int>(list.size()), threads,
-                  [&](int k) { row.outcomes[k] = RunQop(list[k], largest, options, cap_s); });
+                  [&](int k) { row.outcomes[k] = RunQop(list[k], largest, options, cap_s, !qop_no_merge); });
       PrintRow(r.label, row, r.seed32);
+      int solved = 0, nodes = 0, most = 0, merged = 0;
+      for (const auto& o : row.outcomes) {
+        if (o.success) ++solved, nodes += o.nodes, most = std::max(most, o.nodes), merged += o.merged;
+      }
+      if (solved > 0) {
+        std::printf("         policy nodes (solved sets): mean %.0f, max %d; merged nodes mean %.0f\n", 1.0 * nodes / solved,
+                    most, 1.0 * merged / solved);
+      }
       if (verbose) PrintFailures(row, list);
     }
   }

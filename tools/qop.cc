@@ -25,7 +25,9 @@ EVERY arrival order ends in a complete plan obeying the planner's constraints (-
 all: stable, vacuum-graspable, clear tool path, reachable by the arm). A node per arrival
 prefix holds the chosen placement (T_container_item + grasp); a leaf "follows plan i" once
 the remaining items have no dependencies in plan i. Plans are reused across the tree
-(Alg. 7) and free items try the prior plan's poses first (Sec. 3.4.2).
+(Alg. 7) and free items try the prior plan's poses first (Sec. 3.4.2). Arrival prefixes
+that leave the cell in the same state share one subtree (a merged node continues at the
+earlier node; --no-merge grows the plain tree).
 
   qop --order ID,ID,... --container ID [--out policy.json]   a policy for one box
   qop --order ID,ID,... --optimize-container                  the cheapest ARC box that works
@@ -51,9 +53,11 @@ int Run(int argc, char** argv) {
   CLI::App app{kDescription, "qop"};
   tools::NondeterministicCli cli{"qop", "policy", "Alg. 12"};
   int max_nodes = 20000;
+  bool no_merge = false;
   double time_limit_s = 0;
   tools::AddSolverOptions(app, &cli);
   app.add_option("--max-nodes", max_nodes, "give up when the tree has more nodes (Sec. 3.4.3)")->capture_default_str();
+  app.add_flag("--no-merge", no_merge, "grow the plain tree: do not merge nodes that leave the cell in the same state");
   app.add_option("--time-limit", time_limit_s, "give up after this many seconds (0: none)")->capture_default_str();
   tools::AddFileOptions(app, &cli);
   if (const auto status = tools::ParseNondeterministicCli(app, argc, argv, &cli)) return *status;
@@ -72,6 +76,7 @@ int Run(int argc, char** argv) {
     qo.use_classes = s.use_classes;
     qo.buffer_size = s.buffer_size;
     qo.max_nodes = max_nodes;
+    qo.merge_states = !no_merge;
     qo.time_limit_s = time_limit_s;
     QopContainerChoice choice;
     try {
@@ -85,13 +90,15 @@ int Run(int argc, char** argv) {
     }
     tools::SetSolutionFileHeader(*choice.container, items, s, &file);
     file.policy = choice.result.policy;
-    int leaves = 0;
-    for (const auto& node : file.policy.nodes) leaves += node.follow_plan >= 0;
+    int leaves = 0, merged = 0;
+    for (const auto& node : file.policy.nodes) leaves += node.follow_plan >= 0, merged += node.continue_at >= 0;
     file.stats = {{"planner_calls", static_cast<double>(choice.planner_calls)}, {"time_s", choice.result.time_s},
-                  {"nodes", static_cast<double>(file.policy.nodes.size())}, {"leaves", static_cast<double>(leaves)}};
-    std::printf("policy: %zu items in %s (%.3f x %.3f x %.3f m), %zu nodes, %d leaves, %zu plan(s)\n", items.size(),
-                file.container.id.c_str(), file.container.inner_size_m.x(), file.container.inner_size_m.y(),
-                file.container.inner_size_m.z(), file.policy.nodes.size(), leaves, file.policy.plans.size());
+                  {"nodes", static_cast<double>(file.policy.nodes.size())}, {"leaves", static_cast<double>(leaves)},
+                  {"merged", static_cast<double>(merged)}};
+    std::printf("policy: %zu items in %s (%.3f x %.3f x %.3f m), %zu nodes (%d merged), %d leaves, %zu plan(s)\n",
+                items.size(), file.container.id.c_str(), file.container.inner_size_m.x(),
+                file.container.inner_size_m.y(), file.container.inner_size_m.z(), file.policy.nodes.size(), merged,
+                leaves, file.policy.plans.size());
     std::printf("planner calls: %d (%d for the box used), %.2f s%s\n", choice.planner_calls,
                 choice.result.planner_calls, choice.result.time_s, tools::BoxesTriedSuffix(cli, choice.tried).c_str());
     if (const int status = tools::SaveSolutionFile(cli, [&](const std::string& path) { SaveQopPolicy(file, path); })) {

@@ -109,6 +109,42 @@ TEST(PolicyFiles, PolicyRoundTripsAndReplaysTheSame) {
   ExpectError([&] { ParseQopPolicy(Replace(text, "\"nodes\"", "\"nodez\""), "policy.json"); }, "nodes: missing");
 }
 
+TEST(PolicyFiles, MergedNodesRoundTrip) {
+  const std::vector<PackItem> items = test::TwoStacks();
+  const packing::ContainerSpec box = test::Box("two stacks", {0.2, 0.1, 0.13});
+  const packing::Planner planner(box, Fast());
+  const QopResult r = SolveQop(planner, items);
+  ASSERT_TRUE(r.success) << r.failure;
+  std::vector<std::string> ids;
+  for (const auto& item : items) ids.push_back(item.instance_id);
+  const std::string text = QopPolicyToJson({box, ids, {}, r.policy, {}});
+  const QopPolicyFile back = ParseQopPolicy(text, "policy.json");
+  EXPECT_EQ(QopPolicyToJson(back), text);
+  int merged = 0;
+  for (size_t i = 0; i < back.policy.nodes.size(); ++i) {
+    EXPECT_EQ(back.policy.nodes[i].continue_at, r.policy.nodes[i].continue_at);
+    merged += back.policy.nodes[i].continue_at >= 0;
+  }
+  EXPECT_GT(merged, 0);
+  // A merged node must continue at an earlier node.
+  ExpectError([&] { ParseQopPolicy(Replace(text, "\"continue_at\": -1", "\"continue_at\": 99999", "\"nodes\""), "policy.json"); },
+              "nodes: QOP policy: node 0: continues at a node that is not an earlier one");
+}
+
+TEST(PolicyFiles, PoliciesWithoutMergedNodesNeedNoContinueAt) {
+  const Fixture f = TwoStacked();
+  const packing::Planner planner(f.container, Fast());
+  const QopResult r = SolveQop(planner, f.items);
+  ASSERT_TRUE(r.success) << r.failure;
+  std::string text = QopPolicyToJson({f.container, f.ids, {}, r.policy, {}});
+  // A file written before nodes were merged: no "continue_at" fields.
+  for (size_t at; (at = text.find(",\n   \"continue_at\": -1")) != std::string::npos;) {
+    text.erase(at, std::string(",\n   \"continue_at\": -1").size());
+  }
+  ASSERT_EQ(text.find("continue_at"), std::string::npos) << text;
+  EXPECT_EQ(ParseQopPolicy(text, "policy.json").policy.nodes.size(), r.policy.nodes.size());
+}
+
 TEST(PolicyFiles, ItemsMustMatchTheFile) {
   const Fixture f = TwoStacked();
   EXPECT_EQ(ItemsInFileOrder(f.items, {"b", "a"}, "f.json")[0].instance_id, "b");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "nondeterministic/replay.h"
 #include "nondeterministic/test/test_fixtures.h"
 #include "packing/plan_checker.h"
@@ -138,6 +140,65 @@ TEST(Qop, ABufferOfOneServesEveryOrderOfAStack) {
     }
     EXPECT_EQ(held, 0);
   }
+}
+
+// Five equal plates in two stacks: arrival prefixes that are permutations of each other and
+// are served from the same plan leave the same cell, so the later one continues at the
+// earlier one's node instead of growing the same subtree again. The merged policy still
+// serves the orders through merged nodes, and is smaller than the plain tree.
+TEST(Qop, PrefixesThatLeaveTheSameCellShareOneSubtree) {
+  const std::vector<PackItem> items = test::TwoStacks();
+  const packing::Planner planner(Box("two stacks", {0.2, 0.1, 0.13}), Fast());
+  const QopResult merged = SolveQop(planner, items);
+  ASSERT_TRUE(merged.success) << merged.failure;
+  QopOptions plain;
+  plain.merge_states = false;
+  const QopResult tree = SolveQop(planner, items, plain);
+  ASSERT_TRUE(tree.success) << tree.failure;
+  int links = 0;
+  for (const auto& node : merged.policy.nodes) links += node.continue_at >= 0;
+  for (const auto& node : tree.policy.nodes) EXPECT_EQ(node.continue_at, -1);
+  EXPECT_GT(links, 0);
+  EXPECT_LT(merged.policy.nodes.size(), tree.policy.nodes.size());
+  EXPECT_NO_THROW(ValidateQopPolicy(merged.policy, 5));
+  // Every order through the first merged nodes (their prefix, then each order of the rest)
+  // places all items, and the plan passes the independent checks. (All 120 orders pass too,
+  // but replaying them takes a minute unoptimised.)
+  const packing::PlanCheckOptions check = packing::CheckOptionsFor(planner.options());
+  int replayed = 0;
+  for (size_t i = 0, tried = 0; i < merged.policy.nodes.size() && tried < 2; ++i) {
+    if (merged.policy.nodes[i].continue_at < 0) continue;
+    ++tried;
+    std::vector<std::string> prefix;
+    std::vector<char> arrived(items.size(), 0);
+    for (int at = static_cast<int>(i); at > 0; at = merged.policy.nodes[at].parent) {
+      prefix.insert(prefix.begin(), items[merged.policy.nodes[at].arrival].instance_id);
+      arrived[merged.policy.nodes[at].arrival] = 1;
+    }
+    std::vector<std::string> rest;
+    for (size_t k = 0; k < items.size(); ++k) {
+      if (!arrived[k]) rest.push_back(items[k].instance_id);
+    }
+    do {
+      std::vector<std::string> order = prefix;
+      order.insert(order.end(), rest.begin(), rest.end());
+      const Execution e = ExecuteQopPolicy(merged.policy, items, order);
+      ASSERT_TRUE(e.ok) << e.error;
+      EXPECT_EQ(e.plan.placements.size(), items.size());
+      const auto report = packing::CheckPlan(e.plan, items, check);
+      EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations.front());
+      ++replayed;
+    } while (std::next_permutation(rest.begin(), rest.end()));
+  }
+  EXPECT_GE(replayed, 2);
+  // A merged node must name an earlier node reached by the same arrivals.
+  QopPolicy broken = merged.policy;
+  for (size_t i = 0; i < broken.nodes.size(); ++i) {
+    if (broken.nodes[i].continue_at < 0) continue;
+    broken.nodes[i].continue_at = broken.nodes[0].children[0];  // one arrival, not two
+    break;
+  }
+  EXPECT_THROW(ValidateQopPolicy(broken, 5), std::invalid_argument);
 }
 
 TEST(Qop, TheNodeCapFailsCleanly) {

@@ -41,6 +41,12 @@ std::vector<PackItem> Column() {
   return items;
 }
 
+std::vector<PackItem> TwoStacks() {
+  std::vector<PackItem> items;
+  for (int k = 0; k < 5; ++k) items.push_back(MakePackItem("p" + std::to_string(k), geometry::MakeBox({0.09, 0.09, 0.04}), 0.2));
+  return items;
+}
+
 std::vector<PackItem> Copies() {
   std::vector<PackItem> copies;
   for (int k = 0; k < 3; ++k) {

@@ -26,6 +26,10 @@ std::vector<packing::PackItem> Row();
 /// a 0.1 x 0.1 x 0.2 m column.
 std::vector<packing::PackItem> Column();
 
+/// Five 0.09 m square plates "p0".."p4", 0.04 m tall, that fit as two stacks of up to three
+/// in a 0.2 x 0.1 x 0.13 m box.
+std::vector<packing::PackItem> TwoStacks();
+
 /// Three copies of one product "c": instance ids "c", "c#2", "c#3".
 std::vector<packing::PackItem> Copies();
 
