@@ -107,6 +107,13 @@ TEST(PolicyFiles, PolicyRoundTripsAndReplaysTheSame) {
   ExpectError([&] { ParseQopPolicy(Replace(text, "\"follow_plan\": -1", "\"follow_plan\": 7", "\"nodes\""), "policy.json"); },
               "nodes");
   ExpectError([&] { ParseQopPolicy(Replace(text, "\"nodes\"", "\"nodez\""), "policy.json"); }, "nodes: missing");
+  // A file written before nodes were merged (no "continue_at" fields) still parses.
+  std::string old = text;
+  for (size_t at; (at = old.find(",\n   \"continue_at\": -1")) != std::string::npos;) {
+    old.erase(at, std::string(",\n   \"continue_at\": -1").size());
+  }
+  ASSERT_EQ(old.find("continue_at"), std::string::npos) << old;
+  EXPECT_EQ(ParseQopPolicy(old, "policy.json").policy.nodes.size(), r.policy.nodes.size());
 }
 
 TEST(PolicyFiles, MergedNodesRoundTrip) {
@@ -129,20 +136,6 @@ TEST(PolicyFiles, MergedNodesRoundTrip) {
   // A merged node must continue at an earlier node.
   ExpectError([&] { ParseQopPolicy(Replace(text, "\"continue_at\": -1", "\"continue_at\": 99999", "\"nodes\""), "policy.json"); },
               "nodes: QOP policy: node 0: continues at a node that is not an earlier one");
-}
-
-TEST(PolicyFiles, PoliciesWithoutMergedNodesNeedNoContinueAt) {
-  const Fixture f = TwoStacked();
-  const packing::Planner planner(f.container, Fast());
-  const QopResult r = SolveQop(planner, f.items);
-  ASSERT_TRUE(r.success) << r.failure;
-  std::string text = QopPolicyToJson({f.container, f.ids, {}, r.policy, {}});
-  // A file written before nodes were merged: no "continue_at" fields.
-  for (size_t at; (at = text.find(",\n   \"continue_at\": -1")) != std::string::npos;) {
-    text.erase(at, std::string(",\n   \"continue_at\": -1").size());
-  }
-  ASSERT_EQ(text.find("continue_at"), std::string::npos) << text;
-  EXPECT_EQ(ParseQopPolicy(text, "policy.json").policy.nodes.size(), r.policy.nodes.size());
 }
 
 TEST(PolicyFiles, ItemsMustMatchTheFile) {
