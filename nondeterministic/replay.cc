@@ -299,9 +299,16 @@ std::vector<std::vector<std::string>> EveryArrivalOrder(const std::vector<packin
 VerifyReport VerifyEveryOrder(const std::vector<packing::PackItem>& items, bool by_class,
                               const std::function<Execution(const std::vector<std::string>&)>& execute,
                               const packing::PlanCheckOptions& check, int max_items, int max_listed) {
+  return VerifyOrders(items, EveryArrivalOrder(items, by_class, max_items), execute, check, max_listed);
+}
+
+VerifyReport VerifyOrders(const std::vector<packing::PackItem>& items,
+                          const std::vector<std::vector<std::string>>& orders,
+                          const std::function<Execution(const std::vector<std::string>&)>& execute,
+                          const packing::PlanCheckOptions& check, int max_listed) {
   VerifyReport report;
   std::map<std::string, std::string> checked;  // plan key -> first violation ("" if valid)
-  for (const auto& order : EveryArrivalOrder(items, by_class, max_items)) {
+  for (const auto& order : orders) {
     ++report.orders;
     std::string why;
     const Execution e = execute(order);

@@ -77,4 +77,10 @@ VerifyReport VerifyEveryOrder(
     const std::function<Execution(const std::vector<std::string>&)>& execute,
     const packing::PlanCheckOptions& check, int max_items = 8, int max_listed = 5);
 
+/// VerifyEveryOrder over the given arrival orders (instance ids) only.
+VerifyReport VerifyOrders(const std::vector<packing::PackItem>& items,
+                          const std::vector<std::vector<std::string>>& orders,
+                          const std::function<Execution(const std::vector<std::string>&)>& execute,
+                          const packing::PlanCheckOptions& check, int max_listed = 5);
+
 }  // namespace packbot::nondeterministic

@@ -50,9 +50,10 @@ Every item set is first verified, as in the seed, to have an offline plan in som
 (sets without one are redrawn, at most 4x as many drawn). A set that runs past --cap-s is
 a failure (the seed capped at 24 h); a plan cap of 200 (NDOP) and a node cap of 20000 (QOP)
 apply (Sec. 3.4.3). QOP merges arrival prefixes that leave the cell in the same state (one
-subtree for both); --qop-no-merge grows the plain tree instead. Planner settings default to the seed's (HM, all constraints, vacuum
-grasps on flat patches, TX90 arm, dr = pi/4 over [0, pi), top 4 poses, N = 100); the seed
-averaged 1000 sets per row on a 48-core machine, so use --sets and --threads to scale.
+subtree for both); --qop-no-merge grows the plain tree instead. Planner settings default to
+the seed's (HM, all constraints, vacuum grasps on flat patches, TX90 arm, dr = pi/4 over
+[0, pi), top 4 poses, N = 100); the seed averaged 1000 sets per row on a 48-core machine, so
+use --sets and --threads to scale.
 Run optimised: bazel run -c opt //tools:bench_nondeterministic -- ...)";
 
 // Thrown from the planner's progress callback once a set's time cap has passed.

@@ -164,8 +164,7 @@ TEST(Qop, PrefixesThatLeaveTheSameCellShareOneSubtree) {
   // Every order through the first merged nodes (their prefix, then each order of the rest)
   // places all items, and the plan passes the independent checks. (All 120 orders pass too,
   // but replaying them takes a minute unoptimised.)
-  const packing::PlanCheckOptions check = packing::CheckOptionsFor(planner.options());
-  int replayed = 0;
+  std::vector<std::vector<std::string>> orders;
   for (size_t i = 0, tried = 0; i < merged.policy.nodes.size() && tried < 2; ++i) {
     if (merged.policy.nodes[i].continue_at < 0) continue;
     ++tried;
@@ -180,17 +179,16 @@ TEST(Qop, PrefixesThatLeaveTheSameCellShareOneSubtree) {
       if (!arrived[k]) rest.push_back(items[k].instance_id);
     }
     do {
-      std::vector<std::string> order = prefix;
-      order.insert(order.end(), rest.begin(), rest.end());
-      const Execution e = ExecuteQopPolicy(merged.policy, items, order);
-      ASSERT_TRUE(e.ok) << e.error;
-      EXPECT_EQ(e.plan.placements.size(), items.size());
-      const auto report = packing::CheckPlan(e.plan, items, check);
-      EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations.front());
-      ++replayed;
+      orders.push_back(prefix);
+      orders.back().insert(orders.back().end(), rest.begin(), rest.end());
     } while (std::next_permutation(rest.begin(), rest.end()));
   }
-  EXPECT_GE(replayed, 2);
+  const VerifyReport report = VerifyOrders(
+      items, orders, [&](const std::vector<std::string>& order) { return ExecuteQopPolicy(merged.policy, items, order); },
+      packing::CheckOptionsFor(planner.options()));
+  EXPECT_TRUE(report.all_passed()) << report.passed << " of " << report.orders << " passed; "
+                                   << (report.failures.empty() ? "" : report.failures[0]);
+  EXPECT_GE(report.orders, 2);
   // A merged node must name an earlier node reached by the same arrivals.
   QopPolicy broken = merged.policy;
   for (size_t i = 0; i < broken.nodes.size(); ++i) {
