@@ -110,6 +110,17 @@ pb_cc_library(
     ],
 )
 
+# The physics-in-the-loop interface of the planner (implemented in packing/execution).
+pb_cc_library(
+    name = "placement_verifier",
+    hdrs = ["placement_verifier.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":pack_item",
+        "//third_party/eigen",
+    ],
+)
+
 # Alg. 3/4 pipeline with the 5D fallback, the Offline-Pack oracle (Sec. 3.3.1) and
 # container optimisation.
 pb_cc_library(
@@ -123,6 +134,7 @@ pb_cc_library(
         ":gripper_path",
         ":heuristics",
         ":pack_item",
+        ":placement_verifier",
         ":plan",
         ":stability",
         "//geometry:heightmap",

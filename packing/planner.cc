@@ -10,6 +10,7 @@
 #include <queue>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -52,6 +53,8 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (o.robust_margin_m > 0.0 && o.robust_margin_steps < 1) fail("robust_margin_steps must be >= 1");
   if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
   if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
+  if (o.verifier && o.verify_candidates < 1) fail("verify_candidates must be >= 1");
+  if (o.verifier && !(o.verify_budget_s > 0.0)) fail("verify_budget_s must be > 0");
   ValidateStabilityOptions(o.stability);
 }
 
@@ -64,7 +67,9 @@ RejectionCounts& RejectionCounts::operator+=(const RejectionCounts& o) {
   no_grasp += o.no_grasp;
   path_collision += o.path_collision;
   no_ik += o.no_ik;
+  physics += o.physics;
   accepted += o.accepted;
+  unverified += o.unverified;
   return *this;
 }
 
@@ -75,6 +80,7 @@ std::string RejectionCounts::Summary() const {
       {containment, "outside the box"}, {collision, "overlapping (prior pose)"},
       {unstable, "unstable"},           {no_grasp, "no grasp"},
       {path_collision, "tool path blocked"}, {no_ik, "no IK"},
+      {physics, "moved in the physics check"},
       {not_checked, "not checked (beyond N)"}};
   bool first = true;
   for (const auto& [count, what] : terms) {
@@ -387,17 +393,63 @@ struct Planner::Impl {
     times->scoring_s += Seconds(t0);
 
     counts->not_checked += static_cast<int>(candidates.size()) - n;
+    const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
+    double physics_s = 0.0;  // verification time spent on this step
+    int verified = 0;
+    // The least severe candidate the verifier rejected: (rank, grasp, severity).
+    std::optional<std::tuple<int, std::optional<Eigen::Isometry3d>, double>> least_bad;
+    auto commit = [&](int k, const std::optional<Eigen::Isometry3d>& grasp) {
+      const Candidate& c = candidates[order[k]];
+      ++counts->accepted;
+      Commit(pile, item, orientations[c.orientation], c.x_cell, c.y_cell, true, c.T_container_item, grasp);
+    };
     for (int k = 0; k < n; ++k) {
       const Candidate& c = candidates[order[k]];
       const ItemOrientation& o = orientations[c.orientation];
       const auto grasp = Check(*pile, item, product, o, c.T_container_item, counts, times);
       if (!grasp) continue;
-      ++counts->accepted;
+      if (physics) {
+        if (verified >= options.verify_candidates || physics_s >= options.verify_budget_s) {
+          // Out of verifications: the least bad simulated candidate is kept (below).
+          counts->not_checked += n - k;
+          break;
+        }
+        ++verified;
+        const auto t_verify = Clock::now();
+        const PlacementVerdict verdict = Verify(*pile, item, c.T_container_item, *grasp, times);
+        physics_s += Seconds(t_verify);
+        if (!verdict.accepted) {
+          ++counts->physics;
+          if (!least_bad || verdict.severity < std::get<2>(*least_bad)) {
+            least_bad.emplace(k, *grasp, verdict.severity);
+          }
+          continue;
+        }
+      }
       counts->not_checked += n - 1 - k;
-      Commit(pile, item, o, c.x_cell, c.y_cell, true, c.T_container_item, *grasp);
+      commit(k, *grasp);
+      return true;
+    }
+    if (least_bad && !options.verify_required) {
+      ++counts->unverified;
+      commit(std::get<0>(*least_bad), std::get<1>(*least_bad));
       return true;
     }
     return false;
+  }
+
+  PlacementVerdict Verify(const Pile& pile, const PackItem& item, const Eigen::Isometry3d& T,
+                          const std::optional<Eigen::Isometry3d>& grasp, StageTimes* times) const {
+    const auto t0 = Clock::now();
+    std::vector<VerifiedBody> bodies;
+    bodies.reserve(pile.placed.size());
+    for (size_t k = 0; k < pile.placed.size(); ++k) {
+      bodies.push_back({pile.placed[k], pile.placements[k].T_container_item, pile.placements[k].T_item_gripper});
+    }
+    PlacementVerdict verdict = options.verifier->Verify(container.inner_size_m, bodies, {&item, T, grasp});
+    times->physics_s += Seconds(t0);
+    ++times->physics_calls;
+    return verdict;
   }
 
   PlannerResult Run(const std::vector<PackItem>& items, const std::vector<PriorPlacement>& fixed,
@@ -556,6 +608,13 @@ struct Planner::Impl {
     stats["time_grasps_s"] = result.times.grasps_s;
     stats["time_reach_s"] = result.times.reach_s;
     stats["time_stability_s"] = result.times.stability_s;
+    if (options.verifier && options.constraints == ConstraintLevel::kAll) {
+      int unverified = 0;
+      for (const auto& [id, counts] : result.rejections) unverified += counts.unverified;
+      stats["time_physics_s"] = result.times.physics_s;
+      stats["physics_calls"] = result.times.physics_calls;
+      stats["physics_unverified_items"] = unverified;
+    }
     return result;
   }
 

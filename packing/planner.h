@@ -29,6 +29,7 @@
 #include "packing/heuristics.h"
 #include "packing/items/container_catalog.h"
 #include "packing/pack_item.h"
+#include "packing/placement_verifier.h"
 #include "packing/plan.h"
 #include "packing/stability.h"
 #include "robot/kinematics/arm_kinematics.h"
@@ -114,6 +115,18 @@ struct PlannerOptions {
   int robust_margin_steps = 4;
   /// The constant C of eq. 5.6 (score units times metres).
   double robust_margin_weight = 1000.0;
+  /// Physics in the loop (placement_verifier.h), with ConstraintLevel::kAll: when set, the
+  /// best `verify_candidates` candidates of a step (per orientation set searched) that pass
+  /// every static check are handed to the verifier in rank order, and the first it accepts
+  /// is placed. When none is accepted, or `verify_budget_s` of verification has been spent
+  /// on the step, the least severe rejected candidate is placed (counted in
+  /// RejectionCounts::unverified), unless `verify_required`, in which case the step fails
+  /// (and the item goes on to the 5D fallback). Prior poses (OfflinePack) are not verified.
+  /// Shared so that options can be copied freely.
+  std::shared_ptr<const PlacementVerifier> verifier;
+  int verify_candidates = 3;
+  double verify_budget_s = 30.0;
+  bool verify_required = false;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;
 };
@@ -135,8 +148,13 @@ struct RejectionCounts {
   int no_grasp = 0;
   int path_collision = 0;
   int no_ik = 0;
+  /// Candidates that passed the static checks but that the physics verifier rejected.
+  int physics = 0;
   /// Candidates that passed every check (0 or 1 per orientation set).
   int accepted = 0;
+  /// Of those, placements the verifier did not accept (the least severe rejected candidate
+  /// was kept, see PlannerOptions::verifier).
+  int unverified = 0;
 
   RejectionCounts& operator+=(const RejectionCounts& other);
   /// "312 positions: 40 outside the box, 60 unstable, 25 no grasp, ..." (non-zero terms).
@@ -151,6 +169,8 @@ struct StageTimes {
   double grasps_s = 0.0;        // grasp selection, tool path
   double reach_s = 0.0;         // inverse kinematics along the path
   double stability_s = 0.0;     // contacts and LP
+  double physics_s = 0.0;       // the placement verifier (simulated drops)
+  int physics_calls = 0;        // candidates handed to the verifier
 };
 
 struct PlannerResult {

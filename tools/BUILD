@@ -95,32 +95,13 @@ pb_cc_binary(
     ],
 )
 
-# Plans into the physics simulator: meshes, mass properties, grasps, pose errors, failure
-# causes and top-down renders of the simulated pile (robot/sim never sees packing).
-pb_cc_library(
-    name = "plan_execution",
-    srcs = ["plan_execution.cc"],
-    hdrs = ["plan_execution.h"],
-    visibility = ["//tools:__subpackages__"],
-    deps = [
-        "//geometry:heightmap",
-        "//geometry:mass_properties",
-        "//geometry:mesh",
-        "//geometry:mesh_io",
-        "//geometry:raycast",
-        "//packing:plan",
-        "//robot/sim:execution",
-        "//third_party/eigen",
-    ],
-)
-
 # The simulator options shared by simulate and bench_execution.
 pb_cc_library(
     name = "execution_cli",
     srcs = ["execution_cli.cc"],
     hdrs = ["execution_cli.h"],
     deps = [
-        ":plan_execution",
+        "//packing/execution:plan_execution",
         "//robot/sim:execution",
         "//third_party/cli11",
     ],
@@ -133,7 +114,7 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         ":execution_cli",
-        ":plan_execution",
+        "//packing/execution:plan_execution",
         "//geometry:image_io",
         "//packing:plan",
         "//robot/sim:execution",
@@ -177,7 +158,7 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         ":execution_cli",
-        ":plan_execution",
+        "//packing/execution:plan_execution",
         "//geometry:mesh_io",
         "//packing:pack_item",
         "//packing:plan",

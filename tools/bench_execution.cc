@@ -27,7 +27,7 @@
 #include "robot/sim/execution.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
-#include "tools/plan_execution.h"
+#include "packing/execution/plan_execution.h"
 
 namespace {
 
@@ -74,7 +74,7 @@ struct Outcome {
   bool planned = false;
   bool simulated = false;
   bool success = false;
-  tools::FailureCauses causes;
+  packing::FailureCauses causes;
   std::string container;
   double plan_s = 0.0, sim_s = 0.0;
   double drop_sum_m = 0.0, shift_sum_m = 0.0;
@@ -169,7 +169,7 @@ int Run(int argc, char** argv) {
   std::vector<std::vector<std::string>> sampled;
   std::vector<ContainerSpec> catalog;
   std::vector<Condition> conditions;
-  tools::PlanExecutionOptions exec;
+  packing::PlanExecutionOptions exec;
   ItemLibrary library;
   try {
     if (!ParseRange(items_text, min_items, max_items)) {
@@ -247,7 +247,7 @@ int Run(int argc, char** argv) {
       }
       exec.execution.world.decomposition_cache_dir = dir;
     } else {
-      exec.execution.world.decomposition_cache_dir = tools::DefaultDecompositionCacheDir();
+      exec.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_execution: " << e.what() << "\n";
@@ -318,14 +318,14 @@ int Run(int argc, char** argv) {
           SavePlan(copy, out_path.string());
         }
         if (result.success) {
-          tools::ItemMeshes meshes;
+          packing::ItemMeshes meshes;
           for (const PackItem& item : items) meshes[item.instance_id] = item.mesh;
           const auto t1 = Clock::now();
-          const sim::ExecutionReport report = tools::ExecutePlan(result.plan, meshes, exec);
+          const sim::ExecutionReport report = packing::ExecutePlan(result.plan, meshes, exec);
           out.sim_s = std::chrono::duration<double>(Clock::now() - t1).count();
           out.simulated = true;
           out.success = report.success;
-          out.causes = tools::ClassifyFailures(report);
+          out.causes = packing::ClassifyFailures(report);
           for (const auto& r : report.items) {
             out.drop_sum_m += r.drop_from_release_m;
             out.shift_sum_m += r.horizontal_shift_m;

@@ -46,8 +46,8 @@ void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags) {
                  "cache of convex decompositions (default ~/.cache/packbot/hulls)");
 }
 
-void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* options) {
-  options->shape_mode = CollisionShapeModeByName(flags.shape);
+void ApplyExecutionFlags(const ExecutionFlags& flags, packing::PlanExecutionOptions* options) {
+  options->shape_mode = packing::CollisionShapeModeByName(flags.shape);
   if (!(flags.collision_force_n >= 0) || !(flags.collision_depth_m >= 0) || !(flags.guard_force_n > 0)) {
     throw std::invalid_argument(
         "--collision-force-n and --collision-depth-m must be >= 0, --guard-force-n > 0");

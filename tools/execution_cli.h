@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "tools/plan_execution.h"
+#include "packing/execution/plan_execution.h"
 
 namespace packbot::tools {
 
@@ -40,6 +40,6 @@ void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags);
 /// Sets the shape mode and the thresholds of `options` from `flags` (the cache directory is
 /// left to the caller). Throws std::invalid_argument for an unknown shape or a negative
 /// threshold (the world parameters are checked when the simulator starts).
-void ApplyExecutionFlags(const ExecutionFlags& flags, PlanExecutionOptions* options);
+void ApplyExecutionFlags(const ExecutionFlags& flags, packing::PlanExecutionOptions* options);
 
 }  // namespace packbot::tools

@@ -16,7 +16,7 @@
 #include "robot/sim/execution_report_json.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
-#include "tools/plan_execution.h"
+#include "packing/execution/plan_execution.h"
 
 namespace {
 
@@ -93,7 +93,7 @@ void WriteFrames(const packing::Plan& plan, const std::vector<sim::PlacementToEx
     const std::vector<const geometry::TriangleMesh*> shown(
         meshes.begin(), meshes.begin() + static_cast<long>(k) + 1);
     const geometry::Heightmap map =
-        tools::RenderPileHeightmap(shown, poses, plan.container_inner_size_m, 0.002);
+        packing::RenderPileHeightmap(shown, poses, plan.container_inner_size_m, 0.002);
     char name[32];
     std::snprintf(name, sizeof(name), "step_%02zu.png", k);
     geometry::WritePng(geometry::RenderHeightmap(map, plan.container_inner_size_m.z(), 3, true),
@@ -126,7 +126,7 @@ int Run(int argc, char** argv) {
   }
 
   const std::string plan_path = tools::ResolveUserPath(plan_arg);
-  tools::PlanExecutionOptions options;
+  packing::PlanExecutionOptions options;
   packing::Plan plan;
   std::vector<sim::PlacementToExecute> placements;
   try {
@@ -147,13 +147,13 @@ int Run(int argc, char** argv) {
       }
       options.execution.world.decomposition_cache_dir = dir;
     } else if (options.shape_mode == sim::CollisionShapeMode::kConvexDecomposition) {
-      options.execution.world.decomposition_cache_dir = tools::DefaultDecompositionCacheDir();
+      options.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
     }
     plan = packing::LoadPlan(plan_path);
     if (plan.placements.empty()) {
       throw std::invalid_argument(plan_path + ": the plan has no placements; nothing to simulate");
     }
-    placements = tools::PlacementsFromPlan(plan, tools::LoadPlanMeshes(plan, plan_path), options);
+    placements = packing::PlacementsFromPlan(plan, packing::LoadPlanMeshes(plan, plan_path), options);
   } catch (const std::exception& e) {
     std::cerr << "simulate: " << e.what() << "\n";
     return 2;

@@ -64,8 +64,13 @@ Eigen::Isometry3d DefaultGrasp(const geometry::TriangleMesh& mesh,
 
 ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
                                   const std::vector<PlacementToExecute>& placements,
-                                  const ExecutionOptions& options) {
+                                  const ExecutionOptions& options, int preplaced) {
   ValidateOptions(options);
+  if (preplaced < 0 || preplaced > static_cast<int>(placements.size())) {
+    throw std::invalid_argument("ExecutePlacements: preplaced " + std::to_string(preplaced) +
+                                " must be in [0, " + std::to_string(placements.size()) +
+                                "] (the number of placements)");
+  }
   std::set<std::string> names;
   for (size_t i = 0; i < placements.size(); ++i) {
     const PlacementToExecute& p = placements[i];
@@ -93,7 +98,51 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
     return T * placements[k].item.com_mesh_m;
   };
 
-  for (size_t i = 0; i < placements.size(); ++i) {
+  // The pile already in the box: at rest at its planned poses, then settled once.
+  for (int i = 0; i < preplaced; ++i) {
+    try {
+      ids.push_back(world.AddItem(placements[i].item, placements[i].T_container_item));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("placements[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  if (preplaced > 0) {
+    const SettleResult settle =
+        world.Settle(options.settle_max_time_s, options.settle_linear_m_s,
+                     options.settle_angular_rad_s, options.settle_still_time_s);
+    for (int i = 0; i < preplaced; ++i) {
+      const PlacementToExecute& p = placements[i];
+      ItemExecutionResult r;
+      r.name = p.item.name;
+      r.shape_mode = p.item.shape_mode;
+      r.T_container_item_planned = p.T_container_item;
+      r.T_container_item_placed = world.ItemPose(ids[i]);
+      r.settle_time_s = settle.simulated_time_s;
+      r.settled = settle.settled;
+      const Eigen::Vector3d com_planned = com_of(i, p.T_container_item);
+      const Eigen::Vector3d com_placed = com_of(i, r.T_container_item_placed);
+      r.translation_error_m = (com_placed - com_planned).norm();
+      r.rotation_error_rad = geometry::RotationAngleBetween(p.T_container_item.linear(),
+                                                            r.T_container_item_placed.linear());
+      r.drop_m = com_planned.z() - com_placed.z();
+      r.horizontal_shift_m = (com_placed - com_planned).head<2>().norm();
+      r.contained_after_placement = world.IsInsideContainer(ids[i], options.containment_tolerance_m);
+      const std::string who = "'" + r.name + "'";
+      if (r.translation_error_m > options.translation_tolerance_m ||
+          r.rotation_error_rad > options.rotation_tolerance_rad) {
+        r.failures.push_back(who + " (already in the box) settled " +
+                             Fmt(r.translation_error_m) + " m, " + Fmt(r.rotation_error_rad) +
+                             " rad from its planned pose");
+      }
+      if (!r.contained_after_placement) {
+        r.failures.push_back(who + " (already in the box) is not inside the container");
+      }
+      r.placed_ok = r.failures.empty();
+      report.items.push_back(std::move(r));
+    }
+  }
+
+  for (size_t i = static_cast<size_t>(preplaced); i < placements.size(); ++i) {
     const PlacementToExecute& p = placements[i];
     ItemExecutionResult r;
     r.name = p.item.name;
@@ -264,6 +313,10 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
   }
   report.success = std::all_of(report.items.begin(), report.items.end(),
                                [](const ItemExecutionResult& r) { return r.placed_ok && r.ok_at_end; });
+  report.seed_success = std::all_of(
+      report.items.begin(), report.items.end(), [](const ItemExecutionResult& r) {
+        return r.loading_collisions.empty() && r.contained_after_placement && r.contained_at_end;
+      });
   report.simulated_time_s = world.time_s();
   report.num_steps = world.num_steps();
   return report;

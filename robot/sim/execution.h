@@ -138,9 +138,13 @@ struct ItemExecutionResult {
 /// The whole run.
 struct ExecutionReport {
   Eigen::Vector3d container_inner_size_m = Eigen::Vector3d::Zero();
-  /// The seed's criteria: every item placed at its planned transform without a loading
-  /// collision, every item still there and contained at the end.
+  /// Our criterion: every item placed at its planned transform (within the translation and
+  /// rotation tolerances) without a loading collision, every item still there and
+  /// contained at the end.
   bool success = false;
+  /// The seed's criterion (Sec. 2.5.4): no loading collision and every item inside the
+  /// container after its placement and at the end, wherever in the box it settled.
+  bool seed_success = false;
   std::vector<ItemExecutionResult> items;
   /// One sentence per failure, naming the item.
   std::vector<std::string> failures;
@@ -156,9 +160,17 @@ struct ExecutionReport {
 /// Throws std::invalid_argument naming the placement (index and item name) for a
 /// non-finite or non-rigid pose, duplicate names or invalid items (see SimWorld::AddItem),
 /// and for invalid options.
+///
+/// With `preplaced` > 0 the first `preplaced` placements are a pile already in the box:
+/// those items start at rest at their planned poses (no gripper; their grasp and T_offset
+/// are ignored), the world settles once (the settling options), and only the remaining
+/// placements are executed by the gripper. The pile items' results compare their settled
+/// poses with their plans (no loading, so no loading collisions); the displacements of the
+/// later steps are measured from the settled pile. Throws std::invalid_argument when
+/// `preplaced` is negative or larger than the number of placements.
 ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
                                   const std::vector<PlacementToExecute>& placements,
-                                  const ExecutionOptions& options = {});
+                                  const ExecutionOptions& options = {}, int preplaced = 0);
 
 /// The default grasp: gripper axes parallel to the container's, tip at the top centre of
 /// the axis-aligned bounding box of `mesh` placed at T_container_item.

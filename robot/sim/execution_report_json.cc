@@ -61,6 +61,7 @@ std::string ExecutionReportToJson(const ExecutionReport& report) {
   const ordered_json json{
       {"format", "packbot-execution-report/1"},
       {"success", report.success},
+      {"seed_success", report.seed_success},
       {"failures", report.failures},
       {"container_inner_size_m", {size.x(), size.y(), size.z()}},
       {"mean_drop_m", report.mean_drop_m},

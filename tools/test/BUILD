@@ -71,18 +71,6 @@ sh_test(
     ],
 )
 
-pb_cc_test(
-    name = "plan_execution_test",
-    srcs = ["plan_execution_test.cc"],
-    deps = [
-        "//geometry:mesh_io",
-        "//geometry:primitives",
-        "//packing:plan",
-        "//third_party/eigen",
-        "//tools:plan_execution",
-    ],
-)
-
 sh_test(
     name = "nondeterministic_cli_test",
     size = "medium",

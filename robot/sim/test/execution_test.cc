@@ -115,6 +115,63 @@ TEST(ExecutionTest, ItemOutsideTheContainerIsNotContained) {
   EXPECT_FALSE(report.success);
 }
 
+TEST(ExecutionTest, SeedCriterionIgnoresWhereAContainedItemSettled) {
+  // The ball rolls down the wedge: off its plan (our criterion fails) but still in the box
+  // without a loading collision (the seed's criterion holds).
+  const auto wedge_mesh = geometry::shapes::MakeExtrusion(geometry::shapes::WedgeProfile(0.2, 0.08), 0.15);
+  const Eigen::Isometry3d T_wedge =
+      geometry::MakePose(geometry::RotationFromRollPitchYaw(M_PI / 2, 0, 0), {0.05, 0.225, 0.0});
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.4, 0, 1).normalized();
+  const Eigen::Vector3d centre = Eigen::Vector3d(0.13, 0.15, 0.08 - 0.4 * 0.08) + 0.03 * normal;
+  const ExecutionReport rolled = ExecutePlacements(
+      kContainer, {Place(MakeItem("wedge", wedge_mesh, 0.5), T_wedge),
+                   Place(MakeItem("ball", geometry::MakeSphere(0.03, 24, 12), 0.1),
+                         At(centre.x(), centre.y(), centre.z()))});
+  EXPECT_FALSE(rolled.success);
+  EXPECT_TRUE(rolled.seed_success) << ::testing::PrintToString(rolled.failures);
+  // A loading collision fails both criteria.
+  const ExecutionReport collided = ExecutePlacements(
+      kContainer, {BoxOnFloor("big", {0.12, 0.12, 0.12}, 0.15, 0.15, 0.5),
+                   BoxOnFloor("small", {0.05, 0.05, 0.05}, 0.15, 0.15, 0.1)});
+  EXPECT_FALSE(collided.success);
+  EXPECT_FALSE(collided.seed_success);
+  // Sticking out of the box fails both.
+  const ExecutionReport outside =
+      ExecutePlacements(kContainer, {BoxOnFloor("tall", {0.05, 0.05, 0.35}, 0.15, 0.15)});
+  EXPECT_FALSE(outside.seed_success);
+}
+
+TEST(ExecutionTest, PreplacedPileStartsAtRestAndOnlyLaterItemsAreLoaded) {
+  const std::vector<PlacementToExecute> pile =
+      testing::FiveBoxPile(CollisionShapeMode::kConvexDecomposition);
+  ASSERT_GE(pile.size(), 2u);
+  const int preplaced = static_cast<int>(pile.size()) - 1;
+  const ExecutionReport report = ExecutePlacements(kContainer, pile, {}, preplaced);
+  ASSERT_EQ(report.items.size(), pile.size());
+  EXPECT_TRUE(report.success) << ::testing::PrintToString(report.failures);
+  for (int i = 0; i < preplaced; ++i) {
+    const ItemExecutionResult& r = report.items[i];
+    EXPECT_TRUE(r.placed_ok) << r.name;
+    EXPECT_LT(r.translation_error_m, 2e-3) << r.name << " starts at its plan and stays";
+    EXPECT_EQ(r.release_gap_m, 0.0) << r.name << " was never carried";
+    EXPECT_NEAR(r.drop_from_release_m, 0.0, 1e-9);
+  }
+  // Only the last item was carried down and released 1 cm above its pose.
+  EXPECT_NEAR(report.items.back().release_gap_m, 0.01, 1e-3);
+  // A preplaced item floating above the floor falls and is reported off its plan.
+  PlacementToExecute floating = BoxOnFloor("floating", {0.05, 0.05, 0.05}, 0.1, 0.1);
+  floating.T_container_item.translation().z() += 0.05;
+  const ExecutionReport fell =
+      ExecutePlacements(kContainer, {floating, BoxOnFloor("next", {0.05, 0.05, 0.05}, 0.2, 0.2)},
+                        {}, 1);
+  EXPECT_FALSE(fell.items[0].placed_ok);
+  EXPECT_GT(fell.items[0].drop_m, 0.04);
+  EXPECT_TRUE(fell.items[1].placed_ok) << ::testing::PrintToString(fell.items[1].failures);
+  EXPECT_THROW(ExecutePlacements(kContainer, pile, {}, -1), std::invalid_argument);
+  EXPECT_THROW(ExecutePlacements(kContainer, pile, {}, static_cast<int>(pile.size()) + 1),
+               std::invalid_argument);
+}
+
 TEST(ExecutionTest, RejectsBadPlacements) {
   PlacementToExecute bad = BoxOnFloor("b", {0.05, 0.05, 0.05}, 0.1, 0.1);
   bad.T_container_item.translation().x() = std::numeric_limits<double>::quiet_NaN();

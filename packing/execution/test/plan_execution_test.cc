@@ -1,4 +1,4 @@
-#include "tools/plan_execution.h"
+#include "packing/execution/plan_execution.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include "geometry/primitives.h"
 #include "packing/plan.h"
 
-namespace packbot::tools {
+namespace packbot::packing {
 namespace {
 
 namespace fs = std::filesystem;
@@ -197,4 +197,4 @@ TEST(PlanExecutionTest, ShapeModeNames) {
 }
 
 }  // namespace
-}  // namespace packbot::tools
+}  // namespace packbot::packing

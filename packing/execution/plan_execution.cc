@@ -1,4 +1,4 @@
-#include "tools/plan_execution.h"
+#include "packing/execution/plan_execution.h"
 
 #include <unistd.h>
 #include <algorithm>
@@ -12,7 +12,7 @@
 #include "geometry/mesh_io.h"
 #include "geometry/raycast.h"
 
-namespace packbot::tools {
+namespace packbot::packing {
 namespace {
 
 namespace sim = robot::sim;
@@ -219,4 +219,4 @@ std::filesystem::path DefaultDecompositionCacheDir() {
   return dir;
 }
 
-}  // namespace packbot::tools
+}  // namespace packbot::packing

@@ -20,7 +20,7 @@
 #include "packing/plan.h"
 #include "robot/sim/execution.h"
 
-namespace packbot::tools {
+namespace packbot::packing {
 
 /// The mesh of every item of a plan, by item id (copies of a product share one mesh).
 using ItemMeshes = std::map<std::string, std::shared_ptr<const geometry::TriangleMesh>>;
@@ -96,4 +96,4 @@ geometry::Heightmap RenderPileHeightmap(const std::vector<const geometry::Triang
 /// set or the directory cannot be created or written.
 std::filesystem::path DefaultDecompositionCacheDir();
 
-}  // namespace packbot::tools
+}  // namespace packbot::packing

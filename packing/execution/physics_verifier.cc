@@ -1,0 +1,114 @@
+#include "packing/execution/physics_verifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace packbot::packing {
+namespace {
+
+namespace sim = robot::sim;
+
+sim::PlacementToExecute ToSim(const VerifiedBody& body, sim::CollisionShapeMode mode, size_t index) {
+  if (body.item == nullptr || body.item->mesh == nullptr) {
+    throw std::invalid_argument("PhysicsVerifier: body " + std::to_string(index) +
+                                " has no item or no mesh");
+  }
+  const PackItem& item = *body.item;
+  sim::PlacementToExecute p;
+  p.item = sim::SimItemSpec{item.instance_id, *item.mesh,           item.mass_kg,
+                            item.com_mesh_m,  item.inertia_com_kg_m2, mode};
+  p.T_container_item = body.T_container_item;
+  if (body.T_item_gripper) p.T_item_gripper = SimGraspFromPlanGrasp(*body.T_item_gripper);
+  return p;
+}
+
+std::string Fmt(double v) {
+  std::ostringstream out;
+  out.precision(3);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void ValidatePhysicsVerifierOptions(const PhysicsVerifierOptions& o) {
+  auto check = [](double v, const char* name) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw std::invalid_argument(std::string("PhysicsVerifierOptions: ") + name +
+                                  " must be finite and >= 0");
+    }
+  };
+  check(o.approach_height_m, "approach_height_m");
+  check(o.settle_max_time_s, "settle_max_time_s");
+  check(o.translation_tolerance_m, "translation_tolerance_m");
+  check(o.rotation_tolerance_rad, "rotation_tolerance_rad");
+  check(o.pile_translation_tolerance_m, "pile_translation_tolerance_m");
+  check(o.pile_rotation_tolerance_rad, "pile_rotation_tolerance_rad");
+  if (o.approach_height_m < o.execution.release_height_m) {
+    throw std::invalid_argument(
+        "PhysicsVerifierOptions: approach_height_m must be >= execution.release_height_m");
+  }
+}
+
+PhysicsVerifier::PhysicsVerifier(const PhysicsVerifierOptions& options,
+                                 std::filesystem::path cache_dir)
+    : options_(options), execution_(options.execution) {
+  ValidatePhysicsVerifierOptions(options);
+  execution_.approach_height_m = options.approach_height_m;
+  execution_.settle_max_time_s = options.settle_max_time_s;
+  execution_.translation_tolerance_m = options.translation_tolerance_m;
+  execution_.rotation_tolerance_rad = options.rotation_tolerance_rad;
+  execution_.displacement_tolerance_m = options.pile_translation_tolerance_m;
+  execution_.displacement_rotation_rad = options.pile_rotation_tolerance_rad;
+  execution_.world.decomposition_cache_dir = std::move(cache_dir);
+}
+
+sim::ExecutionReport PhysicsVerifier::Simulate(const Eigen::Vector3d& container_inner_size_m,
+                                               const std::vector<VerifiedBody>& pile,
+                                               const VerifiedBody& next) const {
+  std::vector<sim::PlacementToExecute> placements;
+  placements.reserve(pile.size() + 1);
+  for (size_t k = 0; k < pile.size(); ++k) placements.push_back(ToSim(pile[k], options_.shape_mode, k));
+  placements.push_back(ToSim(next, options_.shape_mode, pile.size()));
+  return sim::ExecutePlacements(container_inner_size_m, placements, execution_,
+                                static_cast<int>(pile.size()));
+}
+
+PlacementVerdict PhysicsVerifier::Judge(const sim::ExecutionReport& report) const {
+  PlacementVerdict verdict;
+  if (report.items.empty()) {
+    verdict.reason = "nothing was simulated";
+    verdict.severity = 1e9;
+    return verdict;
+  }
+  const sim::ItemExecutionResult& r = report.items.back();
+  // Severity: the worst of the errors, each relative to its tolerance (> 1 fails), plus a
+  // large step for the hard failures.
+  double severity = std::max(r.translation_error_m / std::max(1e-9, options_.translation_tolerance_m),
+                             r.rotation_error_rad / std::max(1e-9, options_.rotation_tolerance_rad));
+  std::vector<std::string> reasons = r.failures;
+  for (const sim::DisplacedItem& d : r.displaced_earlier) {
+    severity = std::max(
+        {severity, d.translation_m / std::max(1e-9, options_.pile_translation_tolerance_m),
+         d.rotation_rad / std::max(1e-9, options_.pile_rotation_tolerance_rad)});
+    reasons.push_back("'" + r.name + "' moved '" + d.name + "' by " + Fmt(d.translation_m) +
+                      " m, " + Fmt(d.rotation_rad) + " rad");
+  }
+  if (!r.loading_collisions.empty()) severity += 10.0;
+  if (!r.contained_after_placement) severity += 10.0;
+  verdict.accepted = r.placed_ok && r.displaced_earlier.empty();
+  verdict.severity = verdict.accepted ? 0.0 : std::max(severity, 1.0);
+  for (size_t k = 0; k < reasons.size(); ++k) verdict.reason += (k ? "; " : "") + reasons[k];
+  return verdict;
+}
+
+PlacementVerdict PhysicsVerifier::Verify(const Eigen::Vector3d& container_inner_size_m,
+                                         const std::vector<VerifiedBody>& pile,
+                                         const VerifiedBody& next) const {
+  return Judge(Simulate(container_inner_size_m, pile, next));
+}
+
+}  // namespace packbot::packing

@@ -1,0 +1,178 @@
+#include "packing/execution/physics_verifier.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+#include "geometry/pose.h"
+#include "geometry/primitives.h"
+#include "packing/items/container_catalog.h"
+#include "packing/pack_item.h"
+#include "packing/planner.h"
+
+namespace packbot::packing {
+namespace {
+
+namespace fs = std::filesystem;
+const Eigen::Vector3d kBox(0.3, 0.3, 0.3);
+
+fs::path CacheDir() {
+  const char* tmp = std::getenv("TEST_TMPDIR");
+  const fs::path dir = fs::path(tmp ? tmp : "/tmp") / "hulls";
+  fs::create_directories(dir);
+  return dir;
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
+}
+
+// A centred box of the given size resting on z = `base_m` with its centre at (x, y).
+VerifiedBody Resting(const PackItem& item, double x, double y, double base_m) {
+  return {&item, At(x, y, base_m - item.bounds_mesh_m.min().z()), std::nullopt};
+}
+
+TEST(PhysicsVerifier, AcceptsABoxOnTheFloorAndOnAWideBox) {
+  const PhysicsVerifier verifier({}, CacheDir());
+  const PackItem base = MakePackItem("base", geometry::MakeBox({0.2, 0.2, 0.08}), 0.6);
+  const PackItem top = MakePackItem("top", geometry::MakeBox({0.1, 0.1, 0.05}), 0.2);
+  const PlacementVerdict floor = verifier.Verify(kBox, {}, Resting(base, 0.15, 0.15, 0.0));
+  EXPECT_TRUE(floor.accepted) << floor.reason;
+  EXPECT_EQ(floor.severity, 0.0);
+  const PlacementVerdict stacked =
+      verifier.Verify(kBox, {Resting(base, 0.15, 0.15, 0.0)}, Resting(top, 0.15, 0.15, 0.08));
+  EXPECT_TRUE(stacked.accepted) << stacked.reason;
+}
+
+TEST(PhysicsVerifier, RejectsAStickThatTipsOffItsSupportWithAReason) {
+  const PhysicsVerifier verifier({}, CacheDir());
+  const PackItem support = MakePackItem("support", geometry::MakeBox({0.04, 0.04, 0.04}), 0.2);
+  const PackItem stick = MakePackItem("stick", geometry::MakeBox({0.03, 0.03, 0.2}), 0.1);
+  // The stick's centre of mass overhangs the 4 cm cube by 2.5 cm: it falls over.
+  const PlacementVerdict v =
+      verifier.Verify(kBox, {Resting(support, 0.15, 0.15, 0.0)}, Resting(stick, 0.175, 0.15, 0.04));
+  EXPECT_FALSE(v.accepted);
+  EXPECT_GT(v.severity, 1.0);
+  EXPECT_NE(v.reason.find("'stick'"), std::string::npos) << v.reason;
+}
+
+TEST(PhysicsVerifier, RejectsALoadThatPushesAnEarlierItem) {
+  const PhysicsVerifier verifier({}, CacheDir());
+  // A light, tall, narrow block stands on the floor; the candidate, a heavy slab, is
+  // planned to rest half on it and half on nothing: it tips and knocks the block.
+  const PackItem block = MakePackItem("block", geometry::MakeBox({0.03, 0.03, 0.1}), 0.02);
+  const PackItem slab = MakePackItem("slab", geometry::MakeBox({0.16, 0.1, 0.02}), 1.0);
+  const PlacementVerdict v =
+      verifier.Verify(kBox, {Resting(block, 0.1, 0.15, 0.0)}, Resting(slab, 0.16, 0.15, 0.1));
+  EXPECT_FALSE(v.accepted);
+  EXPECT_FALSE(v.reason.empty());
+}
+
+TEST(PhysicsVerifier, RejectsBadOptionsAndBodies) {
+  PhysicsVerifierOptions bad;
+  bad.translation_tolerance_m = -1.0;
+  EXPECT_THROW(PhysicsVerifier(bad, CacheDir()), std::invalid_argument);
+  PhysicsVerifierOptions low;
+  low.approach_height_m = 0.001;  // below the 1 cm release height
+  EXPECT_THROW(PhysicsVerifier(low, CacheDir()), std::invalid_argument);
+  const PhysicsVerifier verifier({}, CacheDir());
+  EXPECT_THROW(verifier.Verify(kBox, {}, VerifiedBody{}), std::invalid_argument);
+}
+
+// A verifier that accepts only placements whose item centre lies at x >= x_min: with it the
+// planner must skip the better-ranked candidates further left.
+class XThreshold : public PlacementVerifier {
+ public:
+  explicit XThreshold(double x_min) : x_min_(x_min) {}
+  PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>&,
+                          const VerifiedBody& next) const override {
+    const double x = (next.T_container_item * next.item->bounds_mesh_m.center()).x();
+    PlacementVerdict v;
+    v.accepted = x >= x_min_;
+    v.severity = v.accepted ? 0.0 : 1.0 + (x_min_ - x);
+    if (!v.accepted) v.reason = "left of the line";
+    return v;
+  }
+
+ private:
+  double x_min_;
+};
+
+PlannerOptions Fast() {
+  PlannerOptions o;
+  o.orientations.top_stable_poses = 1;
+  o.orientations.yaw_step_rad = std::numbers::pi / 2;
+  o.orientations.yaw_range_rad = std::numbers::pi / 2;
+  o.max_checked_candidates = 50;
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.fallback = false;
+  return o;
+}
+
+ContainerSpec Cube() {
+  ContainerSpec c;
+  c.id = "cube";
+  c.inner_size_m = kBox;
+  return c;
+}
+
+TEST(PlannerWithVerifier, PlacesTheFirstAcceptedCandidateAndCountsTheRejected) {
+  const std::vector<PackItem> items = {MakePackItem("box", geometry::MakeBox({0.1, 0.1, 0.05}), 0.3)};
+  const PlannerResult plain = Planner(Cube(), Fast()).Pack(items);
+  ASSERT_TRUE(plain.success);
+  const double x_plain = plain.plan.placements[0].T_container_item.translation().x();
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<XThreshold>(x_plain + 0.03);
+  o.verify_candidates = 50;
+  const PlannerResult r = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(r.success);
+  EXPECT_GE(r.plan.placements[0].T_container_item.translation().x(), x_plain + 0.03 - 1e-9);
+  EXPECT_GT(r.rejections.at("box").physics, 0);
+  EXPECT_EQ(r.rejections.at("box").unverified, 0);
+  EXPECT_EQ(r.times.physics_calls, r.rejections.at("box").physics + 1);
+  EXPECT_EQ(r.plan.stats.at("physics_unverified_items"), 0.0);
+}
+
+TEST(PlannerWithVerifier, KeepsTheLeastSevereCandidateOrFailsWhenRequired) {
+  const std::vector<PackItem> items = {MakePackItem("box", geometry::MakeBox({0.1, 0.1, 0.05}), 0.3)};
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<XThreshold>(10.0);  // nothing is accepted
+  o.verify_candidates = 3;
+  const PlannerResult kept = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(kept.success);
+  EXPECT_EQ(kept.times.physics_calls, 3);
+  EXPECT_EQ(kept.rejections.at("box").physics, 3);
+  EXPECT_EQ(kept.rejections.at("box").unverified, 1);
+  // Of the three simulated, the rightmost (least severe) is kept.
+  const double x_kept = kept.plan.placements[0].T_container_item.translation().x();
+  const PlannerResult plain = Planner(Cube(), Fast()).Pack(items);
+  EXPECT_GE(x_kept, plain.plan.placements[0].T_container_item.translation().x());
+  o.verify_required = true;
+  const PlannerResult required = Planner(Cube(), o).Pack(items);
+  EXPECT_FALSE(required.success);
+  EXPECT_NE(required.plan.unplaced.at(0).reason.find("moved in the physics check"), std::string::npos)
+      << required.plan.unplaced.at(0).reason;
+  o.verify_candidates = 0;
+  EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
+}
+
+TEST(PlannerWithVerifier, RealPhysicsAcceptsStablePlacementsAtTheFirstTry) {
+  // A cube and a thin plate on an empty floor: every first candidate survives the drop.
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<PhysicsVerifier>(PhysicsVerifierOptions{}, CacheDir());
+  const std::vector<PackItem> items = {
+      MakePackItem("cube", geometry::MakeBox({0.06, 0.06, 0.06}), 0.3),
+      MakePackItem("plate", geometry::MakeBox({0.12, 0.12, 0.01}), 0.05)};
+  const PlannerResult r = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(r.success);
+  EXPECT_EQ(r.times.physics_calls, 2);
+  EXPECT_GT(r.times.physics_s, 0.0);
+  EXPECT_EQ(r.rejections.at("plate").unverified, 0) << r.rejections.at("plate").Summary();
+}
+
+}  // namespace
+}  // namespace packbot::packing
