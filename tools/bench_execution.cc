@@ -19,7 +19,10 @@
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
+#include "packing/benchmark/execution_protocol.h"
+#include "packing/execution/physics_verifier.h"
 #include "packing/pack_item.h"
+#include "packing/plan_checker.h"
 #include "packing/plan.h"
 #include "packing/planner.h"
 #include "robot/kinematics/staubli_tx90.h"
@@ -44,9 +47,17 @@ and containment constraints and once with all constraints (stability, vacuum gra
 tool path, reachability by a Staubli TX90), then executes every plan found open loop in the
 physics simulator (see `simulate --help` for the protocol) and prints, per condition:
 
-  Success %        executions that succeeded, of the plans found (the seed's criteria:
-                   every item at its planned transform without a loading collision, and
-                   every item still there and inside the box at the end)
+  plans            plans found, of all orders sampled (no solvability filter)
+  ours %           executions that succeeded by our criterion (every item settled within
+                   2 cm / 0.3 rad of its planned pose without a loading collision, still
+                   there and inside the box at the end), of the plans found and of all
+                   orders
+  seed %           the same by the seed's criterion (no loading collision, every item
+                   inside the box), of the plans found and of all orders
+  check failed     plans that the independent checker (CheckPlan with its own stability
+                   settings: --check-contact-scale, 8 cone edges, no push) rejects; they
+                   are executed but never count as a success, and neither does an order
+                   whose planner, checker or simulator threw (counted in "errors")
   Drop cm          mean, over the items of all executed plans, of how far an item fell
                    from its release pose (1 cm above its plan) to where it settled
   Horiz. shift cm  mean horizontal distance between planned and settled centre of mass
@@ -59,7 +70,14 @@ have several) and the time per order.
   bench_execution --items 3-5 --optimize-container 3-5 item orders, cheapest box, flat grasps
   bench_execution --orders 200 --threads 2         the issue's closing run
 
-Results do not depend on --threads (each thread has its own planners and simulator worlds).
+Every order gets a fresh planner, so planning times do not depend on --threads or on the
+orders before it; results do not depend on --threads either.
+
+--physics turns on the planner's physics check (PlannerOptions::verifier): the best
+--physics-candidates candidates of every step that pass the static checks are dropped onto
+the pile in the simulator (pile at its planned poses, 6 cm approach, 3 s settling), and the
+first that stays within 1 cm / 0.15 rad without moving the pile is placed; the bench's own
+execution afterwards is a separate, full run of the finished plan from an empty box.
 Run it optimised: bazel run -c opt //tools:bench_execution -- ...
 
 Exit status: 0 the benchmark ran, 2 bad input.)";
@@ -70,17 +88,6 @@ struct Condition {
   double seed_success_pct, seed_drop_cm, seed_shift_cm;
 };
 
-struct Outcome {
-  bool planned = false;
-  bool simulated = false;
-  bool success = false;
-  packing::FailureCauses causes;
-  std::string container;
-  double plan_s = 0.0, sim_s = 0.0;
-  double drop_sum_m = 0.0, shift_sum_m = 0.0;
-  int num_items = 0;
-  std::string error;  // an exception while simulating (counted, never hidden)
-};
 
 bool ParseRange(const std::string& text, int& lo, int& hi) {
   try {
@@ -110,6 +117,9 @@ int Run(int argc, char** argv) {
   double disturbance = 0.1, contact_scale = 1.005;
   double robust_margin = 0.005, robust_weight = 1.0;
   int robust_steps = 1;
+  bool physics = false;
+  int physics_candidates = 3;
+  double physics_budget_s = 30.0, check_contact_scale = 1.03;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
                  "items.json of the item library (default: the shipped one)");
@@ -142,6 +152,17 @@ int Run(int argc, char** argv) {
   app.add_option("--robust-steps", robust_steps,
                  "all constraints: replans with a smaller margin after a failure, down to 0 "
                  "(PlannerOptions::robust_margin_steps)")
+      ->capture_default_str();
+  app.add_flag("--physics", physics,
+               "all constraints: physics in the planning loop (PlannerOptions::verifier)");
+  app.add_option("--physics-candidates", physics_candidates,
+                 "with --physics: candidates dropped in the simulator per step")
+      ->capture_default_str();
+  app.add_option("--physics-budget-s", physics_budget_s,
+                 "with --physics: simulation seconds per step before the least bad is kept")
+      ->capture_default_str();
+  app.add_option("--check-contact-scale", check_contact_scale,
+                 "stability contact scale of the independent plan check")
       ->capture_default_str();
   app.add_option("--only", only, "run one condition only: non-overlap or all");
   app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
@@ -249,6 +270,20 @@ int Run(int argc, char** argv) {
     } else {
       exec.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
     }
+    if (physics) {
+      PhysicsVerifierOptions vo;
+      vo.execution = exec.execution;
+      vo.shape_mode = exec.shape_mode;
+      for (Condition& c : conditions) {
+        if (c.options.constraints != ConstraintLevel::kAll) continue;
+        c.options.verifier = std::make_shared<PhysicsVerifier>(
+            vo, exec.execution.world.decomposition_cache_dir);
+        c.options.verify_candidates = physics_candidates;
+        c.options.verify_budget_s = physics_budget_s;
+        ValidatePlannerOptions(c.options);
+      }
+    }
+    if (!(check_contact_scale >= 1.0)) throw std::invalid_argument("--check-contact-scale must be >= 1");
   } catch (const std::exception& e) {
     std::cerr << "bench_execution: " << e.what() << "\n";
     return 2;
@@ -275,83 +310,78 @@ int Run(int argc, char** argv) {
   }
 
   // Work items: (order, condition), order-major so both conditions of an order run close
-  // together. Each thread keeps its own planners (fixed container) and worlds.
+  // together. Every order gets a fresh planner (timing independent of the thread count).
   const int num_conditions = static_cast<int>(conditions.size());
   const int num_jobs = orders * num_conditions;
-  std::vector<Outcome> outcomes(static_cast<size_t>(num_jobs));
+  std::vector<OrderOutcome> outcomes(static_cast<size_t>(num_jobs));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex log_mutex;
   const auto t_start = Clock::now();
 
   auto worker = [&]() {
-    std::vector<std::unique_ptr<Planner>> planners(conditions.size());
     for (int job; (job = next.fetch_add(1)) < num_jobs;) {
       const int order = job / num_conditions, c = job % num_conditions;
-      Outcome& out = outcomes[static_cast<size_t>(job)];
-      try {
-        const std::vector<PackItem> items = LoadOrder(library, sampled[static_cast<size_t>(order)]);
-        const auto t0 = Clock::now();
-        PlannerResult result;
-        if (optimize) {
-          ContainerChoice choice = PackSmallestContainer(items, catalog, conditions[c].options);
-          result = std::move(choice.result);
-          if (choice.container) out.container = choice.container->id;
-        } else {
-          if (!planners[c])
-            planners[c] = std::make_unique<Planner>(catalog[0], conditions[c].options);
-          result = planners[c]->Pack(items);
-          out.container = catalog[0].id;
-        }
-        out.plan_s = std::chrono::duration<double>(Clock::now() - t0).count();
-        out.planned = result.success;
-        if (result.success && !save_dir.empty()) {
+      const PlannerOptions& options = conditions[c].options;
+      std::vector<PackItem> items;
+      OrderStages stages;
+      stages.plan = [&]() {
+        items = LoadOrder(library, sampled[static_cast<size_t>(order)]);
+        if (optimize) return PackSmallestContainer(items, catalog, options).result;
+        return Planner(catalog[0], options).Pack(items);
+      };
+      stages.check = [&](const Plan& plan) {
+        if (!save_dir.empty()) {
           char name[64];
-          std::snprintf(name, sizeof(name), "order_%03d_%s.json", order,
-                        conditions[c].name.c_str());
-          const std::filesystem::path out_path = std::filesystem::path(save_dir) / name;
-          Plan copy = result.plan;
+          std::snprintf(name, sizeof(name), "order_%03d_%s.json", order, conditions[c].name.c_str());
+          Plan copy = plan;
           for (auto& item : copy.items) {
-            item.mesh =
-                std::filesystem::relative(std::filesystem::absolute(item.mesh), save_dir).string();
+            item.mesh = std::filesystem::relative(std::filesystem::absolute(item.mesh), save_dir).string();
           }
-          SavePlan(copy, out_path.string());
+          SavePlan(copy, (std::filesystem::path(save_dir) / name).string());
         }
-        if (result.success) {
-          packing::ItemMeshes meshes;
-          for (const PackItem& item : items) meshes[item.instance_id] = item.mesh;
-          const auto t1 = Clock::now();
-          const sim::ExecutionReport report = packing::ExecutePlan(result.plan, meshes, exec);
-          out.sim_s = std::chrono::duration<double>(Clock::now() - t1).count();
-          out.simulated = true;
-          out.success = report.success;
-          out.causes = packing::ClassifyFailures(report);
-          for (const auto& r : report.items) {
-            out.drop_sum_m += r.drop_from_release_m;
-            out.shift_sum_m += r.horizontal_shift_m;
+        PlanCheckOptions co = CheckOptionsFor(options);
+        co.stability = StabilityOptions{};  // independent of the planner's contact settings
+        co.stability.contact_scale = check_contact_scale;
+        co.stability.friction_cone_edges = 8;
+        co.stability.disturbance_fraction = 0.0;
+        if (options.arm) {
+          Planner layout(catalog[0], options);  // the cell layout of the plan's container
+          for (const ContainerSpec& spec : catalog) {
+            if (spec.id == plan.container_id) layout = Planner(spec, options);
           }
-          out.num_items = static_cast<int>(report.items.size());
-          if (verbose && !report.success) {
-            std::lock_guard<std::mutex> lock(log_mutex);
-            for (const auto& f : report.failures) {
-              std::fprintf(stderr, "  order %d %s: %s\n", order, conditions[c].name.c_str(),
-                           f.c_str());
-            }
-          }
+          co.reach = layout.options().reach;
         }
-      } catch (const std::exception& e) {
-        out.error = e.what();
-      }
+        return CheckPlan(plan, items, co);
+      };
+      stages.execute = [&](const Plan& plan) {
+        packing::ItemMeshes meshes;
+        for (const PackItem& item : items) meshes[item.instance_id] = item.mesh;
+        return packing::ExecutePlan(plan, meshes, exec);
+      };
+      OrderOutcome& out = outcomes[static_cast<size_t>(job)];
+      out = RunOrder(stages);
       std::lock_guard<std::mutex> lock(log_mutex);
+      if (verbose) {
+        for (const auto& f : out.failures) {
+          std::fprintf(stderr, "  order %d %s: %s\n", order, conditions[c].name.c_str(), f.c_str());
+        }
+        if (!out.check_violation.empty()) {
+          std::fprintf(stderr, "  order %d %s: check: %s\n", order, conditions[c].name.c_str(),
+                       out.check_violation.c_str());
+        }
+      }
       const int k = ++done;
-      std::fprintf(stderr, "[%4d/%d %7.1f s] order %3d %-11s %s%s plan %.1f s, sim %.1f s%s%s\n", k,
+      std::fprintf(stderr, "[%4d/%d %7.1f s] order %3d %-11s %s%s plan %.1f s, sim %.1f s%s%s%s\n", k,
                    num_jobs, std::chrono::duration<double>(Clock::now() - t_start).count(), order,
                    conditions[c].name.c_str(),
                    !out.planned  ? "no plan"
                    : out.success ? "SUCCESS"
+                   : out.seed_success ? "SEED-OK"
                                  : "FAILED ",
                    out.container.empty() ? "" : (" in " + out.container + ",").c_str(), out.plan_s,
-                   out.sim_s, out.error.empty() ? "" : " error: ", out.error.c_str());
+                   out.sim_s, out.planned && !out.check_passed ? ", check failed" : "",
+                   out.error.empty() ? "" : " error: ", out.error.c_str());
     }
   };
   std::vector<std::thread> pool;
@@ -372,64 +402,63 @@ int Run(int argc, char** argv) {
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
   std::printf(
       "all constraints: stability contacts at scale %g, push %g x weight, robust margin %g mm "
-      "(C %g, %d replan steps); sim friction %g, rolling %g, damping %g/%g\n",
+      "(C %g, %d replan steps), physics in the loop %s; sim friction %g, rolling %g, damping %g/%g\n",
       contact_scale, disturbance, robust_margin * 1e3, robust_weight, robust_steps,
+      physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step)").c_str() : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,
       exec.execution.world.linear_damping, exec.execution.world.angular_damping);
-  std::printf("%-12s %7s %9s %9s %8s %15s   %9s %8s %15s\n", "constraints", "plans", "executed",
-              "Success%", "Drop cm", "Horiz.shift cm", "seed: S%", "Drop cm", "Horiz.shift cm");
-  struct Totals {
-    int planned = 0, simulated = 0, success = 0, errors = 0, items = 0;
-    int collision = 0, item_shifted = 0, pile_shifted = 0, not_contained = 0;
-    double drop = 0, shift = 0, plan_s = 0, sim_s = 0;
-  };
-  std::vector<Totals> totals(conditions.size());
-  for (int job = 0; job < num_jobs; ++job) {
-    const Outcome& o = outcomes[static_cast<size_t>(job)];
-    Totals& t = totals[static_cast<size_t>(job % num_conditions)];
-    t.planned += o.planned;
-    t.simulated += o.simulated;
-    t.success += o.success;
-    t.errors += !o.error.empty();
-    t.items += o.num_items;
-    t.drop += o.drop_sum_m;
-    t.shift += o.shift_sum_m;
-    t.plan_s += o.plan_s;
-    t.sim_s += o.sim_s;
-    if (o.simulated && !o.success) {
-      t.collision += o.causes.loading_collision;
-      t.item_shifted += o.causes.item_shifted;
-      t.pile_shifted += o.causes.pile_shifted;
-      t.not_contained += o.causes.not_contained;
-    }
+  std::printf("independent check: CheckPlan, stability contacts at scale %g, 8 cone edges, no push\n",
+              check_contact_scale);
+  std::vector<ExecutionTally> totals;
+  for (int c = 0; c < num_conditions; ++c) {
+    std::vector<OrderOutcome> mine;
+    for (int job = c; job < num_jobs; job += num_conditions) mine.push_back(outcomes[static_cast<size_t>(job)]);
+    totals.push_back(TallyOutcomes(mine));
   }
-  for (size_t c = 0; c < conditions.size(); ++c) {
-    const Totals& t = totals[c];
-    const double pct = t.simulated ? 100.0 * t.success / t.simulated : 0.0;
-    const double drop = t.items ? 100.0 * t.drop / t.items : 0.0,
-                 shift = t.items ? 100.0 * t.shift / t.items : 0.0;
-    std::printf("%-12s %3d/%-3d %9d %9.1f %8.2f %15.2f   %9.2f %8.2f %15.2f\n",
-                conditions[c].name.c_str(), t.planned, orders, t.simulated, pct, drop, shift,
-                conditions[c].seed_success_pct, conditions[c].seed_drop_cm,
-                conditions[c].seed_shift_cm);
+  std::printf("%-12s %9s %7s %14s %14s %6s %6s %7s %6s   %9s %6s %6s\n", "constraints", "plans", "plans%",
+              "ours %plans", "seed %plans", "ours%", "seed%", "checkF", "errors", "seed: S%", "Drop", "Shift");
+  std::printf("%-12s %9s %7s %14s %14s %6s %6s %7s %6s   %9s %6s %6s\n", "", "", "", "(of plans)",
+              "(of plans)", "(all)", "(all)", "", "", "(plans)", "cm", "cm");
+  for (int c = 0; c < num_conditions; ++c) {
+    const ExecutionTally& t = totals[static_cast<size_t>(c)];
+    char plans[32];
+    std::snprintf(plans, sizeof(plans), "%d/%d", t.planned, t.orders);
+    std::printf("%-12s %9s %7.1f %8d %5.1f %8d %5.1f %6.1f %6.1f %7d %6d   %9.2f %6.2f %6.2f\n",
+                conditions[c].name.c_str(), plans, t.PlannedPct(), t.success, t.SuccessPctOfPlans(),
+                t.seed_success, t.SeedSuccessPctOfPlans(), t.SuccessPctOfOrders(),
+                t.SeedSuccessPctOfOrders(), t.check_failed, t.errors, conditions[c].seed_success_pct,
+                conditions[c].seed_drop_cm, conditions[c].seed_shift_cm);
   }
-  std::printf("failure causes (failed executions; one may have several):\n");
-  std::printf("%-12s %8s %14s %13s %20s %14s\n", "constraints", "failed", "rolling/shift",
-              "pile shifted", "collision on loading", "not contained");
-  for (size_t c = 0; c < conditions.size(); ++c) {
-    const Totals& t = totals[c];
-    std::printf("%-12s %8d %14d %13d %20d %14d\n", conditions[c].name.c_str(),
-                t.simulated - t.success, t.item_shifted, t.pile_shifted, t.collision,
-                t.not_contained);
+  std::printf("ours: drop %s cm, horizontal shift %s cm (means over executed items)\n",
+              [&] {
+                std::string s;
+                for (const auto& t : totals) s += (s.empty() ? "" : " / ") + std::to_string(t.MeanDropCm()).substr(0, 4);
+                return s;
+              }().c_str(),
+              [&] {
+                std::string s;
+                for (const auto& t : totals) s += (s.empty() ? "" : " / ") + std::to_string(t.MeanShiftCm()).substr(0, 4);
+                return s;
+              }().c_str());
+  std::printf("failure causes (executed plans that failed our criterion; one may have several):\n");
+  std::printf("%-12s %8s %14s %13s %20s %14s %7s\n", "constraints", "failed", "rolling/shift",
+              "pile shifted", "collision on loading", "not contained", "errors");
+  for (int c = 0; c < num_conditions; ++c) {
+    const ExecutionTally& t = totals[static_cast<size_t>(c)];
+    std::printf("%-12s %8d %14d %13d %20d %14d %3d/%d/%d\n", conditions[c].name.c_str(),
+                t.planned - t.success, t.item_shifted, t.pile_shifted, t.loading_collision,
+                t.not_contained, t.planning_errors, t.check_errors, t.execution_errors);
   }
-  std::printf("time per order (thread time):\n");
-  for (size_t c = 0; c < conditions.size(); ++c) {
-    const Totals& t = totals[c];
+  std::printf("(errors: planning/check/execution exceptions, each a failed order; see stderr)\n");
+  std::printf("time per order (thread time, fresh planner per order):\n");
+  for (int c = 0; c < num_conditions; ++c) {
+    const ExecutionTally& t = totals[static_cast<size_t>(c)];
     std::printf(
-        "%-12s planning %.2f s, simulation %.2f s per executed order%s\n",
-        conditions[c].name.c_str(), t.plan_s / orders, t.simulated ? t.sim_s / t.simulated : 0.0,
-        t.errors ? (" (" + std::to_string(t.errors) + " orders raised errors, see stderr)").c_str()
-                 : "");
+        "%-12s planning %.2f s (physics %.2f s, %.1f drops, %d items kept unverified in all), "
+        "check %.2f s, simulation %.2f s per executed order\n",
+        conditions[c].name.c_str(), t.MeanPlanS(), t.orders ? t.physics_s / t.orders : 0.0,
+        t.orders ? static_cast<double>(t.physics_calls) / t.orders : 0.0, t.unverified_items,
+        t.planned ? t.check_s / t.planned : 0.0, t.simulated ? t.sim_s / t.simulated : 0.0);
   }
   std::printf("wall time %.1f s with %d threads\n", total_s, threads);
   return 0;

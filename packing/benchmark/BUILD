@@ -1,0 +1,22 @@
+# Benchmark protocols as tested libraries (the bench binaries in tools/ only parse flags and
+# print): what counts, what is re-checked and how failures are accounted.
+load("//tools/skylark:cc.bzl", "pb_cc_library")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_library(
+    name = "execution_protocol",
+    srcs = ["execution_protocol.cc"],
+    hdrs = ["execution_protocol.h"],
+    visibility = [
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//packing:plan",
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/execution:plan_execution",
+        "//robot/sim:execution",
+    ],
+)
