@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -39,6 +40,38 @@ double FractionOnPlane(const std::vector<Eigen::Vector3d>& points, int total,
   return static_cast<double>(on) / total;
 }
 
+// The compliant cup's test on the cup's sample hits around surface point p0 (outward normal
+// n0, tangents u, w): fits h = c0 + c1 x + c2 y + c3 x^2 + c4 x y + c5 y^2 (h along n0, x
+// along u, y along w) by least squares; the patch is held when every hit is within the
+// smoothness tolerance of the fit and both principal curvatures (eigenvalues of the fit's
+// Hessian) are at most 1 / min_curvature_radius_m. Returns the surface normal at the cup
+// centre, or nullopt.
+std::optional<Eigen::Vector3d> CurvedPatchNormal(const std::vector<Eigen::Vector3d>& hits,
+                                                 const Eigen::Vector3d& p0, const Eigen::Vector3d& n0,
+                                                 const Eigen::Vector3d& u, const Eigen::Vector3d& w,
+                                                 const VacuumCupOptions& options) {
+  if (hits.size() < 6) return std::nullopt;
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(hits.size()), 6);
+  Eigen::VectorXd h(static_cast<Eigen::Index>(hits.size()));
+  for (size_t k = 0; k < hits.size(); ++k) {
+    const Eigen::Vector3d d = hits[k] - p0;
+    const double x = d.dot(u), y = d.dot(w);
+    A.row(static_cast<Eigen::Index>(k)) << 1.0, x, y, x * x, x * y, y * y;
+    h(static_cast<Eigen::Index>(k)) = d.dot(n0);
+  }
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(h);
+  if (!c.allFinite()) return std::nullopt;
+  const double residual = (A * c - h).cwiseAbs().maxCoeff();
+  if (residual > options.smoothness_tolerance_m) return std::nullopt;
+  Eigen::Matrix2d hessian;
+  hessian << 2.0 * c(3), c(4), c(4), 2.0 * c(5);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(hessian);
+  if (eig.eigenvalues().cwiseAbs().maxCoeff() > 1.0 / options.min_curvature_radius_m) {
+    return std::nullopt;
+  }
+  return (n0 - c(1) * u - c(2) * w).normalized();
+}
+
 // Uniform double in [0, 1) from a 64-bit engine, identical on every standard library.
 double Uniform(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
 
@@ -61,10 +94,12 @@ std::vector<VacuumGrasp> ComputeVacuumGrasps(const geometry::TriangleMesh& mesh,
                                              const VacuumCupOptions& options) {
   if (!(options.cup_radius_m > 0) || !(options.flatness_tolerance_m > 0) ||
       !(options.min_flat_fraction > 0 && options.min_flat_fraction <= 1) ||
-      !(options.sample_spacing_m > 0) || options.max_grasps < 1 || options.max_samples < 1) {
+      !(options.sample_spacing_m > 0) || options.max_grasps < 1 || options.max_samples < 1 ||
+      !(options.min_curvature_radius_m > 0) || !(options.smoothness_tolerance_m > 0)) {
     throw std::invalid_argument(
-        "vacuum cup options: radius, flatness tolerance and sample spacing must be > 0, the "
-        "flat fraction in (0, 1], max_grasps and max_samples >= 1");
+        "vacuum cup options: radius, flatness tolerance, sample spacing, curvature radius and "
+        "smoothness tolerance must be > 0, the flat fraction in (0, 1], max_grasps and "
+        "max_samples >= 1");
   }
   if (mesh.faces.empty()) throw std::invalid_argument("cannot compute grasps of a mesh without faces");
   geometry::RaycastScene scene;
@@ -138,6 +173,12 @@ std::vector<VacuumGrasp> ComputeVacuumGrasps(const geometry::TriangleMesh& mesh,
       if (normal.dot(s.normal) < 0) normal = -normal;
       flat = FractionOnPlane(hits, total, centroid, normal, options.flatness_tolerance_m) >=
              options.min_flat_fraction;
+    }
+    if (!flat && options.compliant && static_cast<int>(hits.size()) == total) {
+      if (auto curved = CurvedPatchNormal(hits, s.point, s.normal, u, w, options)) {
+        normal = *curved;
+        flat = true;
+      }
     }
     if (!flat) continue;
     out.push_back({s.point, -normal});

@@ -39,6 +39,17 @@ struct VacuumCupOptions {
   int max_samples = 20000;
   /// At most this many grasps are kept (spread over the surface; deterministic).
   int max_grasps = 2000;
+  /// The seed's test (false, strict): a rigid flat cup, so `min_flat_fraction` of the cup's
+  /// sample points must lie on one plane within `flatness_tolerance_m`. True (compliant): a
+  /// bellows cup that conforms to gently curved surfaces (can sides, fruit, bottles) also
+  /// holds where every sample point hits the surface (the lip seals all round), the surface
+  /// under the cup is smooth (a quadratic patch fits every point within
+  /// `smoothness_tolerance_m`: no edge, step or hole) and bends no tighter than
+  /// `min_curvature_radius_m` in any direction. A 1 cm cup radius on a 2.5 cm radius
+  /// gives a 2 mm sagitta, within a typical bellows' stroke.
+  bool compliant = false;
+  double min_curvature_radius_m = 0.025;
+  double smoothness_tolerance_m = 0.0005;
 };
 
 /// One vacuum grasp in the item's mesh frame.

@@ -22,6 +22,10 @@ struct VerifiedBody {
   const PackItem* item = nullptr;
   Eigen::Isometry3d T_container_item = Eigen::Isometry3d::Identity();
   std::optional<Eigen::Isometry3d> T_item_gripper;
+  /// For an item of the pile: where the verifier's simulation of an earlier step left it
+  /// (PlacementVerdict::T_container_item_settled), so that each check sees the pile as it is
+  /// rather than as planned; none: at T_container_item.
+  std::optional<Eigen::Isometry3d> T_container_item_settled;
 };
 
 /// What the verifier concluded about one candidate.
@@ -34,6 +38,10 @@ struct PlacementVerdict {
   double severity = 0.0;
   /// Empty when accepted; otherwise what went wrong, naming the item.
   std::string reason;
+  /// Where every body ended in the verifier's simulation: the pile's, in order, then the
+  /// candidate's (empty when the verifier does not simulate). The planner hands these back
+  /// with the next step's pile.
+  std::vector<Eigen::Isometry3d> T_container_item_settled;
 };
 
 /// Implementations must be safe to call concurrently from several planners (const, no

@@ -36,6 +36,12 @@ GraspMode GraspModeByName(const std::string& name) {
   throw std::invalid_argument("unknown grasp mode '" + name + "'; use flat or top-centre");
 }
 
+bool CupIsCompliant(const std::string& name) {
+  if (name == "strict") return false;
+  if (name == "compliant") return true;
+  throw std::invalid_argument("unknown cup model '" + name + "'; use strict or compliant");
+}
+
 const char* GraspModeName(GraspMode mode) {
   return mode == GraspMode::kTopCentre ? "top-centre" : "flat";
 }
@@ -54,7 +60,7 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
   if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
   if (o.verifier && o.verify_candidates < 1) fail("verify_candidates must be >= 1");
-  if (o.verifier && !(o.verify_budget_s > 0.0)) fail("verify_budget_s must be > 0");
+  if (o.verifier && o.verify_item_budget < 1) fail("verify_item_budget must be >= 1");
   ValidateStabilityOptions(o.stability);
 }
 
@@ -118,6 +124,8 @@ struct Pile {
   PileStability stability;
   std::vector<const PackItem*> placed;
   std::vector<Placement> placements;
+  // Where the physics verifier last left each placed item (none: at its planned pose).
+  std::vector<std::optional<Eigen::Isometry3d>> settled;
 
   Pile(const ContainerSpec& c, double resolution_m, const StabilityOptions& s)
       : map(geometry::MakeContainerHeightmap(c.inner_size_m.x(), c.inner_size_m.y(), resolution_m)),
@@ -272,6 +280,7 @@ struct Planner::Impl {
     }
     if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
     pile->placed.push_back(&item);
+    pile->settled.emplace_back();
     Placement p;
     p.item = item.instance_id;
     p.step = index;
@@ -335,9 +344,11 @@ struct Planner::Impl {
   }
 
   // Alg. 3 over `orientations`: true when placed.
+  // `physics_spent`: verifications already spent on this item (all its PackOne calls share
+  // PlannerOptions::verify_item_budget).
   bool PackOne(Pile* pile, const PackItem& item, const Product& product,
                const std::vector<ItemOrientation>& orientations, double robust_delta_m,
-               RejectionCounts* counts, StageTimes* times) const {
+               RejectionCounts* counts, StageTimes* times, int* physics_spent) const {
     if (orientations.empty()) {
       // No searched orientation fits the box's inner size, or none can be grasped.
       ++counts->positions;
@@ -394,14 +405,18 @@ struct Planner::Impl {
 
     counts->not_checked += static_cast<int>(candidates.size()) - n;
     const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
-    double physics_s = 0.0;  // verification time spent on this step
     int verified = 0;
-    // The least severe candidate the verifier rejected: (rank, grasp, severity).
-    std::optional<std::tuple<int, std::optional<Eigen::Isometry3d>, double>> least_bad;
-    auto commit = [&](int k, const std::optional<Eigen::Isometry3d>& grasp) {
+    // The least severe candidate the verifier rejected: (rank, grasp, verdict).
+    std::optional<std::tuple<int, std::optional<Eigen::Isometry3d>, PlacementVerdict>> least_bad;
+    auto commit = [&](int k, const std::optional<Eigen::Isometry3d>& grasp,
+                      const PlacementVerdict* verdict) {
       const Candidate& c = candidates[order[k]];
       ++counts->accepted;
       Commit(pile, item, orientations[c.orientation], c.x_cell, c.y_cell, true, c.T_container_item, grasp);
+      // The pile as the verifier's simulation left it, for the next step's check.
+      if (verdict != nullptr && verdict->T_container_item_settled.size() == pile->settled.size()) {
+        for (size_t j = 0; j < pile->settled.size(); ++j) pile->settled[j] = verdict->T_container_item_settled[j];
+      }
     };
     for (int k = 0; k < n; ++k) {
       const Candidate& c = candidates[order[k]];
@@ -409,30 +424,41 @@ struct Planner::Impl {
       const auto grasp = Check(*pile, item, product, o, c.T_container_item, counts, times);
       if (!grasp) continue;
       if (physics) {
-        if (verified >= options.verify_candidates || physics_s >= options.verify_budget_s) {
-          // Out of verifications: the least bad simulated candidate is kept (below).
-          counts->not_checked += n - k;
-          break;
+        if (verified >= options.verify_candidates || *physics_spent >= options.verify_item_budget) {
+          if (least_bad) {
+            // Out of verifications: the least bad simulated candidate is kept (below).
+            counts->not_checked += n - k;
+            break;
+          }
+          // The item's budget ran out before this orientation set simulated anything: the
+          // best candidate is placed unverified.
+          if (options.verify_required) return false;
+          ++counts->unverified;
+          counts->not_checked += n - 1 - k;
+          commit(k, *grasp, nullptr);
+          return true;
         }
         ++verified;
-        const auto t_verify = Clock::now();
+        ++*physics_spent;
         const PlacementVerdict verdict = Verify(*pile, item, c.T_container_item, *grasp, times);
-        physics_s += Seconds(t_verify);
         if (!verdict.accepted) {
           ++counts->physics;
-          if (!least_bad || verdict.severity < std::get<2>(*least_bad)) {
-            least_bad.emplace(k, *grasp, verdict.severity);
+          if (!least_bad || verdict.severity < std::get<2>(*least_bad).severity) {
+            least_bad.emplace(k, *grasp, verdict);
           }
           continue;
         }
+        counts->not_checked += n - 1 - k;
+        commit(k, *grasp, &verdict);
+        return true;
       }
       counts->not_checked += n - 1 - k;
-      commit(k, *grasp);
+      commit(k, *grasp, nullptr);
       return true;
     }
     if (least_bad && !options.verify_required) {
       ++counts->unverified;
-      commit(std::get<0>(*least_bad), std::get<1>(*least_bad));
+      commit(std::get<0>(*least_bad), std::get<1>(*least_bad), &std::get<2>(*least_bad));
       return true;
     }
     return false;
@@ -444,9 +470,10 @@ struct Planner::Impl {
     std::vector<VerifiedBody> bodies;
     bodies.reserve(pile.placed.size());
     for (size_t k = 0; k < pile.placed.size(); ++k) {
-      bodies.push_back({pile.placed[k], pile.placements[k].T_container_item, pile.placements[k].T_item_gripper});
+      bodies.push_back({pile.placed[k], pile.placements[k].T_container_item, pile.placements[k].T_item_gripper,
+                        pile.settled[k]});
     }
-    PlacementVerdict verdict = options.verifier->Verify(container.inner_size_m, bodies, {&item, T, grasp});
+    PlacementVerdict verdict = options.verifier->Verify(container.inner_size_m, bodies, {&item, T, grasp, std::nullopt});
     times->physics_s += Seconds(t0);
     ++times->physics_calls;
     return verdict;
@@ -508,8 +535,13 @@ struct Planner::Impl {
     }
     sequence.insert(sequence.end(), rest.begin(), rest.end());
 
+    std::vector<int> physics_spent(items.size(), 0);
+    const bool flat_grasps =
+        options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches;
     auto fallback = [&](int k) {
       if (!options.fallback) return false;
+      // No flat patch the cup holds: no orientation can help (fail in milliseconds).
+      if (flat_grasps && product[k]->grasps.empty()) return false;
       const auto& base = product[k]->stable_roll_pitch;
       const int steps = std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.fallback_step_rad)));
       for (int a = 0; a < steps; ++a) {
@@ -517,14 +549,26 @@ struct Planner::Impl {
           if (a == 0 && b == 0) continue;
           std::vector<std::pair<double, double>> perturbed;
           for (const auto& [roll, pitch] : base) {
-            perturbed.emplace_back(roll + a * options.fallback_step_rad, pitch + b * options.fallback_step_rad);
+            const double r = roll + a * options.fallback_step_rad, p = pitch + b * options.fallback_step_rad;
+            // Flat-patch grasps depend on the cup's tilt and horizontal offset from the
+            // centre of mass only, so on (roll, pitch) and not on yaw or position: a tilt
+            // without a grasp is dropped before any heightmap is computed.
+            if (flat_grasps && CompatibleGrasps(product[k]->grasps,
+                                                geometry::MakePose(geometry::RotationFromRollPitchYaw(r, p, 0.0),
+                                                                   Eigen::Vector3d::Zero()),
+                                                items[k].com_mesh_m, options.grasp_selection)
+                                   .empty()) {
+              continue;
+            }
+            perturbed.emplace_back(r, p);
           }
+          if (perturbed.empty()) continue;
           const auto t0 = Clock::now();
           auto orientations = ComputeOrientations(items[k], perturbed, options.orientations);
           DropUngraspable(items[k], *product[k], &orientations);
           result.times.orientations_s += Seconds(t0);
           if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
-                      &result.rejections[items[k].instance_id], &result.times)) {
+                      &result.rejections[items[k].instance_id], &result.times, &physics_spent[k])) {
             ++result.fallback_items;
             return true;
           }
@@ -554,7 +598,7 @@ struct Planner::Impl {
       }
       if (!placed) {
         placed = PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
-                         &result.times);
+                         &result.times, &physics_spent[k]);
       }
       // Items that must come next keep their place in the order, so they fall back at once.
       bool by_fallback = false;

@@ -59,6 +59,11 @@ enum class GraspMode {
 GraspMode GraspModeByName(const std::string& name);
 const char* GraspModeName(GraspMode mode);
 
+/// The cup model of flat-patch grasps by name (VacuumCupOptions::compliant): "strict" (the
+/// seed's rigid flat test) is false, "compliant" (bellows) true; throws
+/// std::invalid_argument listing both.
+bool CupIsCompliant(const std::string& name);
+
 /// What the planner reports after each item (PlannerOptions::progress).
 struct ItemProgress {
   std::string item;  // instance id
@@ -116,16 +121,19 @@ struct PlannerOptions {
   /// The constant C of eq. 5.6 (score units times metres).
   double robust_margin_weight = 1000.0;
   /// Physics in the loop (placement_verifier.h), with ConstraintLevel::kAll: when set, the
-  /// best `verify_candidates` candidates of a step (per orientation set searched) that pass
-  /// every static check are handed to the verifier in rank order, and the first it accepts
-  /// is placed. When none is accepted, or `verify_budget_s` of verification has been spent
-  /// on the step, the least severe rejected candidate is placed (counted in
-  /// RejectionCounts::unverified), unless `verify_required`, in which case the step fails
-  /// (and the item goes on to the 5D fallback). Prior poses (OfflinePack) are not verified.
-  /// Shared so that options can be copied freely.
+  /// best `verify_candidates` candidates of a step (per orientation set searched: the
+  /// planar-stable set, then each set of the 5D fallback) that pass every static check are
+  /// handed to the verifier in rank order, and the first it accepts is placed. When none is
+  /// accepted, the least severe rejected candidate is placed (counted in
+  /// RejectionCounts::unverified), unless `verify_required`, in which case the search goes on
+  /// (the 5D fallback) and the item may stay unplaced. Once `verify_item_budget`
+  /// verifications have been spent on an item (a count, not seconds, so that plans do not
+  /// depend on the machine's speed), its remaining candidates are not simulated: the best
+  /// one is placed unverified (or, with `verify_required`, none is).
+  /// Prior poses (OfflinePack) are not verified. Shared so that options can be copied.
   std::shared_ptr<const PlacementVerifier> verifier;
   int verify_candidates = 3;
-  double verify_budget_s = 30.0;
+  int verify_item_budget = 12;
   bool verify_required = false;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;

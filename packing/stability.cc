@@ -24,6 +24,9 @@ namespace {
 
 // Container body index in contact pairs.
 constexpr int kContainer = -1;
+// The largest push (fraction of the weight) that StabilityOptions::min_toppling_margin_m
+// asks of an item with a low centre of mass.
+constexpr double kMaxToppingPush = 0.3;
 // Contact points closer than this (metres) in a patch's plane are one point.
 constexpr double kSamePoint_m = 1e-9;
 
@@ -70,7 +73,10 @@ std::string BodyName(const Body& body, int index) {
 // The container as one closed solid: an open-top box shell with walls `wall_m` thick, its
 // cavity exactly the inner volume. One mesh (rather than five boxes) has no hidden faces
 // where boxes meet, which would give spurious contacts near corners.
-geometry::TriangleMesh MakeContainerMesh(const Eigen::Vector3d& inner_m, double wall_m) {
+// With `inset_m` > 0 the cavity is shrunk by that much at the floor and every wall (the
+// contact-gap mode: the container's surfaces move towards the items as the items' do).
+geometry::TriangleMesh MakeContainerMesh(const Eigen::Vector3d& inner_m, double wall_m,
+                                         double inset_m = 0.0) {
   geometry::TriangleMesh mesh;
   // Corner (ix, iy, iz) of the outer box [-w, X+w] x [-w, Y+w] x [-w, Z] or of the inner box
   // [0, X] x [0, Y] x [0, Z].
@@ -83,8 +89,10 @@ geometry::TriangleMesh MakeContainerMesh(const Eigen::Vector3d& inner_m, double 
     for (int iz = 0; iz < 2; ++iz) {
       for (int iy = 0; iy < 2; ++iy) {
         for (int ix = 0; ix < 2; ++ix) {
-          mesh.vertices_m[vertex(o, ix, iy, iz)] = Eigen::Vector3d(
-              ix ? inner_m.x() + w : -w, iy ? inner_m.y() + w : -w, iz ? inner_m.z() : -w);
+          const double lo = o ? -w : inset_m, x_hi = o ? inner_m.x() + w : inner_m.x() - inset_m,
+                       y_hi = o ? inner_m.y() + w : inner_m.y() - inset_m;
+          mesh.vertices_m[vertex(o, ix, iy, iz)] =
+              Eigen::Vector3d(ix ? x_hi : lo, iy ? y_hi : lo, iz ? inner_m.z() : lo);
         }
       }
     }
@@ -215,17 +223,17 @@ struct Patch {
 // whose normal is known exactly: floor z = 0 (+z), walls x = 0 (+x), x = X (-x), y = 0 (+y),
 // y = Y (-y), and the rim z = Z (+z). A point on an edge joins both planes' patches.
 std::vector<Patch> ContainerPatches(const std::vector<geometry::ContactPoint>& raw,
-                                    const Eigen::Vector3d& inner_m) {
+                                    const Eigen::Vector3d& inner_m, double inset_m) {
   struct Plane {
     int axis;
     double value;
     Eigen::Vector3d normal;
   };
-  const Plane planes[] = {{2, 0.0, Eigen::Vector3d::UnitZ()},
-                          {0, 0.0, Eigen::Vector3d::UnitX()},
-                          {0, inner_m.x(), -Eigen::Vector3d::UnitX()},
-                          {1, 0.0, Eigen::Vector3d::UnitY()},
-                          {1, inner_m.y(), -Eigen::Vector3d::UnitY()},
+  const Plane planes[] = {{2, inset_m, Eigen::Vector3d::UnitZ()},
+                          {0, inset_m, Eigen::Vector3d::UnitX()},
+                          {0, inner_m.x() - inset_m, -Eigen::Vector3d::UnitX()},
+                          {1, inset_m, Eigen::Vector3d::UnitY()},
+                          {1, inner_m.y() - inset_m, -Eigen::Vector3d::UnitY()},
                           {2, inner_m.z(), Eigen::Vector3d::UnitZ()}};
   constexpr double kOnPlane_m = 1e-7;
   std::vector<Patch> patches(std::size(planes));
@@ -366,6 +374,23 @@ std::vector<ContactPointWithFriction> ReducePatches(const std::vector<Patch>& pa
   return reduced;
 }
 
+// `mesh` with every vertex moved `offset_m` along its area-weighted vertex normal (outward
+// for a closed, outward-oriented mesh): no surface point moves farther than `offset_m`.
+geometry::TriangleMesh OffsetMesh(const geometry::TriangleMesh& mesh, double offset_m) {
+  std::vector<Eigen::Vector3d> normals(mesh.vertices_m.size(), Eigen::Vector3d::Zero());
+  for (const auto& f : mesh.faces) {
+    const Eigen::Vector3d n = (mesh.vertices_m[f[1]] - mesh.vertices_m[f[0]])
+                                  .cross(mesh.vertices_m[f[2]] - mesh.vertices_m[f[0]]);
+    for (int k = 0; k < 3; ++k) normals[f[k]] += n;  // |n| = twice the face area
+  }
+  geometry::TriangleMesh out = mesh;
+  for (size_t v = 0; v < out.vertices_m.size(); ++v) {
+    const double norm = normals[v].norm();
+    if (norm > 0.0) out.vertices_m[v] += offset_m * normals[v] / norm;
+  }
+  return out;
+}
+
 void ValidateItem(const PackItem& item) {
   const std::string name = "stability: item '" + item.instance_id + "'";
   if (item.mesh == nullptr) {
@@ -395,6 +420,9 @@ void ValidateStabilityOptions(const StabilityOptions& o) {
   if (!std::isfinite(o.contact_scale) || !(o.contact_scale >= 1.0) || o.contact_scale > 2.0) {
     fail("contact_scale", Str(o.contact_scale), "in [1, 2] (1.03 is typical)");
   }
+  if (!std::isfinite(o.contact_gap_m) || o.contact_gap_m < 0.0 || o.contact_gap_m > 0.01) {
+    fail("contact_gap_m", Str(o.contact_gap_m), "in [0, 0.01] m (0: scale mode; 0.001 is typical)");
+  }
   if (o.friction_cone_edges < 4) {
     fail("friction_cone_edges", std::to_string(o.friction_cone_edges), ">= 4");
   }
@@ -417,6 +445,10 @@ void ValidateStabilityOptions(const StabilityOptions& o) {
   if (!std::isfinite(o.disturbance_fraction) || !(o.disturbance_fraction >= 0.0) ||
       !(o.disturbance_fraction < 1.0)) {
     fail("disturbance_fraction", Str(o.disturbance_fraction), "in [0, 1) (0: off)");
+  }
+  if (!std::isfinite(o.min_toppling_margin_m) || o.min_toppling_margin_m < 0.0 ||
+      o.min_toppling_margin_m > 0.05) {
+    fail("min_toppling_margin_m", Str(o.min_toppling_margin_m), "in [0, 0.05] m (0: off)");
   }
   if (o.disturbance_directions < 1) {
     fail("disturbance_directions", std::to_string(o.disturbance_directions), ">= 1");
@@ -460,8 +492,11 @@ struct PileStability::Impl {
     for (auto it = begin; it != end; ++it) {
       if (it->second.com_m == item.com_mesh_m) return it->second.scaled;
     }
-    auto scaled = std::make_shared<const geometry::CollisionMesh>(
-        *item.mesh, options.contact_scale, item.com_mesh_m);
+    auto scaled = options.contact_gap_m > 0.0
+                      ? std::make_shared<const geometry::CollisionMesh>(
+                            OffsetMesh(*item.mesh, 0.5 * options.contact_gap_m))
+                      : std::make_shared<const geometry::CollisionMesh>(
+                            *item.mesh, options.contact_scale, item.com_mesh_m);
     cache->entries.emplace(item.mesh.get(), MeshCache::Entry{item.mesh, item.com_mesh_m, scaled});
     return scaled;
   }
@@ -483,11 +518,14 @@ struct PileStability::Impl {
     return body;
   }
 
+  // How far the container's cavity is shrunk (half the contact gap; 0 in the scale mode).
+  double Inset() const { return options.contact_gap_m > 0.0 ? 0.5 * options.contact_gap_m : 0.0; }
+
   // Contacts of `body` (to be body number `index`) with the container and bodies[0, index).
   std::vector<PairContacts> ComputeContacts(const Body& body, int index) const {
     std::vector<PairContacts> pairs;
     // Container: only when the body's bounds reach a wall or the floor.
-    const double margin = 1e-9;
+    const double margin = 1e-9 + Inset();
     const bool near_container =
         body.bounds_m.min().x() <= margin || body.bounds_m.min().y() <= margin ||
         body.bounds_m.min().z() <= margin || body.bounds_m.max().x() >= inner_size_m.x() - margin ||
@@ -498,7 +536,7 @@ struct PileStability::Impl {
                                           options.max_raw_contacts_per_pair);
       PairContacts pair{
           kContainer, index,
-          ReducePatches(ContainerPatches(raw, inner_size_m),
+          ReducePatches(ContainerPatches(raw, inner_size_m, Inset()),
                         std::min(body.friction, options.container_friction), options)};
       if (!pair.points.empty()) pairs.push_back(std::move(pair));
     }
@@ -509,9 +547,12 @@ struct PileStability::Impl {
           geometry::Contacts(*other.scaled_mesh, other.T_container_item, *body.scaled_mesh,
                              body.T_container_item, options.max_raw_contacts_per_pair);
       if (raw.empty()) continue;
-      // The scaled geometry overlaps by up to about (scale - 1) x the bodies' half sizes.
+      // The scaled geometry overlaps by up to about (scale - 1) x the bodies' half sizes; the
+      // offset geometry of the gap mode by up to the gap.
       const double planar_thickness_m =
-          (options.contact_scale - 1.0) * (body.half_diagonal_m + other.half_diagonal_m) + 1e-6;
+          options.contact_gap_m > 0.0
+              ? 1.5 * options.contact_gap_m + 1e-6
+              : (options.contact_scale - 1.0) * (body.half_diagonal_m + other.half_diagonal_m) + 1e-6;
       PairContacts pair{
           j, index,
           ReducePatches(BodyPatches(raw, other.com_m, body.com_m, planar_thickness_m,
@@ -624,13 +665,26 @@ struct PileStability::Impl {
                       "); treated as unstable";
       return report;
     }
-    if (options.disturbance_fraction > 0.0) {
+    if (options.disturbance_fraction > 0.0 || options.min_toppling_margin_m > 0.0) {
       // The same LP with the last body's force rows shifted by the push (contact forces
       // must cancel gravity and the push; a push at the centre of mass has no torque),
       // warm-started from the previous solution.
       int last = n - 1;
       while (!included[last]) --last;
-      const double a = options.disturbance_fraction;
+      double a = options.disturbance_fraction;
+      if (options.min_toppling_margin_m > 0.0) {
+        // A push of fraction a tips the body over a support edge closer than a x h to the
+        // point below its centre of mass (h: the centre's height above its lowest contact),
+        // so a push of margin / h demands that margin; capped, so that flat items are not
+        // asked for more friction than real contacts have.
+        double lowest = std::numeric_limits<double>::infinity();
+        for (const PairContacts* pair : used) {
+          if (pair->a != last && pair->b != last) continue;
+          for (const ContactPointWithFriction& c : pair->points) lowest = std::min(lowest, c.position_m.z());
+        }
+        const double h = std::max(all_bodies[last]->com_m.z() - lowest, 1e-6);
+        a = std::max(a, std::min(kMaxToppingPush, options.min_toppling_margin_m / h));
+      }
       const int directions = options.disturbance_directions;
       for (int d = 0; d < directions; ++d) {
         const double angle = 2.0 * std::numbers::pi * d / directions;
@@ -645,7 +699,7 @@ struct PileStability::Impl {
           out.precision(3);
           out << BodyName(*all_bodies[last], last) << " is not in equilibrium under a horizontal push of "
               << a << " x its weight towards (" << std::cos(angle) << ", " << std::sin(angle)
-              << ") (StabilityOptions::disturbance_fraction)";
+              << ") (StabilityOptions::disturbance_fraction, min_toppling_margin_m)";
           report.reason = out.str();
           return report;
         }
@@ -685,7 +739,7 @@ PileStability::PileStability(const Eigen::Vector3d& container_inner_size_m,
   impl_->options = options;
   const double wall_m = std::max(0.05, 0.1 * container_inner_size_m.maxCoeff());
   impl_->container_mesh = std::make_shared<const geometry::CollisionMesh>(
-      MakeContainerMesh(container_inner_size_m, wall_m));
+      MakeContainerMesh(container_inner_size_m, wall_m, impl_->Inset()));
   PB_CHECK_MSG(impl_->container_mesh->IsClosedSolid(), "container mesh is not a closed solid");
   impl_->cache = std::make_shared<MeshCache>();
 }

@@ -2,17 +2,39 @@
 // Static stability of a pile of items in an open-top box container (dissertation Sec. 2.2.1,
 // eqs. 2.5-2.7): the pile is stable when there exist contact forces, each inside its
 // (pyramidal) Coulomb friction cone, that put EVERY body in force and torque balance under
-// gravity. Contacts come from the items' geometry scaled slightly about their centres of
-// mass (Sec. 2.5), so resting contacts are found without exact touching. Solved as a linear
-// feasibility problem with COIN-OR Clp (kept out of this header).
+// gravity. Solved as a linear feasibility problem with COIN-OR Clp (kept out of this header).
 //
-// Limits of the model (read before use):
-// - Static equilibrium only: a box balanced exactly on the top of a ball, or a plank exactly
-//   centred on a knife edge, is in (unstable) equilibrium and is reported stable.
-// - Rigid bodies with arbitrary internal forces: items wedged between walls may be held by
-//   friction from squeezing forces that nothing in reality provides.
-// - Contact points are corners of the scaled geometry's intersection, so support polygons
-//   are slightly (about (contact_scale - 1) / 2 of an item's size) larger than the true ones.
+// Contacts, two modes:
+// - Scale (the dissertation's, Sec. 2.5; the default): each item's geometry is scaled by
+//   `contact_scale` about its centre of mass and contacts are where the scaled surfaces cross.
+//   The gap this bridges grows with the item (3 % of its size at 1.03: up to a centimetre).
+// - Gap (`contact_gap_m` > 0): each item's surface is offset outwards by half the gap along
+//   its vertex normals and the container's floor and walls inwards by as much, so two
+//   surfaces are in contact exactly where they come within about `contact_gap_m` of each
+//   other, whatever the items' sizes (1 mm: a 30 cm box and a 3 cm die alike).
+//
+// What the model accepts and rejects (the tests of stability_test.cc, case by case):
+// - A box flat on the floor or on a wider box: stable (support polygon = footprint, grown by
+//   at most the gap or the scale's margin).
+// - A box resting off-centre on a ball (1 cm beside the top): unstable (one contact point,
+//   the centre of mass beside it).
+// - A ball alone on a flat floor: in static equilibrium (its contact patch, a disk of radius
+//   about sqrt(2 r gap), lies under its centre), so stable without a push; with
+//   `min_toppling_margin_m` larger than that disk it is rejected, as it rolls at the first
+//   knock.
+// - A wedge between two walls held only by friction against them: friction from squeezing
+//   forces that nothing in reality provides can hold it (rigid bodies with arbitrary internal
+//   forces); a push does not change that. The physics check (placement_verifier.h) is the
+//   answer to these.
+// - A tall thin item standing on its end: static equilibrium accepts it; a push of
+//   `disturbance_fraction` rejects a support closer than that fraction times the height of
+//   the centre of mass to the point below it, and `min_toppling_margin_m` one closer than
+//   that margin in absolute terms.
+// Static equilibrium only: a box balanced exactly on top of a ball, or a plank exactly
+// centred on a knife edge, is in (unstable) equilibrium and is reported stable without a
+// push. Contact points are corners of the grown geometries' intersection, so support polygons
+// are slightly (the gap, or about (contact_scale - 1) / 2 of an item's size) larger than the
+// true ones.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,6 +59,10 @@ struct StabilityOptions {
   /// fewer orders get a plan (Table 2.1, HM all constraints: 88 % instead of 95 %). Plans
   /// meant for execution: 1.005 (what bench_execution uses).
   double contact_scale = 1.03;
+  /// When > 0 (metres, at most 0.01), the gap mode replaces the scale (see the file comment):
+  /// surfaces within about this distance touch. 0.001 is typical; `contact_scale` is then
+  /// ignored.
+  double contact_gap_m = 0.0;
   /// Edges of the pyramidal friction cone (inscribed in the Coulomb cone, so conservative).
   /// Must be >= 4.
   int friction_cone_edges = 4;
@@ -83,6 +109,13 @@ struct StabilityOptions {
   double disturbance_fraction = 0.0;
   /// Number of push directions (>= 1) when disturbance_fraction > 0.
   int disturbance_directions = 8;
+  /// When > 0 (metres, at most 0.05): the last body must also resist a push of
+  /// min_toppling_margin_m / h times its weight (h: height of its centre of mass above its
+  /// lowest contact; at most 0.3, within the friction of 4-edge cones at 0.7), i.e. its
+  /// support polygon must reach at least this far beyond the point below its centre of mass
+  /// in every push direction: an absolute toppling margin, for balls on flat lids and items
+  /// on their ends. 0: off.
+  double min_toppling_margin_m = 0.0;
 };
 
 /// Throws std::invalid_argument naming the field and the allowed range when `options` is not

@@ -82,6 +82,7 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         "//geometry:image_io",
+        "//packing/execution:physics_verifier",
         "//packing:pack_item",
         "//packing:pile_heightmaps",
         "//packing:plan",
@@ -145,6 +146,27 @@ pb_cc_binary(
     ],
 )
 
+# Which items a strict or a compliant vacuum cup can pack alone (a bench binary).
+pb_cc_binary(
+    name = "bench_grasps",
+    srcs = ["bench_grasps.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    deps = [
+        ":cli_util",
+        "//packing:grasps",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//robot/kinematics:staubli_tx90",
+        "//third_party/cli11",
+    ],
+)
+
 # Table 2.3: plans sampled orders under both constraint levels and executes them.
 pb_cc_binary(
     name = "bench_execution",
@@ -161,6 +183,7 @@ pb_cc_binary(
         "//packing/execution:plan_execution",
         "//geometry:mesh_io",
         "//packing/benchmark:execution_protocol",
+        "//packing/benchmark:independent_check",
         "//packing/execution:physics_verifier",
         "//packing:pack_item",
         "//packing:plan_checker",

@@ -20,6 +20,7 @@
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
 #include "packing/benchmark/execution_protocol.h"
+#include "packing/benchmark/independent_check.h"
 #include "packing/execution/physics_verifier.h"
 #include "packing/pack_item.h"
 #include "packing/plan_checker.h"
@@ -55,7 +56,7 @@ physics simulator (see `simulate --help` for the protocol) and prints, per condi
   seed %           the same by the seed's criterion (no loading collision, every item
                    inside the box), of the plans found and of all orders
   check failed     plans that the independent checker (CheckPlan with its own stability
-                   settings: --check-contact-scale, 8 cone edges, no push) rejects; they
+                   settings: contacts within --check-contact-gap, 8 cone edges, no push) rejects; they
                    are executed but never count as a success, and neither does an order
                    whose planner, checker or simulator threw (counted in "errors")
   Drop cm          mean, over the items of all executed plans, of how far an item fell
@@ -75,7 +76,7 @@ orders before it; results do not depend on --threads either.
 
 --physics turns on the planner's physics check (PlannerOptions::verifier): the best
 --physics-candidates candidates of every step that pass the static checks are dropped onto
-the pile in the simulator (pile at its planned poses, 6 cm approach, 3 s settling), and the
+the pile in the simulator (pile at its planned poses, 30 cm approach, 3 s settling), and the
 first that stays within 1 cm / 0.15 rad without moving the pile is placed; the bench's own
 execution afterwards is a separate, full run of the finished plan from an empty box.
 Run it optimised: bazel run -c opt //tools:bench_execution -- ...
@@ -119,7 +120,9 @@ int Run(int argc, char** argv) {
   int robust_steps = 1;
   bool physics = false;
   int physics_candidates = 3;
-  double physics_budget_s = 30.0, check_contact_scale = 1.03;
+  std::string cup = "strict";
+  int physics_budget = 12;
+  double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
                  "items.json of the item library (default: the shipped one)");
@@ -132,6 +135,8 @@ int Run(int argc, char** argv) {
                "plan into the cheapest box of the catalog that works");
   app.add_option("--grasp", grasp,
                  "flat or top-centre (default: top-centre for >= 10 items, else flat)");
+  app.add_option("--cup", cup, "flat grasps: strict (the seed's test) or compliant (bellows)")
+      ->capture_default_str();
   app.add_option("--candidates", candidates, "N: candidates checked per item")
       ->capture_default_str();
   app.add_option("--disturbance", disturbance,
@@ -158,11 +163,20 @@ int Run(int argc, char** argv) {
   app.add_option("--physics-candidates", physics_candidates,
                  "with --physics: candidates dropped in the simulator per step")
       ->capture_default_str();
-  app.add_option("--physics-budget-s", physics_budget_s,
-                 "with --physics: simulation seconds per step before the least bad is kept")
+  app.add_option("--physics-budget", physics_budget,
+                 "with --physics: drops per item (over all its orientation sets) before its "
+                 "candidates are placed unverified")
       ->capture_default_str();
-  app.add_option("--check-contact-scale", check_contact_scale,
-                 "stability contact scale of the independent plan check")
+  app.add_option("--check-contact-gap", check_contact_gap,
+                 "stability contact gap of the independent plan check (m)")
+      ->capture_default_str();
+  app.add_option("--contact-gap", contact_gap,
+                 "all constraints: stability contacts within this gap (m) instead of the scale "
+                 "(StabilityOptions::contact_gap_m; 0: scale)")
+      ->capture_default_str();
+  app.add_option("--toppling-margin", toppling_margin,
+                 "all constraints: absolute toppling margin of the placed item (m; "
+                 "StabilityOptions::min_toppling_margin_m; 0: off)")
       ->capture_default_str();
   app.add_option("--only", only, "run one condition only: non-overlap or all");
   app.add_option("--seed", seed, "seed of the order sampler")->capture_default_str();
@@ -237,12 +251,15 @@ int Run(int argc, char** argv) {
     base.grasp_mode = grasp.empty()
                           ? (min_items >= 10 ? GraspMode::kTopCentre : GraspMode::kFlatPatches)
                           : GraspModeByName(grasp);
+    base.cup.compliant = CupIsCompliant(cup);
     PlannerOptions non_overlap = base, all = base;
     non_overlap.constraints = ConstraintLevel::kNonOverlap;
     all.constraints = ConstraintLevel::kAll;
     all.arm = std::make_shared<robot::StaubliTx90>();
     all.stability.disturbance_fraction = disturbance;
     all.stability.contact_scale = contact_scale;
+    all.stability.contact_gap_m = contact_gap;
+    all.stability.min_toppling_margin_m = toppling_margin;
     all.robust_margin_m = robust_margin;
     all.robust_margin_weight = robust_weight;
     all.robust_margin_steps = robust_steps;
@@ -279,11 +296,11 @@ int Run(int argc, char** argv) {
         c.options.verifier = std::make_shared<PhysicsVerifier>(
             vo, exec.execution.world.decomposition_cache_dir);
         c.options.verify_candidates = physics_candidates;
-        c.options.verify_budget_s = physics_budget_s;
+        c.options.verify_item_budget = physics_budget;
         ValidatePlannerOptions(c.options);
       }
     }
-    if (!(check_contact_scale >= 1.0)) throw std::invalid_argument("--check-contact-scale must be >= 1");
+    if (!(check_contact_gap > 0.0)) throw std::invalid_argument("--check-contact-gap must be > 0");
   } catch (const std::exception& e) {
     std::cerr << "bench_execution: " << e.what() << "\n";
     return 2;
@@ -340,18 +357,8 @@ int Run(int argc, char** argv) {
           }
           SavePlan(copy, (std::filesystem::path(save_dir) / name).string());
         }
-        PlanCheckOptions co = CheckOptionsFor(options);
-        co.stability = StabilityOptions{};  // independent of the planner's contact settings
-        co.stability.contact_scale = check_contact_scale;
-        co.stability.friction_cone_edges = 8;
-        co.stability.disturbance_fraction = 0.0;
-        if (options.arm) {
-          Planner layout(catalog[0], options);  // the cell layout of the plan's container
-          for (const ContainerSpec& spec : catalog) {
-            if (spec.id == plan.container_id) layout = Planner(spec, options);
-          }
-          co.reach = layout.options().reach;
-        }
+        const PlanCheckOptions co =
+            IndependentCheckOptions(options, PlanContainer(plan, catalog), check_contact_gap);
         return CheckPlan(plan, items, co);
       };
       stages.execute = [&](const Plan& plan) {
@@ -391,24 +398,26 @@ int Run(int argc, char** argv) {
 
   std::printf(
       "Table 2.3: open-loop execution in the physics simulator, %d orders of %s items (seed %llu), "
-      "%s, %s grasps, shapes %s\n",
+      "%s, %s grasps (%s cup), shapes %s\n",
       orders, items_text.c_str(), static_cast<unsigned long long>(seed),
       optimize ? "cheapest box of the catalog" : ("box " + container_id).c_str(),
-      GraspModeName(conditions[0].options.grasp_mode),
+      GraspModeName(conditions[0].options.grasp_mode), cup.c_str(),
       sim::CollisionShapeModeName(exec.shape_mode));
   std::printf(
       "loading collision above %g N or %g mm deep, guarded descent stops above %g N%s\n",
       execution_flags.collision_force_n, execution_flags.collision_depth_m * 1e3, execution_flags.guard_force_n,
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
   std::printf(
-      "all constraints: stability contacts at scale %g, push %g x weight, robust margin %g mm "
+      "all constraints: stability contacts %s, push %g x weight, toppling margin %g mm, robust margin %g mm "
       "(C %g, %d replan steps), physics in the loop %s; sim friction %g, rolling %g, damping %g/%g\n",
-      contact_scale, disturbance, robust_margin * 1e3, robust_weight, robust_steps,
+      contact_gap > 0 ? ("within a " + std::to_string(contact_gap * 1e3).substr(0, 5) + " mm gap").c_str()
+                      : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
+      disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps,
       physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step)").c_str() : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,
       exec.execution.world.linear_damping, exec.execution.world.angular_damping);
-  std::printf("independent check: CheckPlan, stability contacts at scale %g, 8 cone edges, no push\n",
-              check_contact_scale);
+  std::printf("independent check: CheckPlan, stability contacts within a %g mm gap, 8 cone edges, no push\n",
+              check_contact_gap * 1e3);
   std::vector<ExecutionTally> totals;
   for (int c = 0; c < num_conditions; ++c) {
     std::vector<OrderOutcome> mine;

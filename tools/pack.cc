@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/image_io.h"
+#include "packing/execution/physics_verifier.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/pack_item.h"
@@ -31,7 +32,8 @@ gravity with friction (mu = 0.7), and loadable top-down: a flat patch for the su
 clear path for the 30 cm tool and an arm (Staubli TX90 by default) that reaches it.
 
   pack --demo                                  5 items from the shipped library into the
-                                               cheapest ARC box that fits them
+                                               cheapest ARC box that fits them, planned for
+                                               execution (--for-execution)
   pack --order ID,ID,... --container ID        a given order into a given box
   pack --order ID,ID,... --optimize-container  into the cheapest box of the catalog
 
@@ -59,6 +61,11 @@ int Run(int argc, char** argv) {
   double yaw_step_deg = 45, yaw_range_deg = 360, xy_step_m = 0.01, dc_weight = 0, robust_m = 0;
   double robust_weight = PlannerOptions{}.robust_margin_weight, disturbance = 0;
   double contact_scale = StabilityOptions{}.contact_scale;
+  bool physics = false, for_execution = false;
+  double contact_gap = 0.0, toppling_margin = 0.0;
+  int physics_candidates = 3;
+  std::string cup = "strict";
+  std::string cache_dir;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
   app.add_option("--containers", containers_path, "container catalog JSON (default: the shipped one)");
   app.add_option("--order", order_text, "comma-separated item ids");
@@ -68,6 +75,9 @@ int Run(int argc, char** argv) {
   app.add_option("--heuristic", heuristic, "hm, dblf or mta")->capture_default_str();
   app.add_option("--constraints", constraints, "all or non-overlap")->capture_default_str();
   app.add_option("--grasp", grasp, "flat (vacuum on flat patches) or top-centre")->capture_default_str();
+  app.add_option("--cup", cup, "with --grasp flat: strict (the seed's rigid flat-patch test) or "
+                 "compliant (a bellows cup: also smooth curved patches, radius >= 2.5 cm)")
+      ->capture_default_str();
   app.add_option("--arm", arm_name, "tx90, ur5e or none (skip reachability)")->capture_default_str();
   app.add_option("--candidates", candidates, "N: candidates checked per item")->capture_default_str();
   app.add_option("--top-poses", top_poses, "planar-stable poses per item")->capture_default_str();
@@ -86,10 +96,31 @@ int Run(int argc, char** argv) {
                  "stability contacts from geometry scaled by this (1.005 for plans that survive "
                  "execution: fewer plans, but no items resting on near-misses)")
       ->capture_default_str();
+  app.add_option("--contact-gap", contact_gap,
+                 "stability contacts where surfaces come within this gap (m, e.g. 0.001) "
+                 "instead of the scaled geometry (0: scale)")
+      ->capture_default_str();
+  app.add_option("--toppling-margin", toppling_margin,
+                 "the placed item's support must reach this far (m) beyond the point below its "
+                 "centre of mass in every direction (0: off)")
+      ->capture_default_str();
   app.add_option("--disturbance", disturbance,
                  "the placed item must also resist a horizontal push of this fraction of its "
                  "weight (0.1 for plans that survive execution; 0: static equilibrium only)")
       ->capture_default_str();
+  app.add_flag("--physics", physics,
+               "physics in the planning loop: drop the best candidates of each step onto the "
+               "pile in the Bullet simulator and keep the first that stays put (slower; "
+               "decompositions cached in --cache-dir)");
+  app.add_option("--physics-candidates", physics_candidates,
+                 "with --physics: candidates simulated per step")
+      ->capture_default_str();
+  app.add_option("--cache-dir", cache_dir,
+                 "with --physics: convex decomposition cache (default: ~/.cache/packbot/hulls)");
+  app.add_flag("--for-execution", for_execution,
+               "plans meant for a robot: contacts at scale 1.005, push 0.1, robust margin 5 mm "
+               "with C = 1 (what bench_execution uses), unless given explicitly; --demo "
+               "implies it");
   app.add_flag("--check", check, "re-check the plan step by step with the independent checker");
   app.add_option("--out", out_path, "write the plan JSON here");
   app.add_option("--png-dir", png_dir, "write a heightmap PNG per step here");
@@ -101,6 +132,13 @@ int Run(int argc, char** argv) {
   if (demo) {
     if (order_text.empty()) order_text = kDemoOrder;
     if (container_id.empty()) optimize = true;
+    for_execution = true;
+  }
+  if (for_execution) {
+    if (app.count("--contact-scale") == 0) contact_scale = 1.005;
+    if (app.count("--disturbance") == 0) disturbance = 0.1;
+    if (app.count("--robust-margin") == 0) robust_m = 0.005;
+    if (app.count("--robust-weight") == 0) robust_weight = 1.0;
   }
   if (order_text.empty()) {
     std::cerr << "pack: give --order ID,ID,... or --demo (see --help)\n";
@@ -119,6 +157,7 @@ int Run(int argc, char** argv) {
     options.heuristic = HeuristicByName(heuristic);
     options.constraints = ConstraintLevelByName(constraints);
     options.grasp_mode = GraspModeByName(grasp);
+    options.cup.compliant = CupIsCompliant(cup);
     options.max_checked_candidates = candidates;
     options.orientations.top_stable_poses = top_poses;
     options.orientations.yaw_step_rad = yaw_step_deg * std::numbers::pi / 180;
@@ -131,12 +170,27 @@ int Run(int argc, char** argv) {
     options.robust_margin_weight = robust_weight;
     options.stability.disturbance_fraction = disturbance;
     options.stability.contact_scale = contact_scale;
+    options.stability.contact_gap_m = contact_gap;
+    options.stability.min_toppling_margin_m = toppling_margin;
     if (arm_name == "tx90") {
       options.arm = std::make_shared<robot::StaubliTx90>();
     } else if (arm_name == "ur5e") {
       options.arm = std::make_shared<robot::Ur5e>();
     } else if (arm_name != "none") {
       throw std::invalid_argument("unknown arm '" + arm_name + "'; use tx90, ur5e or none");
+    }
+    if (physics) {
+      std::filesystem::path dir = DefaultDecompositionCacheDir();
+      if (!cache_dir.empty()) {
+        dir = tools::ResolveUserPath(cache_dir);
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (!std::filesystem::is_directory(dir)) {
+          throw std::invalid_argument("--cache-dir '" + dir.string() + "' cannot be created");
+        }
+      }
+      options.verifier = std::make_shared<PhysicsVerifier>(PhysicsVerifierOptions{}, dir);
+      options.verify_candidates = physics_candidates;
     }
     ValidatePlannerOptions(options);
     const std::string lib_path =

@@ -20,3 +20,18 @@ pb_cc_library(
         "//robot/sim:execution",
     ],
 )
+
+pb_cc_library(
+    name = "independent_check",
+    srcs = ["independent_check.cc"],
+    hdrs = ["independent_check.h"],
+    visibility = [
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//packing:plan_checker",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+    ],
+)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -10,6 +12,9 @@ namespace packbot::packing {
 namespace {
 
 namespace sim = robot::sim;
+
+// How far above the pile's top the held item starts when that is below the approach height.
+constexpr double kClearance_m = 0.02;
 
 sim::PlacementToExecute ToSim(const VerifiedBody& body, sim::CollisionShapeMode mode, size_t index) {
   if (body.item == nullptr || body.item->mesh == nullptr) {
@@ -20,7 +25,8 @@ sim::PlacementToExecute ToSim(const VerifiedBody& body, sim::CollisionShapeMode 
   sim::PlacementToExecute p;
   p.item = sim::SimItemSpec{item.instance_id, *item.mesh,           item.mass_kg,
                             item.com_mesh_m,  item.inertia_com_kg_m2, mode};
-  p.T_container_item = body.T_container_item;
+  // A pile item starts where the last check left it; the candidate's pose is its plan.
+  p.T_container_item = body.T_container_item_settled.value_or(body.T_container_item);
   if (body.T_item_gripper) p.T_item_gripper = SimGraspFromPlanGrasp(*body.T_item_gripper);
   return p;
 }
@@ -47,6 +53,7 @@ void ValidatePhysicsVerifierOptions(const PhysicsVerifierOptions& o) {
   check(o.rotation_tolerance_rad, "rotation_tolerance_rad");
   check(o.pile_translation_tolerance_m, "pile_translation_tolerance_m");
   check(o.pile_rotation_tolerance_rad, "pile_rotation_tolerance_rad");
+  check(o.guard_force_n, "guard_force_n");
   if (o.approach_height_m < o.execution.release_height_m) {
     throw std::invalid_argument(
         "PhysicsVerifierOptions: approach_height_m must be >= execution.release_height_m");
@@ -63,6 +70,7 @@ PhysicsVerifier::PhysicsVerifier(const PhysicsVerifierOptions& options,
   execution_.rotation_tolerance_rad = options.rotation_tolerance_rad;
   execution_.displacement_tolerance_m = options.pile_translation_tolerance_m;
   execution_.displacement_rotation_rad = options.pile_rotation_tolerance_rad;
+  execution_.guard.max_force_n = std::min(execution_.guard.max_force_n, options.guard_force_n);
   execution_.world.decomposition_cache_dir = std::move(cache_dir);
 }
 
@@ -73,12 +81,38 @@ sim::ExecutionReport PhysicsVerifier::Simulate(const Eigen::Vector3d& container_
   placements.reserve(pile.size() + 1);
   for (size_t k = 0; k < pile.size(); ++k) placements.push_back(ToSim(pile[k], options_.shape_mode, k));
   placements.push_back(ToSim(next, options_.shape_mode, pile.size()));
-  return sim::ExecutePlacements(container_inner_size_m, placements, execution_,
+  // Above the pile's top nothing can touch the held item: start the descent there (plus a
+  // margin) when that is lower than approach_height_m, which saves most of the simulated
+  // approach. Both heights come from the bounding boxes (the pile's top over-, the item's
+  // bottom under-estimated), so the start is never too low.
+  auto z_range = [](const VerifiedBody& b) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    const Eigen::AlignedBox3d& box = b.item->bounds_mesh_m;
+    const Eigen::Isometry3d T = b.T_container_item_settled.value_or(b.T_container_item);
+    for (int corner = 0; corner < 8; ++corner) {
+      const double z = (T * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner))).z();
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+    return std::pair{lo, hi};
+  };
+  double pile_top_m = 0.0;
+  for (const VerifiedBody& b : pile) pile_top_m = std::max(pile_top_m, z_range(b).second);
+  sim::ExecutionOptions execution = execution_;
+  const double clear_m = pile_top_m - z_range(next).first + kClearance_m;
+  execution.approach_height_m = std::clamp(
+      clear_m, std::min(options_.approach_height_m,
+                        execution_.release_height_m + execution_.slow_zone_m),
+      options_.approach_height_m);
+  return sim::ExecutePlacements(container_inner_size_m, placements, execution,
                                 static_cast<int>(pile.size()));
 }
 
 PlacementVerdict PhysicsVerifier::Judge(const sim::ExecutionReport& report) const {
   PlacementVerdict verdict;
+  for (const sim::ItemExecutionResult& r : report.items) {
+    verdict.T_container_item_settled.push_back(r.T_container_item_final);
+  }
   if (report.items.empty()) {
     verdict.reason = "nothing was simulated";
     verdict.severity = 1e9;

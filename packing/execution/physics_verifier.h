@@ -1,15 +1,19 @@
 #pragma once
-// The planner's physics check (placement_verifier.h) on the Bullet simulator: the pile as the
-// plan has it so far starts at rest at its planned poses, the candidate is carried down by
+// The planner's physics check (placement_verifier.h) on the Bullet simulator: the pile starts
+// at rest where the previous check's simulation left it (or at its planned poses), the
+// candidate is carried down by
 // the vacuum gripper on its planned grasp and released 1 cm above its pose (the execution
-// protocol of robot/sim/execution.h, with a shorter approach and settling), and the
+// protocol of robot/sim/execution.h, with a shorter settling), and the
 // candidate is accepted when it settles near its pose, without a loading collision, inside
 // the box, and without moving any earlier item beyond the pile tolerances.
 //
-// The pile is taken at its planned poses, not as an earlier simulation left it, so every
-// verification is independent of the others (and thread-safe), and a full open-loop
-// execution of the finished plan (bench_execution, simulate) is a different run that
-// re-checks it: the drift that accumulates over the steps is not seen here.
+// Taking the pile as the last check left it (a fraction of a degree of tilt of a tall jar,
+// a millimetre of slide) matters: an item planned flush beside a neighbour is caught by that
+// neighbour's top edge once it has drifted, which a pile at its planned poses never shows.
+// Each check still builds a fresh world from poses at rest (one step, 3 s of settling), so
+// a full open-loop execution of the finished plan (bench_execution, simulate: one
+// continuous run from an empty box, 20 s settling) is a different simulation that re-checks
+// it. Verify is const and keeps no state: the planner carries the settled poses.
 
 #include <filesystem>
 
@@ -23,15 +27,23 @@ struct PhysicsVerifierOptions {
   /// tolerances, approach and settling are replaced by the fields below.
   robot::sim::ExecutionOptions execution;
   robot::sim::CollisionShapeMode shape_mode = robot::sim::CollisionShapeMode::kConvexDecomposition;
-  /// Where the candidate starts above its pose (the tool path check covers the rest of the
-  /// way down) and the longest settling after its release (seconds).
-  double approach_height_m = 0.06;
+  /// Where the candidate starts above its pose, at most (the execution protocol's 30 cm):
+  /// the descent starts 2 cm above the pile's top instead when that is lower (an item
+  /// planned flush against a taller neighbour can catch that neighbour's top edge on the
+  /// way down, so the start is never below the top), and the longest settling after the
+  /// release (seconds).
+  double approach_height_m = 0.30;
   double settle_max_time_s = 3.0;
   /// The candidate must settle within these of its planned pose (centre of mass, metres;
   /// orientation, radians): half the execution bench's 2 cm / 0.3 rad, so that an item that
   /// passes here has room for the drift of a full execution.
   double translation_tolerance_m = 0.01;
   double rotation_tolerance_rad = 0.15;
+  /// The guarded descent stops (and the candidate fails) above this force: a quarter of the
+  /// execution protocol's 20 N, so that an item that only grazes a flush neighbour or wall
+  /// here (where the pile is exactly at its plan) does not trip the real guard once the pile
+  /// has drifted a millimetre towards it.
+  double guard_force_n = 5.0;
   /// No earlier item may move more than this during the candidate's loading and settling.
   double pile_translation_tolerance_m = 0.005;
   double pile_rotation_tolerance_rad = 0.05;

@@ -44,6 +44,49 @@ TEST(VacuumGrasps, CurvedSurfacesAreNotFlatButFlatCapsAre) {
   for (const auto& g : grasps) EXPECT_NEAR(std::abs(g.approach_item.z()), 1.0, 1e-6);
 }
 
+// Grasps whose cup axis is (within 0.1 rad) perpendicular to z: on a cylinder's side.
+int SideGrasps(const std::vector<VacuumGrasp>& grasps) {
+  int n = 0;
+  for (const auto& g : grasps) n += std::abs(g.approach_item.z()) < 0.1;
+  return n;
+}
+
+TEST(VacuumGrasps, CompliantCupAlsoHoldsGentleCurvesButNotTightOnesOrEdges) {
+  VacuumCupOptions compliant;
+  compliant.compliant = true;
+  // A soup can (radius 3.3 cm): the strict test holds only the caps, the bellows also the side.
+  const auto can = geometry::MakeCylinder(0.033, 0.10, 64);
+  const auto strict_can = ComputeVacuumGrasps(can);
+  const auto compliant_can = ComputeVacuumGrasps(can, compliant);
+  EXPECT_EQ(SideGrasps(strict_can), 0);
+  EXPECT_GT(SideGrasps(compliant_can), 50);
+  for (const auto& g : compliant_can) {
+    if (std::abs(g.approach_item.z()) >= 0.1) continue;
+    // Side grasps point into the axis (the fitted normal is radial).
+    const Eigen::Vector2d radial = g.point_item_m.head<2>().normalized();
+    EXPECT_LT((g.approach_item.head<2>() + radial).norm(), 0.05);
+  }
+  // A tennis ball (radius 3.3 cm) becomes graspable; a 1.5 cm radius marble does not.
+  EXPECT_TRUE(ComputeVacuumGrasps(geometry::MakeSphere(0.033, 48, 24)).empty());
+  EXPECT_FALSE(ComputeVacuumGrasps(geometry::MakeSphere(0.033, 48, 24), compliant).empty());
+  EXPECT_TRUE(ComputeVacuumGrasps(geometry::MakeSphere(0.015, 48, 24), compliant).empty());
+  // A thin rod (radius 1 cm) is too tight for the cup.
+  EXPECT_EQ(SideGrasps(ComputeVacuumGrasps(geometry::MakeCylinder(0.01, 0.10, 64), compliant)), 0);
+  // A box's edges stay ungraspable: the compliant cup adds nothing within 5 mm of an edge.
+  const auto box = geometry::MakeBox({0.10, 0.08, 0.06});
+  for (const auto& g : ComputeVacuumGrasps(box, compliant)) {
+    const Eigen::Vector3d half(0.05, 0.04, 0.03);
+    int near_faces = 0;
+    for (int a = 0; a < 3; ++a) near_faces += std::abs(std::abs(g.point_item_m[a]) - half[a]) < 1e-6;
+    EXPECT_EQ(near_faces, 1) << "a grasp on an edge";
+    EXPECT_GT(std::abs(g.approach_item.maxCoeff() + g.approach_item.minCoeff()), 0.99)
+        << "box grasps are axis-aligned";
+  }
+  VacuumCupOptions bad = compliant;
+  bad.min_curvature_radius_m = 0.0;
+  EXPECT_THROW(ComputeVacuumGrasps(can, bad), std::invalid_argument);
+}
+
 TEST(VacuumGrasps, SelectionKeepsNearlyVerticalGraspsNearTheCentreOfMass) {
   const auto box = geometry::MakeBox({0.10, 0.08, 0.06});
   const auto grasps = ComputeVacuumGrasps(box);

@@ -295,6 +295,107 @@ TEST(PileStabilityTest, DisturbanceRejectsTallThinItemsAndKeepsWideOnes) {
   EXPECT_THROW(PileStability(kContainer, options), std::invalid_argument);
 }
 
+StabilityOptions Gap(double gap_m = 0.001) {
+  StabilityOptions o;
+  o.contact_gap_m = gap_m;
+  return o;
+}
+
+// The cases of stability.h's "what the model accepts and rejects", in the gap mode.
+TEST(PileStabilityGapMode, BoxOnTheFloorAndOnAWiderBoxIsStableWithItsFootprint) {
+  const PackItem lower = Box("lower", Vector3d(0.2, 0.2, 0.1), 1.0);
+  const PackItem upper = Box("upper", Vector3d(0.1, 0.1, 0.05), 0.5);
+  PileStability pile(kContainer, Gap());
+  pile.Add(lower, At(0.25, 0.2, 0.05));
+  const StabilityReport floor = pile.Check();
+  EXPECT_TRUE(floor.stable) << floor.reason;
+  EXPECT_GE(floor.num_contacts, 4);
+  EXPECT_TRUE(pile.CheckWith(upper, At(0.25, 0.2, 0.125)).stable);
+  // 1 mm above its support the box is still in contact (within the gap); 3 mm above it is
+  // not.
+  EXPECT_TRUE(pile.CheckWith(upper, At(0.25, 0.2, 0.1255)).stable);
+  const StabilityReport floating = pile.CheckWith(upper, At(0.25, 0.2, 0.128));
+  EXPECT_FALSE(floating.stable);
+  EXPECT_NE(floating.reason.find("no contact"), std::string::npos) << floating.reason;
+  // A box flush against a wall 0.5 mm away is near the container but still on the floor only.
+  PileStability corner(kContainer, Gap());
+  EXPECT_TRUE(corner.CheckWith(upper, At(0.0505, 0.2, 0.025)).stable);
+}
+
+TEST(PileStabilityGapMode, TheGapIsAbsoluteWhereTheScaleGrowsWithTheItem) {
+  // A 30 cm high block 3 mm above the floor "touches" it at scale 1.03 (its bottom, 15 cm
+  // below the centre of mass, moves 4.5 mm down) but not with a 1 mm gap.
+  const PackItem tall = Box("tall", Vector3d(0.1, 0.1, 0.3), 1.0);
+  PileStability scale(kContainer);
+  EXPECT_TRUE(scale.CheckWith(tall, At(0.25, 0.2, 0.153)).stable);
+  PileStability gap(kContainer, Gap());
+  EXPECT_FALSE(gap.CheckWith(tall, At(0.25, 0.2, 0.153)).stable);
+  EXPECT_TRUE(gap.CheckWith(tall, At(0.25, 0.2, 0.1502)).stable);
+}
+
+TEST(PileStabilityGapMode, BoxOneCentimetreOffTheTopOfABallIsUnstable) {
+  const double r = 0.05;
+  const PackItem ball = MakePackItem("ball", geometry::MakeSphere(r, 32, 16), 0.5);
+  const PackItem box = Box("box", Vector3d(0.12, 0.12, 0.02), 0.4);
+  PileStability pile(kContainer, Gap());
+  pile.Add(ball, At(0.25, 0.2, r));
+  EXPECT_TRUE(pile.Check().stable) << pile.Check().reason;
+  const StabilityReport off = pile.CheckWith(box, At(0.25 + 0.01, 0.2, 2 * r + 0.01));
+  EXPECT_FALSE(off.stable);
+}
+
+TEST(PileStabilityGapMode, BallOnAFlatFloorNeedsTheTopplingMargin) {
+  const double r = 0.05;
+  const PackItem ball = MakePackItem("ball", geometry::MakeSphere(r, 64, 32), 0.5);
+  // Static equilibrium (and a 0.1 push) accept it: the contact disk's radius is about
+  // sqrt(2 r gap) = 1 cm, more than 0.1 x r = 5 mm.
+  StabilityOptions push = Gap();
+  push.disturbance_fraction = 0.1;
+  EXPECT_TRUE(PileStability(kContainer, Gap()).CheckWith(ball, At(0.25, 0.2, r)).stable);
+  EXPECT_TRUE(PileStability(kContainer, push).CheckWith(ball, At(0.25, 0.2, r)).stable);
+  // A 2 cm toppling margin is wider than that disk: rejected, it would roll.
+  StabilityOptions margin = Gap();
+  margin.min_toppling_margin_m = 0.02;
+  const StabilityReport rolls = PileStability(kContainer, margin).CheckWith(ball, At(0.25, 0.2, r));
+  EXPECT_FALSE(rolls.stable);
+  EXPECT_NE(rolls.reason.find("min_toppling_margin_m"), std::string::npos) << rolls.reason;
+  // A 10 cm cube has 5 cm of margin all round: accepted.
+  const PackItem cube = Box("cube", Vector3d(0.1, 0.1, 0.1), 0.5);
+  EXPECT_TRUE(PileStability(kContainer, margin).CheckWith(cube, At(0.25, 0.2, 0.05)).stable);
+}
+
+TEST(PileStabilityGapMode, ABlockWedgedBetweenTwoWallsIsHeldByFrictionInTheModel) {
+  // A limit the model keeps (see stability.h): a block exactly as wide as the box, 5 cm above
+  // the floor, touching only the two walls, is "held" by friction from squeezing forces
+  // that nothing provides. A push does not change that; a drop in the simulator does.
+  const PackItem wedge = Box("wedge", Vector3d(kContainer.x(), 0.1, 0.05), 0.5);
+  StabilityOptions o = Gap();
+  o.disturbance_fraction = 0.1;
+  const StabilityReport held =
+      PileStability(kContainer, o).CheckWith(wedge, At(0.5 * kContainer.x(), 0.2, 0.075));
+  EXPECT_TRUE(held.stable) << held.reason;
+}
+
+TEST(PileStabilityGapMode, TallThinItemOnItsEndFailsTheToppingMarginAndAPush) {
+  const PackItem slab = Box("slab", Vector3d(0.02, 0.1, 0.2), 0.5);
+  EXPECT_TRUE(PileStability(kContainer, Gap()).CheckWith(slab, At(0.25, 0.2, 0.1)).stable);
+  StabilityOptions margin = Gap();
+  margin.min_toppling_margin_m = 0.015;  // its support reaches 1 cm beyond the centre
+  EXPECT_FALSE(PileStability(kContainer, margin).CheckWith(slab, At(0.25, 0.2, 0.1)).stable);
+  StabilityOptions push = Gap();
+  push.disturbance_fraction = 0.2;  // needs 0.2 x 10 cm = 2 cm
+  EXPECT_FALSE(PileStability(kContainer, push).CheckWith(slab, At(0.25, 0.2, 0.1)).stable);
+  // Lying down it passes both.
+  const PackItem flat = Box("flat", Vector3d(0.2, 0.1, 0.02), 0.5);
+  EXPECT_TRUE(PileStability(kContainer, margin).CheckWith(flat, At(0.25, 0.2, 0.01)).stable);
+  EXPECT_TRUE(PileStability(kContainer, push).CheckWith(flat, At(0.25, 0.2, 0.01)).stable);
+  StabilityOptions bad = Gap(-0.001);
+  EXPECT_THROW(PileStability(kContainer, bad), std::invalid_argument);
+  bad = Gap();
+  bad.min_toppling_margin_m = 0.1;
+  EXPECT_THROW(PileStability(kContainer, bad), std::invalid_argument);
+}
+
 TEST(PileStabilityTest, BadItemsThrow) {
   PileStability pile(kContainer);
   PackItem no_mesh;

@@ -20,10 +20,26 @@ set +e
 rc=$?
 set -e
 cat "$tmp/sim.out"
-[ "$rc" -eq 0 ] || [ "$rc" -eq 1 ] || fail "simulate exited $rc: $(cat "$tmp/sim.err")"
-grep -qE "^verdict: (SUCCESS|FAILED)" "$tmp/sim.out" || fail "no verdict line"
-if [ "$rc" -eq 0 ]; then grep -q "^verdict: SUCCESS" "$tmp/sim.out" || fail "exit 0 without SUCCESS"; fi
-if [ "$rc" -eq 1 ]; then grep -q "^verdict: FAILED" "$tmp/sim.out" || fail "exit 1 without FAILED"; fi
+# The README's demo plan must execute: exit 0 and a SUCCESS verdict.
+[ "$rc" -eq 0 ] || fail "simulate exited $rc on the demo plan: $(cat "$tmp/sim.out" "$tmp/sim.err")"
+grep -q "^verdict: SUCCESS" "$tmp/sim.out" || fail "exit 0 without SUCCESS"
+# A failed execution exits 1 with a FAILED verdict: the demo plan with the mug planned 4 cm
+# above its support (it falls 4 cm, twice the 2 cm tolerance).
+python3 - "$tmp/plan.json" "$tmp/raised.json" <<'PY'
+import json, sys
+plan = json.load(open(sys.argv[1]))
+for p in plan["placements"]:
+    if p["item"] == "ycb_025_mug":
+        p["T_container_item"]["translation_m"][2] += 0.04
+json.dump(plan, open(sys.argv[2], "w"))
+PY
+set +e
+"$simulate" --plan "$tmp/raised.json" --cache-dir "$cache" > "$tmp/raised.out" 2> "$tmp/raised.err"
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "a plan with a floating mug exited $rc, expected 1: $(cat "$tmp/raised.err")"
+grep -q "^verdict: FAILED" "$tmp/raised.out" || fail "exit 1 without FAILED"
+grep -q "ycb_025_mug" "$tmp/raised.out" || fail "the failure does not name the mug"
 grep -q "ycb_025_mug" "$tmp/sim.out" || fail "the table does not list the mug"
 [ -s "$tmp/report.json" ] || fail "no report"
 grep -q '"format": "packbot-execution-report/1"' "$tmp/report.json" || fail "report format tag"

@@ -7,3 +7,16 @@ pb_cc_test(
     srcs = ["execution_protocol_test.cc"],
     deps = ["//packing/benchmark:execution_protocol"],
 )
+
+pb_cc_test(
+    name = "independent_check_test",
+    srcs = ["independent_check_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing:grasps",
+        "//packing:pack_item",
+        "//packing:plan",
+        "//packing/benchmark:independent_check",
+        "//robot/kinematics:staubli_tx90",
+    ],
+)

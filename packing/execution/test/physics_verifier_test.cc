@@ -33,7 +33,7 @@ Eigen::Isometry3d At(double x, double y, double z) {
 
 // A centred box of the given size resting on z = `base_m` with its centre at (x, y).
 VerifiedBody Resting(const PackItem& item, double x, double y, double base_m) {
-  return {&item, At(x, y, base_m - item.bounds_mesh_m.min().z()), std::nullopt};
+  return {&item, At(x, y, base_m - item.bounds_mesh_m.min().z()), std::nullopt, std::nullopt};
 }
 
 TEST(PhysicsVerifier, AcceptsABoxOnTheFloorAndOnAWideBox) {
@@ -70,6 +70,24 @@ TEST(PhysicsVerifier, RejectsALoadThatPushesAnEarlierItem) {
       verifier.Verify(kBox, {Resting(block, 0.1, 0.15, 0.0)}, Resting(slab, 0.16, 0.15, 0.1));
   EXPECT_FALSE(v.accepted);
   EXPECT_FALSE(v.reason.empty());
+}
+
+TEST(PhysicsVerifier, SeesThePileWhereTheLastCheckLeftIt) {
+  const PhysicsVerifier verifier({}, CacheDir());
+  const PackItem base = MakePackItem("base", geometry::MakeBox({0.1, 0.1, 0.08}), 0.6);
+  const PackItem top = MakePackItem("top", geometry::MakeBox({0.08, 0.08, 0.04}), 0.2);
+  VerifiedBody planned = Resting(base, 0.15, 0.15, 0.0);
+  const PlacementVerdict on_plan = verifier.Verify(kBox, {planned}, Resting(top, 0.15, 0.15, 0.08));
+  EXPECT_TRUE(on_plan.accepted) << on_plan.reason;
+  // Every body's end pose comes back: the base, then the candidate.
+  ASSERT_EQ(on_plan.T_container_item_settled.size(), 2u);
+  EXPECT_LT((on_plan.T_container_item_settled[1].translation() - Eigen::Vector3d(0.15, 0.15, 0.1)).norm(), 2e-3);
+  // The same candidate when the base actually ended 8 cm to the side: nothing under it.
+  VerifiedBody drifted = planned;
+  drifted.T_container_item_settled = At(0.23, 0.15, 0.04);
+  const PlacementVerdict off = verifier.Verify(kBox, {drifted}, Resting(top, 0.15, 0.15, 0.08));
+  EXPECT_FALSE(off.accepted);
+  EXPECT_NE(off.reason.find("'top'"), std::string::npos) << off.reason;
 }
 
 TEST(PhysicsVerifier, RejectsBadOptionsAndBodies) {
@@ -128,6 +146,7 @@ TEST(PlannerWithVerifier, PlacesTheFirstAcceptedCandidateAndCountsTheRejected) {
   PlannerOptions o = Fast();
   o.verifier = std::make_shared<XThreshold>(x_plain + 0.03);
   o.verify_candidates = 50;
+  o.verify_item_budget = 50;
   const PlannerResult r = Planner(Cube(), o).Pack(items);
   ASSERT_TRUE(r.success);
   EXPECT_GE(r.plan.placements[0].T_container_item.translation().x(), x_plain + 0.03 - 1e-9);
@@ -157,6 +176,20 @@ TEST(PlannerWithVerifier, KeepsTheLeastSevereCandidateOrFailsWhenRequired) {
   EXPECT_NE(required.plan.unplaced.at(0).reason.find("moved in the physics check"), std::string::npos)
       << required.plan.unplaced.at(0).reason;
   o.verify_candidates = 0;
+  EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
+}
+
+TEST(PlannerWithVerifier, TheItemBudgetCapsTheDrops) {
+  const std::vector<PackItem> items = {MakePackItem("box", geometry::MakeBox({0.1, 0.1, 0.05}), 0.3)};
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<XThreshold>(10.0);  // nothing is accepted
+  o.verify_candidates = 3;
+  o.verify_item_budget = 2;
+  const PlannerResult r = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(r.success);
+  EXPECT_EQ(r.times.physics_calls, 2);
+  EXPECT_EQ(r.rejections.at("box").unverified, 1);
+  o.verify_item_budget = 0;
   EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
 }
 
