@@ -702,6 +702,7 @@ Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 
 PlannerResult Planner::Pack(const std::vector<PackItem>& items) const {
+  if (impl_->options.on_call) impl_->options.on_call();
   return impl_->RunRobust(items, {}, {}, {});
 }
 
@@ -709,6 +710,7 @@ PlannerResult Planner::OfflinePack(const std::vector<PackItem>& items,
                                    const std::vector<PriorPlacement>& fixed,
                                    const std::vector<PriorPlacement>& prior,
                                    const std::vector<std::string>& next) const {
+  if (impl_->options.on_call) impl_->options.on_call();
   return impl_->RunRobust(items, fixed, prior, next);
 }
 

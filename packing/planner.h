@@ -132,11 +132,14 @@ struct PlannerOptions {
   /// one is placed unverified (or, with `verify_required`, none is).
   /// Prior poses (OfflinePack) are not verified. Shared so that options can be copied.
   std::shared_ptr<const PlacementVerifier> verifier;
-  int verify_candidates = 3;
-  int verify_item_budget = 12;
+  int verify_candidates = 8;
+  int verify_item_budget = 16;
   bool verify_required = false;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;
+  /// Called at the start of every Pack and OfflinePack call when set (from the calling
+  /// thread): lets a caller count planner calls even when it stops a solver from `progress`.
+  std::function<void()> on_call;
 };
 
 /// Throws std::invalid_argument naming the field when options cannot be used.

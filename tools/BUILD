@@ -136,6 +136,8 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         "//packing:pack_item",
+        "//packing:plan_checker",
+        "//packing/benchmark:independent_check",
         "//packing:planner",
         "//packing/gls",
         "//packing/items:container_catalog",

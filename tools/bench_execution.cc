@@ -119,9 +119,9 @@ int Run(int argc, char** argv) {
   double robust_margin = 0.005, robust_weight = 1.0;
   int robust_steps = 1;
   bool physics = false;
-  int physics_candidates = 3;
+  int physics_candidates = 8;
   std::string cup = "strict";
-  int physics_budget = 12;
+  int physics_budget = 16;
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,

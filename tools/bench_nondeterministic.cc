@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -134,12 +135,15 @@ struct Row {
   }
 };
 
-// Planner options whose progress callback throws TimeCap after `cap_s` from now.
-packing::PlannerOptions WithCap(packing::PlannerOptions o, double cap_s) {
+// Planner options whose progress callback throws TimeCap after `cap_s` from now, and that
+// count the planner calls in `*calls` (so a set stopped by the cap still reports them).
+packing::PlannerOptions WithCap(packing::PlannerOptions o, double cap_s,
+                                const std::shared_ptr<std::atomic<int>>& calls) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap_s));
   o.progress = [deadline](const packing::ItemProgress&) {
     if (Clock::now() > deadline) throw TimeCap{};
   };
+  o.on_call = [calls] { ++*calls; };
   return o;
 }
 
@@ -181,8 +185,9 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
                 const packing::PlannerOptions& options, const NdopOptions& nd, double cap_s) {
   Outcome o;
   const auto t0 = Clock::now();
+  const auto calls = std::make_shared<std::atomic<int>>(0);
   try {
-    const auto choice = SolveNdopSmallestContainer(set.items, boxes, WithCap(options, cap_s), nd);
+    const auto choice = SolveNdopSmallestContainer(set.items, boxes, WithCap(options, cap_s, calls), nd);
     o.success = choice.container.has_value();
     o.planner_calls = choice.planner_calls;
     o.container = choice.container ? choice.container->id : "none";
@@ -195,6 +200,7 @@ Outcome RunNdop(const ItemSet& set, const std::vector<packing::ContainerSpec>& b
     }
   } catch (const TimeCap&) {
     o.timed_out = true;
+    o.planner_calls = calls->load();  // the calls made before the cap stopped the set
   }
   o.time_s = Since(t0);
   if (o.time_s > cap_s) o.success = false, o.timed_out = true;
@@ -209,8 +215,9 @@ Outcome RunQop(const ItemSet& set, const packing::ContainerSpec& box, const pack
   QopOptions qo;
   qo.time_limit_s = cap_s;
   qo.merge_states = merge_states;
+  const auto calls = std::make_shared<std::atomic<int>>(0);
   try {
-    const packing::Planner planner(box, WithCap(options, cap_s));
+    const packing::Planner planner(box, WithCap(options, cap_s, calls));
     const QopResult r = SolveQop(planner, set.items, qo);
     o.success = r.success;
     o.planner_calls = r.planner_calls;
@@ -224,6 +231,7 @@ Outcome RunQop(const ItemSet& set, const packing::ContainerSpec& box, const pack
     }
   } catch (const TimeCap&) {
     o.timed_out = true;
+    o.planner_calls = calls->load();
   }
   o.time_s = Since(t0);
   if (o.timed_out) o.cause = "time cap", o.message = "past the time cap";

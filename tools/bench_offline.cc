@@ -14,11 +14,13 @@
 #include <thread>
 #include <vector>
 
+#include "packing/benchmark/independent_check.h"
 #include "packing/gls/gls.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
 #include "packing/pack_item.h"
+#include "packing/plan_checker.h"
 #include "packing/planner.h"
 #include "robot/kinematics/staubli_tx90.h"
 #include "tools/cli_util.h"
@@ -36,7 +38,9 @@ Runs the offline planner on seeded random orders from the item library and print
          "non-overlap" and "all constraints" (top-centre vertical grasps, TX90 arm).
   2.2    Table 2.2: HM, all constraints, for (dr, N) = (pi/4, 100), (pi/4, 500), (pi/8, 500).
   small  3-5 item orders with container optimisation over the ARC 2017 boxes (flat-patch
-         vacuum grasps): success %, s/order and the chosen boxes (Fig. 2.4).
+         vacuum grasps): success % of every order drawn (and of those the seed's filter keeps),
+         s/order and the chosen boxes (Fig. 2.4); a success is a plan the independent checker
+         passes (CheckPlan, contacts within 0.5 mm, 8 cone edges, no push).
 Also: the share of items placed by the 5D fallback, the per-stage time split and the
 median time per order. Parameters as in the seed (Sec. 2.5): c = 1, 2 mm heightmaps, 1 cm
 steps, dr = pi/4 over [0, pi), top 4 planar-stable poses, N = 100, mu = 0.7.
@@ -154,6 +158,9 @@ int Run(int argc, char** argv) {
   app.add_option("--tables", tables, "comma-separated: 2.1, 2.2, small")->capture_default_str();
   app.add_option("--orders", orders, "10-item orders for Tables 2.1 / 2.2")->capture_default_str();
   app.add_option("--small-orders", small_orders, "3-5 item orders")->capture_default_str();
+  std::string cup = "strict";
+  app.add_option("--cup", cup, "small orders: strict (the seed's flat-patch test) or compliant")
+      ->capture_default_str();
   app.add_option("--seed", seed, "sampling seed")->capture_default_str();
   app.add_option("--threads", threads, "orders planned in parallel")->capture_default_str();
   app.add_option("--gls-cap-s", gls_cap_s, "GLS time cap per restart (s)")->capture_default_str();
@@ -172,6 +179,13 @@ int Run(int argc, char** argv) {
   const bool tsmall = tables.find("small") != std::string::npos;
   if (orders < 1 || small_orders < 1 || threads < 1) {
     std::cerr << "bench_offline: --orders, --small-orders and --threads must be >= 1\n";
+    return 2;
+  }
+  bool compliant_cup = false;
+  try {
+    compliant_cup = CupIsCompliant(cup);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_offline: --cup: " << e.what() << "\n";
     return 2;
   }
 
@@ -358,57 +372,84 @@ int Run(int argc, char** argv) {
     ItemsetOptions sample;
     sample.min_items = 3;
     sample.max_items = 5;
-    // Verified like the seed's (Sec. 2.5.2): kept only if some heuristic packs the order under
-    // all constraints into the largest ARC box.
+    // Every order drawn counts (no solvability filter). The seed's filter (Sec. 2.5.2: kept
+    // only if some heuristic packs the order under all constraints into the largest ARC box)
+    // is computed too, and the figure on the orders it keeps is printed beside.
     const ContainerSpec largest = *std::max_element(arc.begin(), arc.end(), [](const auto& a, const auto& b) {
       return a.Cost_m() < b.Cost_m();
     });
-    std::vector<std::vector<std::string>> ids;
-    int drawn = 0;
-    for (int batch = 0; static_cast<int>(ids.size()) < small_orders && batch < 4; ++batch) {
-      const int need = small_orders - static_cast<int>(ids.size());
-      const auto all_ids = SampleItemsets(library, sample, drawn + need, seed + 1000);
-      std::vector<std::vector<std::string>> fresh(all_ids.begin() + drawn, all_ids.end());
-      drawn += need;
-      std::vector<char> ok(fresh.size(), 0);
-      tools::ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
-        const auto items = LoadOrder(library, fresh[k]);
+    const auto ids = SampleItemsets(library, sample, small_orders, seed + 1000);
+    std::vector<char> verified(ids.size(), 0);
+    tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
+      try {
+        const auto items = LoadOrder(library, ids[k]);
         for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
-          if (Planner(largest, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches)).Pack(items).success) {
-            ok[k] = 1;
+          PlannerOptions o = SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches);
+          o.cup.compliant = compliant_cup;
+          if (Planner(largest, o).Pack(items).success) {
+            verified[k] = 1;
             break;
           }
         }
-      });
-      for (size_t k = 0; k < fresh.size(); ++k) {
-        if (ok[k]) ids.push_back(fresh[k]);
+      } catch (const std::exception&) {
+        // Not verified; the planning runs below report the error.
       }
-    }
-    std::printf("\nSmall orders: %zu orders of 3-5 items (of %d drawn, verified under all constraints in %s), "
-                "container optimisation over %zu ARC boxes\n",
-                ids.size(), drawn, largest.id.c_str(), arc.size());
+    });
+    const int num_verified = static_cast<int>(std::count(verified.begin(), verified.end(), 1));
+    std::printf("\nSmall orders: %zu orders of 3-5 items drawn (no filter; %d of them pass the seed's "
+                "filter, all constraints in %s), container optimisation over %zu ARC boxes, HM, %s cup; "
+                "a success is a plan that CheckPlan passes (contacts within 0.5 mm, 8 cone edges, no push)\n",
+                ids.size(), num_verified, largest.id.c_str(), arc.size(), compliant_cup ? "compliant" : "strict");
     for (ConstraintLevel level : {ConstraintLevel::kNonOverlap, ConstraintLevel::kAll}) {
       std::vector<Outcome> out(ids.size());
+      std::vector<char> check_failed(ids.size(), 0);
+      std::vector<std::string> errors(ids.size());
+      PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches);
+      options.cup.compliant = compliant_cup;
       tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
-        const auto items = LoadOrder(library, ids[k]);
+        out[k].container = "none";
         const auto t0 = Clock::now();
-        const ContainerChoice choice =
-            PackSmallestContainer(items, arc, SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches));
-        out[k].success = choice.container.has_value();
-        out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-        out[k].items = static_cast<int>(items.size());
-        out[k].fallback_items = choice.result.fallback_items;
-        out[k].container = choice.container ? choice.container->id : "none";
+        try {
+          const auto items = LoadOrder(library, ids[k]);
+          out[k].items = static_cast<int>(items.size());
+          const ContainerChoice choice = PackSmallestContainer(items, arc, options);
+          out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+          out[k].fallback_items = choice.result.fallback_items;
+          if (choice.container) {
+            const PlanCheckReport check =
+                CheckPlan(choice.result.plan, items, IndependentCheckOptions(options, *choice.container));
+            out[k].success = check.valid;
+            check_failed[k] = !check.valid;
+            out[k].container = choice.container->id;
+            if (!check.valid && g_verbose) {
+              std::lock_guard<std::mutex> lock(g_print_mutex);
+              std::fprintf(stderr, "  small order %d: check failed: %s\n", k,
+                           check.violations.empty() ? "?" : check.violations[0].c_str());
+            }
+          }
+        } catch (const std::exception& e) {
+          out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+          errors[k] = e.what();
+          std::lock_guard<std::mutex> lock(g_print_mutex);
+          std::fprintf(stderr, "  small order %d: error: %s\n", k, e.what());
+        }
       });
-      Row row;
+      Row row, verified_row;
       std::map<std::string, int> boxes;
-      for (const auto& o : out) {
-        row.Add(o);
-        ++boxes[o.container];
+      for (size_t k = 0; k < out.size(); ++k) {
+        row.Add(out[k]);
+        if (verified[k]) verified_row.Add(out[k]);
+        ++boxes[out[k].container];
       }
-      std::printf("  %-16s success %5.1f%% %s  %.3f s/order %s  boxes:", ConstraintLevelName(level),
-                  row.SuccessPercent(), level == ConstraintLevel::kAll ? "[seed 99.9%]" : "            ",
-                  row.MeanTime(), level == ConstraintLevel::kAll ? "[seed 9.54 s]" : "             ");
+      const int failed_checks = static_cast<int>(std::count(check_failed.begin(), check_failed.end(), 1));
+      const int num_errors = static_cast<int>(
+          std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); }));
+      std::printf("  %-12s success %5.1f%% of all (%5.1f%% of the %d filtered) %s  %.3f s/order %s  "
+                  "check failed %d, errors %d  boxes:",
+                  ConstraintLevelName(level), row.SuccessPercent(), verified_row.SuccessPercent(),
+                  num_verified, level == ConstraintLevel::kAll ? "[seed 99.9%, filtered]" : "",
+                  row.MeanTime(), level == ConstraintLevel::kAll ? "[seed 9.54 s]" : "", failed_checks,
+                  num_errors);
       for (const auto& c : arc) std::printf(" %s %d", c.id.c_str(), boxes[c.id]);
       std::printf(" none %d\n", boxes["none"]);
     }

@@ -63,7 +63,7 @@ int Run(int argc, char** argv) {
   double contact_scale = StabilityOptions{}.contact_scale;
   bool physics = false, for_execution = false;
   double contact_gap = 0.0, toppling_margin = 0.0;
-  int physics_candidates = 3;
+  int physics_candidates = 8;
   std::string cup = "strict";
   std::string cache_dir;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");

@@ -54,6 +54,21 @@ void ExpectValid(const PlannerResult& r, const std::vector<PackItem>& items, con
   EXPECT_EQ(report.steps, static_cast<int>(r.plan.placements.size()));
 }
 
+TEST(Planner, OnCallCountsEveryPackAndOfflinePackCallOnce) {
+  int calls = 0;
+  PlannerOptions o = Fast(ConstraintLevel::kNonOverlap);
+  o.robust_margin_m = 0.005;  // replans internally on failure: still one call
+  o.on_call = [&calls] { ++calls; };
+  const Planner planner(Box("cube", Vector3d(0.3, 0.3, 0.3)), o);
+  const std::vector<PackItem> items = {MakePackItem("a", geometry::MakeBox({0.1, 0.1, 0.1}), 0.3)};
+  planner.Pack(items);
+  planner.OfflinePack(items, {}, {}, {"a"});
+  EXPECT_EQ(calls, 2);
+  // An item too big for the box fails every replan: still one call.
+  planner.Pack({MakePackItem("big", geometry::MakeBox({0.5, 0.1, 0.1}), 0.3)});
+  EXPECT_EQ(calls, 3);
+}
+
 TEST(Planner, PacksBoxesWithAllConstraintsAndTheArm) {
   std::vector<PackItem> items;
   for (int k = 0; k < 4; ++k) {
