@@ -10,8 +10,8 @@
 #include <queue>
 #include <set>
 #include <sstream>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 #include "geometry/heightmap.h"
@@ -668,15 +668,25 @@ struct Planner::Impl {
     if (!(options.robust_margin_m > 0.0)) return Run(items, fixed, prior, next, 0.0);
     // Sec. 5.3.3: replan with delta decreasing linearly to 0.
     PlannerResult result;
-    double total_s = 0.0;
+    double total_s = 0.0, physics_s = 0.0;
+    int physics_calls = 0;
     for (int k = 0; k <= options.robust_margin_steps; ++k) {
       const double delta = options.robust_margin_m * (1.0 - static_cast<double>(k) / options.robust_margin_steps);
       result = Run(items, fixed, prior, next, delta);
       total_s += result.planning_time_s;
+      physics_s += result.times.physics_s;
+      physics_calls += result.times.physics_calls;
       if (result.success) break;
     }
     result.planning_time_s = total_s;
     result.plan.stats["planning_time_s"] = total_s;
+    // The physics work of every replan (the other stage times are the returned plan's).
+    result.times.physics_s = physics_s;
+    result.times.physics_calls = physics_calls;
+    if (result.plan.stats.count("physics_calls")) {
+      result.plan.stats["time_physics_s"] = physics_s;
+      result.plan.stats["physics_calls"] = physics_calls;
+    }
     return result;
   }
 };

@@ -18,7 +18,21 @@ grep -q '"format": "packing-plan/1"' "$TEST_TMPDIR/plan.json" || fail "plan.json
 mesh="$(grep -o '"mesh": *"[^"]*"' "$TEST_TMPDIR/plan.json" | head -1 | sed 's/.*: *"\(.*\)"/\1/')"
 [ -s "$TEST_TMPDIR/$mesh" ] || fail "mesh path '$mesh' does not resolve from the plan's directory"
 
+# Physics in the loop: a two-item order, every placement checked in the simulator.
+out="$("$pack" --order ycb_009_gelatin_box,ycb_036_wood_block --container 1AD --physics \
+      --cache-dir "$TEST_TMPDIR/hulls" --out "$TEST_TMPDIR/physics.json" 2> "$TEST_TMPDIR/physics.err")" ||
+  fail "--physics found no plan: $out $(cat "$TEST_TMPDIR/physics.err")"
+echo "$out" | grep -q "^plan: 2 items in 1AD" || fail "--physics: no summary line: $out"
+grep -q '"physics_calls": [1-9]' "$TEST_TMPDIR/physics.json" || fail "--physics: no drops recorded in the plan's stats"
+ls "$TEST_TMPDIR/hulls"/*.hulls > /dev/null 2>&1 || fail "--physics: no decomposition cached in --cache-dir"
+
 set +e
+"$pack" --order ycb_025_mug --container A1 --cup soft > /dev/null 2> "$TEST_TMPDIR/cup.err"
+[ $? -eq 2 ] || fail "an unknown --cup should exit 2"
+grep -q "strict or compliant" "$TEST_TMPDIR/cup.err" || fail "--cup: the choices are not named"
+"$pack" --order ycb_025_mug --container A1 --contact-gap -1 > /dev/null 2> "$TEST_TMPDIR/gap.err"
+[ $? -eq 2 ] || fail "a negative --contact-gap should exit 2"
+grep -q "contact_gap_m" "$TEST_TMPDIR/gap.err" || fail "--contact-gap: the field is not named"
 msg="$("$pack" --order ycb_003_cracker_box,ycb_003_cracker_box,ycb_003_cracker_box --container A1 \
       --constraints non-overlap 2>/dev/null)"
 [ $? -eq 1 ] || fail "an impossible order should exit 1"
