@@ -59,6 +59,9 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (o.robust_margin_m > 0.0 && o.robust_margin_steps < 1) fail("robust_margin_steps must be >= 1");
   if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
   if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
+  if (!(o.cup.cup_radius_m > 0.0)) fail("cup.cup_radius_m must be > 0");
+  if (!(o.cup.min_curvature_radius_m > 0.0)) fail("cup.min_curvature_radius_m must be > 0");
+  if (!(o.cup.smoothness_tolerance_m > 0.0)) fail("cup.smoothness_tolerance_m must be > 0");
   if (o.verifier && o.verify_candidates < 1) fail("verify_candidates must be >= 1");
   if (o.verifier && o.verify_item_budget < 1) fail("verify_item_budget must be >= 1");
   ValidateStabilityOptions(o.stability);

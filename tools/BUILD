@@ -157,6 +157,7 @@ pb_cc_binary(
         "//tests/data:item_library",
         "//tests/data:items/items.json",
     ],
+    visibility = ["//tools:__subpackages__"],
     deps = [
         ":cli_util",
         "//packing:grasps",

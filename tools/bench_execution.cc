@@ -344,22 +344,22 @@ int Run(int argc, char** argv) {
       OrderStages stages;
       stages.plan = [&]() {
         items = LoadOrder(library, sampled[static_cast<size_t>(order)]);
-        if (optimize) return PackSmallestContainer(items, catalog, options).result;
-        return Planner(catalog[0], options).Pack(items);
-      };
-      stages.check = [&](const Plan& plan) {
-        if (!save_dir.empty()) {
+        PlannerResult result = optimize ? PackSmallestContainer(items, catalog, options).result
+                                        : Planner(catalog[0], options).Pack(items);
+        if (result.success && !save_dir.empty()) {
           char name[64];
           std::snprintf(name, sizeof(name), "order_%03d_%s.json", order, conditions[c].name.c_str());
-          Plan copy = plan;
+          Plan copy = result.plan;
           for (auto& item : copy.items) {
             item.mesh = std::filesystem::relative(std::filesystem::absolute(item.mesh), save_dir).string();
           }
           SavePlan(copy, (std::filesystem::path(save_dir) / name).string());
         }
-        const PlanCheckOptions co =
-            IndependentCheckOptions(options, PlanContainer(plan, catalog), check_contact_gap);
-        return CheckPlan(plan, items, co);
+        return result;
+      };
+      stages.check = [&](const Plan& plan) {
+        return CheckPlan(plan, items,
+                         IndependentCheckOptions(options, PlanContainer(plan, catalog), check_contact_gap));
       };
       stages.execute = [&](const Plan& plan) {
         packing::ItemMeshes meshes;

@@ -18,7 +18,10 @@ double Pct(int num, int den) { return den > 0 ? 100.0 * num / den : 0.0; }
 
 OrderOutcome RunOrder(const OrderStages& stages) {
   OrderOutcome out;
-  const char* stage = "planning";
+  OrderStage stage = OrderStage::kPlanning;
+  auto name = [](OrderStage st) {
+    return st == OrderStage::kPlanning ? "planning" : st == OrderStage::kCheck ? "check" : "execution";
+  };
   try {
     if (!stages.plan) throw std::logic_error("no planning stage given");
     auto t0 = Clock::now();
@@ -35,7 +38,7 @@ OrderOutcome RunOrder(const OrderStages& stages) {
     out.physics_s = stat("time_physics_s");
     if (!result.success) return out;
 
-    stage = "check";
+    stage = OrderStage::kCheck;
     if (!stages.check) throw std::logic_error("no check stage given");
     t0 = Clock::now();
     const PlanCheckReport check = stages.check(result.plan);
@@ -47,7 +50,7 @@ OrderOutcome RunOrder(const OrderStages& stages) {
           check.violations.empty() ? "invalid (no violation listed)" : check.violations.front();
     }
 
-    stage = "execution";
+    stage = OrderStage::kExecution;
     if (!stages.execute) throw std::logic_error("no execution stage given");
     t0 = Clock::now();
     const robot::sim::ExecutionReport report = stages.execute(result.plan);
@@ -63,9 +66,11 @@ OrderOutcome RunOrder(const OrderStages& stages) {
     }
     out.num_items = static_cast<int>(report.items.size());
   } catch (const std::exception& e) {
-    out.error = std::string(stage) + ": " + e.what();
+    out.error = std::string(name(stage)) + ": " + e.what();
+    out.error_stage = stage;
   } catch (...) {
-    out.error = std::string(stage) + ": unknown exception";
+    out.error = std::string(name(stage)) + ": unknown exception";
+    out.error_stage = stage;
   }
   return out;
 }
@@ -79,11 +84,11 @@ ExecutionTally TallyOutcomes(const std::vector<OrderOutcome>& outcomes) {
     t.success += o.success;
     t.seed_success += o.seed_success;
     if (o.planned && !o.check_passed) ++t.check_failed;
-    if (!o.error.empty()) {
+    if (o.error_stage != OrderStage::kNone) {
       ++t.errors;
-      if (o.error.rfind("planning:", 0) == 0) ++t.planning_errors;
-      if (o.error.rfind("check:", 0) == 0) ++t.check_errors;
-      if (o.error.rfind("execution:", 0) == 0) ++t.execution_errors;
+      t.planning_errors += o.error_stage == OrderStage::kPlanning;
+      t.check_errors += o.error_stage == OrderStage::kCheck;
+      t.execution_errors += o.error_stage == OrderStage::kExecution;
     }
     if (o.simulated && !o.success) {
       t.loading_collision += o.causes.loading_collision;

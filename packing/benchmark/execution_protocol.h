@@ -19,6 +19,9 @@
 
 namespace packbot::packing {
 
+/// The stage of an order that threw.
+enum class OrderStage { kNone, kPlanning, kCheck, kExecution };
+
 /// What happened to one order.
 struct OrderOutcome {
   /// The planner returned a plan for every item.
@@ -35,6 +38,8 @@ struct OrderOutcome {
   /// The first exception, prefixed by its stage ("planning: ...", "check: ...",
   /// "execution: ..."); empty when none was thrown.
   std::string error;
+  /// The stage that threw (kNone when none did).
+  OrderStage error_stage = OrderStage::kNone;
   /// The checker's first violation when it failed the plan.
   std::string check_violation;
   FailureCauses causes;

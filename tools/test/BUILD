@@ -58,6 +58,20 @@ sh_test(
 )
 
 sh_test(
+    name = "bench_cli_test",
+    size = "small",
+    srcs = ["bench_cli_test.sh"],
+    args = [
+        "$(location //tools:bench_execution)",
+        "$(location //tools:bench_grasps)",
+    ],
+    data = [
+        "//tools:bench_execution",
+        "//tools:bench_grasps",
+    ],
+)
+
+sh_test(
     name = "simulate_cli_test",
     size = "medium",
     srcs = ["simulate_cli_test.sh"],

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The bench binaries' command lines: --help documents the exit status, bad inputs exit 2 with
+# a message naming what is wrong (the benches themselves are run by hand, optimised).
+set -uo pipefail
+bench_execution="$1"
+bench_grasps="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+tmp="$TEST_TMPDIR"
+
+for b in "$bench_execution" "$bench_grasps"; do
+  grep -q "Exit status" <<<"$("$b" --help)" || fail "$b --help does not document the exit status"
+done
+expect_2() {  # expect_2 NAME PATTERN CMD...
+  local name="$1" pattern="$2"; shift 2
+  "$@" > "$tmp/$name.out" 2> "$tmp/$name.err"
+  local rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2"
+  grep -q -- "$pattern" "$tmp/$name.err" || fail "$name: message lacks '$pattern': $(cat "$tmp/$name.err")"
+}
+expect_2 grasps_container "NOPE" "$bench_grasps" --container NOPE
+expect_2 grasps_radius "min_curvature_radius_m" "$bench_grasps" --min-radius -1
+expect_2 exec_cup "strict or compliant" "$bench_execution" --cup soft --orders 1
+expect_2 exec_items "--items" "$bench_execution" --items 5-3 --orders 1
+expect_2 exec_budget "verify_item_budget" "$bench_execution" --physics --physics-budget 0 --orders 1
+expect_2 exec_gap "check-contact-gap" "$bench_execution" --check-contact-gap 0 --orders 1
+echo "bench CLIs: all checks passed"
