@@ -30,6 +30,23 @@ const char* ConstraintLevelName(ConstraintLevel level) {
   return level == ConstraintLevel::kAll ? "all" : "non-overlap";
 }
 
+UnverifiedPolicy UnverifiedPolicyByName(const std::string& name) {
+  if (name == "place") return UnverifiedPolicy::kPlaceLeastSevere;
+  if (name == "defer") return UnverifiedPolicy::kDeferThenPlace;
+  if (name == "require") return UnverifiedPolicy::kRequire;
+  throw std::invalid_argument("unknown unverified-candidate policy '" + name +
+                              "'; use place, defer or require");
+}
+
+const char* UnverifiedPolicyName(UnverifiedPolicy policy) {
+  switch (policy) {
+    case UnverifiedPolicy::kPlaceLeastSevere: return "place";
+    case UnverifiedPolicy::kDeferThenPlace: return "defer";
+    case UnverifiedPolicy::kRequire: return "require";
+  }
+  return "place";
+}
+
 GraspMode GraspModeByName(const std::string& name) {
   if (name == "flat") return GraspMode::kFlatPatches;
   if (name == "top-centre") return GraspMode::kTopCentre;
@@ -351,7 +368,8 @@ struct Planner::Impl {
   // PlannerOptions::verify_item_budget).
   bool PackOne(Pile* pile, const PackItem& item, const Product& product,
                const std::vector<ItemOrientation>& orientations, double robust_delta_m,
-               RejectionCounts* counts, StageTimes* times, int* physics_spent) const {
+               RejectionCounts* counts, StageTimes* times, int* physics_spent,
+               bool require_verified) const {
     if (orientations.empty()) {
       // No searched orientation fits the box's inner size, or none can be grasped.
       ++counts->positions;
@@ -435,7 +453,7 @@ struct Planner::Impl {
           }
           // The item's budget ran out before this orientation set simulated anything: the
           // best candidate is placed unverified.
-          if (options.verify_required) return false;
+          if (require_verified) return false;
           ++counts->unverified;
           counts->not_checked += n - 1 - k;
           commit(k, *grasp, nullptr);
@@ -459,7 +477,7 @@ struct Planner::Impl {
       commit(k, *grasp, nullptr);
       return true;
     }
-    if (least_bad && !options.verify_required) {
+    if (least_bad && !require_verified) {
       ++counts->unverified;
       commit(std::get<0>(*least_bad), std::get<1>(*least_bad), &std::get<2>(*least_bad));
       return true;
@@ -541,7 +559,12 @@ struct Planner::Impl {
     std::vector<int> physics_spent(items.size(), 0);
     const bool flat_grasps =
         options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches;
-    auto fallback = [&](int k) {
+    // With a physics check, whether a search may place an unverified candidate (the policy's
+    // first searches) and whether a second, unrestricted search follows (kDeferThenPlace).
+    const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
+    const bool require_first = physics && options.unverified_policy != UnverifiedPolicy::kPlaceLeastSevere;
+    const bool second_search = physics && options.unverified_policy == UnverifiedPolicy::kDeferThenPlace;
+    auto fallback = [&](int k, bool require_verified) {
       if (!options.fallback) return false;
       // No flat patch the cup holds: no orientation can help (fail in milliseconds).
       if (flat_grasps && product[k]->grasps.empty()) return false;
@@ -571,7 +594,8 @@ struct Planner::Impl {
           DropUngraspable(items[k], *product[k], &orientations);
           result.times.orientations_s += Seconds(t0);
           if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
-                      &result.rejections[items[k].instance_id], &result.times, &physics_spent[k])) {
+                      &result.rejections[items[k].instance_id], &result.times, &physics_spent[k],
+                      require_verified)) {
             ++result.fallback_items;
             return true;
           }
@@ -592,6 +616,15 @@ struct Planner::Impl {
       p.elapsed_s = Seconds(start);
       options.progress(p);
     };
+    // The search of kDeferThenPlace's last resort: an unverified candidate may be placed.
+    auto place_unverified = [&](int k) {
+      auto& counts = result.rejections[items[k].instance_id];
+      if (PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
+                  &result.times, &physics_spent[k], false)) {
+        return true;
+      }
+      return fallback(k, false);
+    };
     std::vector<int> unpacked;
     for (int k : sequence) {
       auto& counts = result.rejections[items[k].instance_id];
@@ -601,17 +634,18 @@ struct Planner::Impl {
       }
       if (!placed) {
         placed = PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
-                         &result.times, &physics_spent[k]);
+                         &result.times, &physics_spent[k], require_first);
       }
       // Items that must come next keep their place in the order, so they fall back at once.
       bool by_fallback = false;
-      if (!placed && is_next[k]) placed = by_fallback = fallback(k);
+      if (!placed && is_next[k]) placed = by_fallback = fallback(k, require_first);
+      if (!placed && is_next[k] && second_search) placed = place_unverified(k);
       if (!placed && is_next[k]) {
         unpacked.push_back(k);
         report(k, false, false, false);
         break;  // the required order cannot be met; later items are not attempted
       }
-      report(k, placed, by_fallback, !placed && options.fallback);
+      report(k, placed, by_fallback, !placed && (options.fallback || second_search));
       if (!placed) unpacked.push_back(k);
     }
     std::vector<int> failed;
@@ -620,8 +654,9 @@ struct Planner::Impl {
         failed.push_back(k);
         continue;
       }
-      const bool placed = fallback(k);
-      if (options.fallback) report(k, placed, placed, false);
+      bool placed = fallback(k, require_first);
+      if (!placed && second_search) placed = place_unverified(k);
+      if (options.fallback || second_search) report(k, placed, placed, false);
       if (!placed) failed.push_back(k);
     }
 

@@ -78,6 +78,27 @@ struct ItemProgress {
   double elapsed_s = 0.0;  // since the call started
 };
 
+/// What the planner does with an item when the physics check accepts none of its candidates.
+enum class UnverifiedPolicy {
+  /// Place the least severe rejected candidate at once (or, when the item's budget ran out
+  /// before anything was simulated, the best candidate), counted in
+  /// RejectionCounts::unverified.
+  kPlaceLeastSevere,
+  /// Defer the item: the other items are packed first, then the deferred item is searched
+  /// again on the pile they left (planar-stable orientations, then the 5D fallback), still
+  /// requiring an accepted candidate; only when that fails too is a candidate placed
+  /// unverified, as kPlaceLeastSevere would. Items that must come next (Pack's `next`)
+  /// cannot wait: they go through the same two searches at once.
+  kDeferThenPlace,
+  /// Never place an unverified candidate: the search goes on (the 5D fallback) and the
+  /// item may stay unplaced.
+  kRequire,
+};
+
+/// "place", "defer" or "require"; throws std::invalid_argument listing them.
+UnverifiedPolicy UnverifiedPolicyByName(const std::string& name);
+const char* UnverifiedPolicyName(UnverifiedPolicy policy);
+
 struct PlannerOptions {
   Heuristic heuristic = Heuristic::kHm;
   HeuristicOptions heuristic_options;
@@ -123,18 +144,16 @@ struct PlannerOptions {
   /// Physics in the loop (placement_verifier.h), with ConstraintLevel::kAll: when set, the
   /// best `verify_candidates` candidates of a step (per orientation set searched: the
   /// planar-stable set, then each set of the 5D fallback) that pass every static check are
-  /// handed to the verifier in rank order, and the first it accepts is placed. When none is
-  /// accepted, the least severe rejected candidate is placed (counted in
-  /// RejectionCounts::unverified), unless `verify_required`, in which case the search goes on
-  /// (the 5D fallback) and the item may stay unplaced. Once `verify_item_budget`
-  /// verifications have been spent on an item (a count, not seconds, so that plans do not
-  /// depend on the machine's speed), its remaining candidates are not simulated: the best
-  /// one is placed unverified (or, with `verify_required`, none is).
-  /// Prior poses (OfflinePack) are not verified. Shared so that options can be copied.
+  /// handed to the verifier in rank order, and the first it accepts is placed. What happens
+  /// to an item none of whose candidates is accepted is `unverified_policy`'s choice. Once
+  /// `verify_item_budget` verifications have been spent on an item (a count, not seconds,
+  /// so that plans do not depend on the machine's speed), its remaining candidates are not
+  /// simulated. Prior poses (OfflinePack) are not verified. Shared so that options can be
+  /// copied.
   std::shared_ptr<const PlacementVerifier> verifier;
   int verify_candidates = 8;
   int verify_item_budget = 16;
-  bool verify_required = false;
+  UnverifiedPolicy unverified_policy = UnverifiedPolicy::kPlaceLeastSevere;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;
   /// Called at the start of every Pack and OfflinePack call when set (from the calling

@@ -76,9 +76,12 @@ orders before it; results do not depend on --threads either.
 
 --physics turns on the planner's physics check (PlannerOptions::verifier): the best
 --physics-candidates candidates of every step that pass the static checks are dropped onto
-the pile in the simulator (pile at its planned poses, 30 cm approach, 3 s settling), and the
-first that stays within 1 cm / 0.15 rad without moving the pile is placed; the bench's own
-execution afterwards is a separate, full run of the finished plan from an empty box.
+the pile in the simulator (the pile where the previous check left it, the descent from 2 cm
+above its top, 3 s settling), and the first that stays within 1 cm / 0.15 rad without moving
+the pile is placed; --physics-unverified says what happens to an item none of whose
+candidates passes (place the least bad at once, defer it until the others are packed, or
+require a pass). The bench's own execution afterwards is a separate, full run of the finished
+plan from an empty box.
 Run it optimised: bazel run -c opt //tools:bench_execution -- ...
 
 Exit status: 0 the benchmark ran, 2 bad input.)";
@@ -122,6 +125,7 @@ int Run(int argc, char** argv) {
   int physics_candidates = 8;
   std::string cup = "strict";
   int physics_budget = 16;
+  std::string physics_unverified = "place";
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
@@ -166,6 +170,10 @@ int Run(int argc, char** argv) {
   app.add_option("--physics-budget", physics_budget,
                  "with --physics: drops per item (over all its orientation sets) before its "
                  "candidates are placed unverified")
+      ->capture_default_str();
+  app.add_option("--physics-unverified", physics_unverified,
+                 "with --physics: an item no candidate of which passes is placed at once "
+                 "(place), after the others (defer), or never (require)")
       ->capture_default_str();
   app.add_option("--check-contact-gap", check_contact_gap,
                  "stability contact gap of the independent plan check (m)")
@@ -297,6 +305,7 @@ int Run(int argc, char** argv) {
             vo, exec.execution.world.decomposition_cache_dir);
         c.options.verify_candidates = physics_candidates;
         c.options.verify_item_budget = physics_budget;
+        c.options.unverified_policy = UnverifiedPolicyByName(physics_unverified);
         ValidatePlannerOptions(c.options);
       }
     }
@@ -413,7 +422,10 @@ int Run(int argc, char** argv) {
       contact_gap > 0 ? ("within a " + std::to_string(contact_gap * 1e3).substr(0, 5) + " mm gap").c_str()
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps,
-      physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step)").c_str() : "off",
+      physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step, " +
+                 std::to_string(physics_budget) + " per item, unverified: " + physics_unverified + ")")
+                    .c_str()
+              : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,
       exec.execution.world.linear_damping, exec.execution.world.angular_damping);
   std::printf("independent check: CheckPlan, stability contacts within a %g mm gap, 8 cone edges, no push\n",

@@ -64,6 +64,7 @@ int Run(int argc, char** argv) {
   bool physics = false, for_execution = false;
   double contact_gap = 0.0, toppling_margin = 0.0;
   int physics_candidates = 8;
+  std::string physics_unverified = "place";
   std::string cup = "strict";
   std::string cache_dir;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
@@ -114,6 +115,10 @@ int Run(int argc, char** argv) {
                "decompositions cached in --cache-dir)");
   app.add_option("--physics-candidates", physics_candidates,
                  "with --physics: candidates simulated per step")
+      ->capture_default_str();
+  app.add_option("--physics-unverified", physics_unverified,
+                 "with --physics: an item no candidate of which passes is placed at once "
+                 "(place), after the others (defer), or never (require)")
       ->capture_default_str();
   app.add_option("--cache-dir", cache_dir,
                  "with --physics: convex decomposition cache (default: ~/.cache/packbot/hulls)");
@@ -191,6 +196,7 @@ int Run(int argc, char** argv) {
       }
       options.verifier = std::make_shared<PhysicsVerifier>(PhysicsVerifierOptions{}, dir);
       options.verify_candidates = physics_candidates;
+      options.unverified_policy = UnverifiedPolicyByName(physics_unverified);
     }
     ValidatePlannerOptions(options);
     const std::string lib_path =

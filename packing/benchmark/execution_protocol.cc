@@ -36,7 +36,10 @@ OrderOutcome RunOrder(const OrderStages& stages) {
     out.physics_calls = static_cast<int>(stat("physics_calls"));
     out.unverified_items = static_cast<int>(stat("physics_unverified_items"));
     out.physics_s = stat("time_physics_s");
-    if (!result.success) return out;
+    if (!result.success) {
+      for (const Unplaced& u : result.plan.unplaced) out.failures.push_back(u.item + ": " + u.reason);
+      return out;
+    }
 
     stage = OrderStage::kCheck;
     if (!stages.check) throw std::logic_error("no check stage given");

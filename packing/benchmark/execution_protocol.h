@@ -52,7 +52,8 @@ struct OrderOutcome {
   int physics_calls = 0;
   int unverified_items = 0;
   double physics_s = 0.0;
-  /// The execution's failure sentences (empty on success).
+  /// The execution's failure sentences (empty on success); for an order without a plan,
+  /// the planner's reason for each item it could not place ("item: reason").
   std::vector<std::string> failures;
 };
 

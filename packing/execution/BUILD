@@ -36,6 +36,7 @@ pb_cc_library(
     visibility = EXECUTION_USERS,
     deps = [
         ":plan_execution",
+        "//geometry:pose",
         "//packing:pack_item",
         "//packing:placement_verifier",
         "//robot/sim:execution",

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 #include <sstream>
+#include <utility>
 #include <stdexcept>
 #include <string>
+
+#include "geometry/pose.h"
 
 namespace packbot::packing {
 namespace {
@@ -54,6 +56,12 @@ void ValidatePhysicsVerifierOptions(const PhysicsVerifierOptions& o) {
   check(o.pile_translation_tolerance_m, "pile_translation_tolerance_m");
   check(o.pile_rotation_tolerance_rad, "pile_rotation_tolerance_rad");
   check(o.guard_force_n, "guard_force_n");
+  for (auto [v, name] : {std::pair{o.pile_drift_tolerance_m, "pile_drift_tolerance_m"},
+                         std::pair{o.pile_drift_rotation_rad, "pile_drift_rotation_rad"}}) {
+    if (!(v >= 0.0)) {  // infinity turns the check off
+      throw std::invalid_argument(std::string("PhysicsVerifierOptions: ") + name + " must be >= 0");
+    }
+  }
   if (o.approach_height_m < o.execution.release_height_m) {
     throw std::invalid_argument(
         "PhysicsVerifierOptions: approach_height_m must be >= execution.release_height_m");
@@ -142,7 +150,23 @@ PlacementVerdict PhysicsVerifier::Judge(const sim::ExecutionReport& report) cons
 PlacementVerdict PhysicsVerifier::Verify(const Eigen::Vector3d& container_inner_size_m,
                                          const std::vector<VerifiedBody>& pile,
                                          const VerifiedBody& next) const {
-  return Judge(Simulate(container_inner_size_m, pile, next));
+  const sim::ExecutionReport report = Simulate(container_inner_size_m, pile, next);
+  PlacementVerdict verdict = Judge(report);
+  // Drift of the pile from its plan, accumulated over the steps so far.
+  for (size_t k = 0; k < pile.size() && k < report.items.size(); ++k) {
+    const PackItem& item = *pile[k].item;
+    const Eigen::Isometry3d& planned = pile[k].T_container_item;
+    const Eigen::Isometry3d& now = report.items[k].T_container_item_final;
+    const double t = (now * item.com_mesh_m - planned * item.com_mesh_m).norm();
+    const double r = geometry::RotationAngleBetween(planned.linear(), now.linear());
+    if (t <= options_.pile_drift_tolerance_m && r <= options_.pile_drift_rotation_rad) continue;
+    verdict.accepted = false;
+    verdict.severity = std::max({verdict.severity, 1.0, t / std::max(1e-9, options_.pile_drift_tolerance_m),
+                                 r / std::max(1e-9, options_.pile_drift_rotation_rad)});
+    verdict.reason += (verdict.reason.empty() ? "'" : "; '") + item.instance_id + "' is " + Fmt(t) +
+                      " m, " + Fmt(r) + " rad from its plan";
+  }
+  return verdict;
 }
 
 }  // namespace packbot::packing

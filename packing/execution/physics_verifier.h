@@ -47,6 +47,12 @@ struct PhysicsVerifierOptions {
   /// No earlier item may move more than this during the candidate's loading and settling.
   double pile_translation_tolerance_m = 0.005;
   double pile_rotation_tolerance_rad = 0.05;
+  /// ... and at the end of the step, no earlier item may be farther than this from its
+  /// plan (centre of mass, metres; orientation, radians): small moves of several steps add
+  /// up, and an item that has crept 2 cm fails the execution bench however little the last
+  /// step moved it. Three quarters of the bench's 2 cm / 0.3 rad. Infinity turns it off.
+  double pile_drift_tolerance_m = 0.015;
+  double pile_drift_rotation_rad = 0.2;
 };
 
 /// Throws std::invalid_argument naming the field for a negative or non-finite tolerance,

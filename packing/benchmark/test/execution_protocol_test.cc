@@ -15,6 +15,7 @@ PlannerResult Planned(bool success) {
   r.plan.container_id = "tall";
   r.plan.stats["physics_calls"] = 4;
   r.plan.stats["physics_unverified_items"] = 1;
+  if (!success) r.plan.unplaced = {{"clamp", "no stable position"}};
   return r;
 }
 
@@ -61,6 +62,8 @@ TEST(ExecutionProtocol, ASuccessNeedsAPlanAPassingCheckAndAnExecution) {
   EXPECT_FALSE(no_plan.planned);
   EXPECT_FALSE(no_plan.checked);
   EXPECT_FALSE(no_plan.simulated) << "no plan, nothing to execute";
+  ASSERT_EQ(no_plan.failures.size(), 1u) << "the planner's reason is kept";
+  EXPECT_EQ(no_plan.failures[0], "clamp: no stable position");
 
   // A plan the checker fails is executed (its physics is reported) but is no success.
   const OrderOutcome bad = RunOrder(Stages(true, false, true, true));

@@ -7,6 +7,8 @@
 #include <memory>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "geometry/pose.h"
 #include "geometry/primitives.h"
@@ -46,6 +48,27 @@ TEST(PhysicsVerifier, AcceptsABoxOnTheFloorAndOnAWideBox) {
   const PlacementVerdict stacked =
       verifier.Verify(kBox, {Resting(base, 0.15, 0.15, 0.0)}, Resting(top, 0.15, 0.15, 0.08));
   EXPECT_TRUE(stacked.accepted) << stacked.reason;
+}
+
+TEST(PhysicsVerifier, RejectsAStepWhenAnEarlierItemHasDriftedTooFarFromItsPlan) {
+  const PackItem base = MakePackItem("base", geometry::MakeBox({0.1, 0.1, 0.05}), 0.3);
+  const PackItem next = MakePackItem("next", geometry::MakeBox({0.08, 0.08, 0.05}), 0.2);
+  // The earlier box rests 12 mm from its plan (an earlier step pushed it); this step does
+  // not touch it.
+  VerifiedBody drifted = Resting(base, 0.08, 0.08, 0.0);
+  drifted.T_container_item_settled = At(0.012, 0.0, 0.0) * drifted.T_container_item;
+  PhysicsVerifierOptions options;
+  const PlacementVerdict within = PhysicsVerifier(options, CacheDir())
+                                      .Verify(kBox, {drifted}, Resting(next, 0.22, 0.22, 0.0));
+  EXPECT_TRUE(within.accepted) << "12 mm is within the default 15 mm: " << within.reason;
+  options.pile_drift_tolerance_m = 0.01;
+  const PlacementVerdict beyond = PhysicsVerifier(options, CacheDir())
+                                      .Verify(kBox, {drifted}, Resting(next, 0.22, 0.22, 0.0));
+  EXPECT_FALSE(beyond.accepted);
+  EXPECT_GT(beyond.severity, 1.0);
+  EXPECT_NE(beyond.reason.find("'base' is 0.012 m"), std::string::npos) << beyond.reason;
+  options.pile_drift_rotation_rad = -1.0;
+  EXPECT_THROW(PhysicsVerifier(options, CacheDir()), std::invalid_argument);
 }
 
 TEST(PhysicsVerifier, RejectsAStickThatTipsOffItsSupportWithAReason) {
@@ -170,13 +193,73 @@ TEST(PlannerWithVerifier, KeepsTheLeastSevereCandidateOrFailsWhenRequired) {
   const double x_kept = kept.plan.placements[0].T_container_item.translation().x();
   const PlannerResult plain = Planner(Cube(), Fast()).Pack(items);
   EXPECT_GE(x_kept, plain.plan.placements[0].T_container_item.translation().x());
-  o.verify_required = true;
+  o.unverified_policy = UnverifiedPolicy::kRequire;
   const PlannerResult required = Planner(Cube(), o).Pack(items);
   EXPECT_FALSE(required.success);
   EXPECT_NE(required.plan.unplaced.at(0).reason.find("moved in the physics check"), std::string::npos)
       << required.plan.unplaced.at(0).reason;
   o.verify_candidates = 0;
   EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
+}
+
+// Accepts every candidate of every item but `needy`, and those of `needy` only when the pile
+// already holds `min_pile` items.
+class NeedsAPile : public PlacementVerifier {
+ public:
+  NeedsAPile(std::string needy, size_t min_pile) : needy_(std::move(needy)), min_pile_(min_pile) {}
+  PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>& pile,
+                          const VerifiedBody& next) const override {
+    PlacementVerdict v;
+    v.accepted = next.item->instance_id != needy_ || pile.size() >= min_pile_;
+    v.severity = v.accepted ? 0.0 : 2.0;
+    if (!v.accepted) v.reason = "the pile is too small";
+    return v;
+  }
+
+ private:
+  std::string needy_;
+  size_t min_pile_;
+};
+
+TEST(PlannerWithVerifier, DeferredItemsWaitForThePileAndPlaceUnverifiedOnlyAsALastResort) {
+  // The big box comes first by volume; the check accepts it only on a pile.
+  const std::vector<PackItem> items = {MakePackItem("big", geometry::MakeBox({0.12, 0.12, 0.06}), 0.5),
+                                       MakePackItem("small", geometry::MakeBox({0.05, 0.05, 0.05}), 0.1)};
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<NeedsAPile>("big", 1);
+  o.verify_candidates = 2;
+  o.verify_item_budget = 8;
+  EXPECT_EQ(o.unverified_policy, UnverifiedPolicy::kPlaceLeastSevere) << "the default";
+  const PlannerResult placed = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(placed.success);
+  EXPECT_EQ(placed.plan.placements[0].item, "big") << "placed at once, unverified";
+  EXPECT_EQ(placed.rejections.at("big").unverified, 1);
+
+  o.unverified_policy = UnverifiedPolicy::kDeferThenPlace;
+  const PlannerResult deferred = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(deferred.success);
+  ASSERT_EQ(deferred.plan.placements.size(), 2u);
+  EXPECT_EQ(deferred.plan.placements[0].item, "small");
+  EXPECT_EQ(deferred.plan.placements[1].item, "big") << "waited for the pile and was verified";
+  EXPECT_EQ(deferred.plan.stats.at("physics_unverified_items"), 0.0);
+
+  // When the pile it waits for never comes, the deferred item is placed unverified in the
+  // end, and kRequire leaves it unplaced.
+  o.verifier = std::make_shared<NeedsAPile>("big", 2);
+  const PlannerResult last_resort = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(last_resort.success);
+  EXPECT_EQ(last_resort.plan.placements[1].item, "big");
+  EXPECT_EQ(last_resort.rejections.at("big").unverified, 1);
+  EXPECT_EQ(last_resort.rejections.at("small").unverified, 0);
+  o.unverified_policy = UnverifiedPolicy::kRequire;
+  const PlannerResult required = Planner(Cube(), o).Pack(items);
+  EXPECT_FALSE(required.success);
+  ASSERT_EQ(required.plan.unplaced.size(), 1u);
+  EXPECT_EQ(required.plan.unplaced[0].item, "big");
+
+  EXPECT_EQ(UnverifiedPolicyByName("defer"), UnverifiedPolicy::kDeferThenPlace);
+  EXPECT_STREQ(UnverifiedPolicyName(UnverifiedPolicy::kRequire), "require");
+  EXPECT_THROW(UnverifiedPolicyByName("maybe"), std::invalid_argument);
 }
 
 TEST(PlannerWithVerifier, TheItemBudgetCapsTheDrops) {
