@@ -121,8 +121,9 @@ struct PairPenetration {
 // minimum is 0 exactly when the triangles only touch). A direction only counts when it is
 // compatible with both solids: b leaves a's face outwards (n_p . u >= 0) and b's solid, which
 // lies behind q, trails it (n_q . u <= 0). Without that rule two identical boxes at the same
-// pose would be "touching" at every edge. Face normals come first so that face contacts get
-// face normals when several candidates tie at depth 0.
+// pose would be "touching" at every edge. The rule is only applied to pairs that cross or
+// whose faces coincide (see below): a pair that merely touches has depth 0. Face normals
+// come first so that face contacts get face normals when several candidates tie at depth 0.
 PairPenetration ComputePairPenetration(const WorldTriangle& p, const WorldTriangle& q) {
   std::array<Eigen::Vector3d, 3> e, f;
   for (int k = 0; k < 3; ++k) {
@@ -162,6 +163,17 @@ PairPenetration ComputePairPenetration(const WorldTriangle& p, const WorldTriang
     if (compatible && (!best_compatible || depth < best_compatible->depth_m - kTieSlack_m)) {
       best_compatible = {depth, u};
     }
+  }
+  // Triangles that merely touch (some axis separates them, best_any ~ 0) are a contact of
+  // depth 0 unless they are coplanar and face the same way: then the two surfaces coincide
+  // and the solids behind them overlap (two copies of an item at one pose), which only the
+  // normal rule above sees. Without this, the rule misjudges an edge touching a face: a
+  // cone standing on a box, whose sloped side faces upwards, would need b pushed sideways
+  // through the whole cone (n_p . (-z) < 0 rules out the true, vertical separation).
+  const bool coincident_faces = p.n.dot(q.n) > 1.0 - 1e-9 &&
+                                std::abs(p.n.dot(q.v[0] - p.v[0])) <= kGeometryEpsilon_m;
+  if (best_any->depth_m <= kGeometryEpsilon_m && !coincident_faces) {
+    return {0.0, best_any->normal_a_to_b};
   }
   // No compatible direction happens for crossing faces whose normals point the same way;
   // then the plain triangle-pair penetration is the best local estimate.

@@ -339,6 +339,29 @@ TEST(CollideTest, TiltedBoxRestingOnAnEdge) {
   }
 }
 
+TEST(CollideTest, SlopedSidesRestingOnAFaceOnlyTouch) {
+  // A cone, and a wedge lying on its right-angled side, stand on the unit box's top face
+  // (z = 0.5): the bottom edges of their sloped faces, whose outward normals point up, lie
+  // in the face. Touching, not overlapping; a millimetre lower they overlap.
+  const CollisionMesh cone(MakeCone(0.3, 0.4, 32));
+  TriangleMesh wedge_mesh;
+  wedge_mesh.vertices_m = {{0, 0, 0}, {0.3, 0, 0}, {0, 0, 0.2}, {0, 0.1, 0}, {0.3, 0.1, 0}, {0, 0.1, 0.2}};
+  wedge_mesh.faces = {{0, 1, 2}, {3, 5, 4}, {0, 3, 4}, {0, 4, 1}, {0, 2, 5}, {0, 5, 3}, {1, 4, 5}, {1, 5, 2}};
+  const CollisionMesh wedge(wedge_mesh);
+  ASSERT_TRUE(wedge.IsClosedSolid());
+  for (const Eigen::Isometry3d& W :
+       {Eigen::Isometry3d(Eigen::Isometry3d::Identity()), UglyFrame()}) {
+    for (const CollisionMesh* item : {&cone, &wedge}) {
+      const Eigen::Isometry3d on_top = W * At(-0.1, -0.05, 0.5);
+      EXPECT_FALSE(Collide(*item, on_top, UnitBox(), W));
+      EXPECT_FALSE(Collide(UnitBox(), W, *item, on_top));
+      EXPECT_LE(MaxDepth(Contacts(*item, on_top, UnitBox(), W)), 1e-9);
+      EXPECT_TRUE(Collide(*item, W * At(-0.1, -0.05, 0.499), UnitBox(), W));
+      EXPECT_FALSE(Collide(*item, W * At(-0.1, -0.05, 0.501), UnitBox(), W));
+    }
+  }
+}
+
 TEST(CollideTest, CoincidentAndContainedSolidsCollide) {
   const CollisionMesh small(MakeBox(Eigen::Vector3d(0.2, 0.3, 0.4)));
   for (const Eigen::Isometry3d& W :
