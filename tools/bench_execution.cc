@@ -126,6 +126,7 @@ int Run(int argc, char** argv) {
   std::string cup = "strict";
   int physics_budget = 16;
   std::string physics_unverified = "place";
+  double physics_offset = 0.0;
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
@@ -170,6 +171,10 @@ int Run(int argc, char** argv) {
   app.add_option("--physics-budget", physics_budget,
                  "with --physics: drops per item (over all its orientation sets) before its "
                  "candidates are placed unverified")
+      ->capture_default_str();
+  app.add_option("--physics-offset", physics_offset,
+                 "with --physics: also drop each accepted candidate shifted by (+-D, +-D) m in "
+                 "the gripper, and accept it only when all four drops pass (0: off)")
       ->capture_default_str();
   app.add_option("--physics-unverified", physics_unverified,
                  "with --physics: an item no candidate of which passes is placed at once "
@@ -297,6 +302,7 @@ int Run(int argc, char** argv) {
     }
     if (physics) {
       PhysicsVerifierOptions vo;
+      vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
       vo.execution = exec.execution;
       vo.shape_mode = exec.shape_mode;
       for (Condition& c : conditions) {
@@ -423,7 +429,8 @@ int Run(int argc, char** argv) {
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps,
       physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step, " +
-                 std::to_string(physics_budget) + " per item, unverified: " + physics_unverified + ")")
+                 std::to_string(physics_budget) + " per item, unverified: " + physics_unverified +
+                 ", offsets " + std::to_string(physics_offset * 1e3).substr(0, 4) + " mm)")
                     .c_str()
               : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,

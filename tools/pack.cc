@@ -65,6 +65,7 @@ int Run(int argc, char** argv) {
   double contact_gap = 0.0, toppling_margin = 0.0;
   int physics_candidates = 8;
   std::string physics_unverified = "place";
+  double physics_offset = 0.0;
   std::string cup = "strict";
   std::string cache_dir;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
@@ -115,6 +116,10 @@ int Run(int argc, char** argv) {
                "decompositions cached in --cache-dir)");
   app.add_option("--physics-candidates", physics_candidates,
                  "with --physics: candidates simulated per step")
+      ->capture_default_str();
+  app.add_option("--physics-offset", physics_offset,
+                 "with --physics: also drop each accepted candidate shifted by (+-D, +-D) m in "
+                 "the gripper, and accept it only when all four drops pass (0: off)")
       ->capture_default_str();
   app.add_option("--physics-unverified", physics_unverified,
                  "with --physics: an item no candidate of which passes is placed at once "
@@ -194,7 +199,9 @@ int Run(int argc, char** argv) {
           throw std::invalid_argument("--cache-dir '" + dir.string() + "' cannot be created");
         }
       }
-      options.verifier = std::make_shared<PhysicsVerifier>(PhysicsVerifierOptions{}, dir);
+      PhysicsVerifierOptions vo;
+      vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
+      options.verifier = std::make_shared<PhysicsVerifier>(vo, dir);
       options.verify_candidates = physics_candidates;
       options.unverified_policy = UnverifiedPolicyByName(physics_unverified);
     }

@@ -56,6 +56,9 @@ void ValidatePhysicsVerifierOptions(const PhysicsVerifierOptions& o) {
   check(o.pile_translation_tolerance_m, "pile_translation_tolerance_m");
   check(o.pile_rotation_tolerance_rad, "pile_rotation_tolerance_rad");
   check(o.guard_force_n, "guard_force_n");
+  for (const Eigen::Vector2d& d : o.release_offsets_m) {
+    if (!d.allFinite()) throw std::invalid_argument("PhysicsVerifierOptions: release_offsets_m must be finite");
+  }
   for (auto [v, name] : {std::pair{o.pile_drift_tolerance_m, "pile_drift_tolerance_m"},
                          std::pair{o.pile_drift_rotation_rad, "pile_drift_rotation_rad"}}) {
     if (!(v >= 0.0)) {  // infinity turns the check off
@@ -82,13 +85,36 @@ PhysicsVerifier::PhysicsVerifier(const PhysicsVerifierOptions& options,
   execution_.world.decomposition_cache_dir = std::move(cache_dir);
 }
 
+std::vector<Eigen::Vector2d> DiagonalReleaseOffsets(double offset_m) {
+  if (!std::isfinite(offset_m) || offset_m < 0.0) {
+    throw std::invalid_argument("DiagonalReleaseOffsets: the offset must be finite and >= 0");
+  }
+  if (offset_m == 0.0) return {};
+  return {{offset_m, offset_m}, {-offset_m, offset_m}, {-offset_m, -offset_m}, {offset_m, -offset_m}};
+}
+
 sim::ExecutionReport PhysicsVerifier::Simulate(const Eigen::Vector3d& container_inner_size_m,
                                                const std::vector<VerifiedBody>& pile,
-                                               const VerifiedBody& next) const {
+                                               const VerifiedBody& next,
+                                               const Eigen::Vector2d& release_offset_m) const {
+  if (!release_offset_m.allFinite()) {
+    throw std::invalid_argument("PhysicsVerifier: the release offset must be finite");
+  }
   std::vector<sim::PlacementToExecute> placements;
   placements.reserve(pile.size() + 1);
   for (size_t k = 0; k < pile.size(); ++k) placements.push_back(ToSim(pile[k], options_.shape_mode, k));
   placements.push_back(ToSim(next, options_.shape_mode, pile.size()));
+  if (!release_offset_m.isZero()) {
+    // T_offset moves the item about the suction tip in gripper axes; the shift is wanted in
+    // container axes.
+    sim::PlacementToExecute& p = placements.back();
+    const Eigen::Isometry3d T_item_gripper =
+        p.T_item_gripper.value_or(sim::DefaultGrasp(p.item.mesh, p.T_container_item));
+    const Eigen::Matrix3d R_container_gripper = (p.T_container_item * T_item_gripper).linear();
+    p.T_offset = Eigen::Translation3d(R_container_gripper.transpose() *
+                                      Eigen::Vector3d(release_offset_m.x(), release_offset_m.y(), 0.0)) *
+                 Eigen::Isometry3d::Identity();
+  }
   // Above the pile's top nothing can touch the held item: start the descent there (plus a
   // margin) when that is lower than approach_height_m, which saves most of the simulated
   // approach. Both heights come from the bounding boxes (the pile's top over-, the item's
@@ -165,6 +191,18 @@ PlacementVerdict PhysicsVerifier::Verify(const Eigen::Vector3d& container_inner_
                                  r / std::max(1e-9, options_.pile_drift_rotation_rad)});
     verdict.reason += (verdict.reason.empty() ? "'" : "; '") + item.instance_id + "' is " + Fmt(t) +
                       " m, " + Fmt(r) + " rad from its plan";
+  }
+  // Robustness drops, only for a candidate the nominal drop accepts. The settled poses stay
+  // the nominal drop's.
+  for (const Eigen::Vector2d& d : options_.release_offsets_m) {
+    if (!verdict.accepted) break;
+    const PlacementVerdict shifted = Judge(Simulate(container_inner_size_m, pile, next, d));
+    if (shifted.accepted) continue;
+    // Just over the line: worse than any accepted candidate, better than any the nominal
+    // drop rejects (those are above 1).
+    verdict.accepted = false;
+    verdict.severity = 1.0;
+    verdict.reason = "shifted by (" + Fmt(d.x()) + ", " + Fmt(d.y()) + ") m: " + shifted.reason;
   }
   return verdict;
 }

@@ -16,6 +16,9 @@
 // it. Verify is const and keeps no state: the planner carries the settled poses.
 
 #include <filesystem>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "packing/execution/plan_execution.h"
 #include "packing/placement_verifier.h"
@@ -53,7 +56,18 @@ struct PhysicsVerifierOptions {
   /// step moved it. Three quarters of the bench's 2 cm / 0.3 rad. Infinity turns it off.
   double pile_drift_tolerance_m = 0.015;
   double pile_drift_rotation_rad = 0.2;
+  /// Robustness drops: a candidate the nominal drop accepts is dropped again with the item
+  /// shifted by each of these horizontal offsets (container frame, metres) in the gripper,
+  /// and is accepted only when every drop is. A pile in a real (or a continuous simulated)
+  /// execution sits a millimetre or two from where the check's world has it, and an item
+  /// planned flush against a neighbour then catches it; a drop shifted towards the
+  /// neighbour sees that. Empty (the default): the nominal drop only.
+  std::vector<Eigen::Vector2d> release_offsets_m;
 };
+
+/// The four diagonal offsets (+-d, +-d): robustness drops that move the item towards every
+/// side and corner neighbour.
+std::vector<Eigen::Vector2d> DiagonalReleaseOffsets(double offset_m);
 
 /// Throws std::invalid_argument naming the field for a negative or non-finite tolerance,
 /// approach or settling time (the world options are checked by the simulator).
@@ -72,10 +86,12 @@ class PhysicsVerifier : public PlacementVerifier {
                           const VerifiedBody& next) const override;
 
   /// The whole simulated step behind a verdict (for tests and diagnosis): the report of the
-  /// pile plus `next`, with the pile preplaced.
+  /// pile plus `next`, with the pile preplaced, and `next` shifted in the gripper by
+  /// `release_offset_m` (container frame, metres).
   robot::sim::ExecutionReport Simulate(const Eigen::Vector3d& container_inner_size_m,
                                        const std::vector<VerifiedBody>& pile,
-                                       const VerifiedBody& next) const;
+                                       const VerifiedBody& next,
+                                       const Eigen::Vector2d& release_offset_m = Eigen::Vector2d::Zero()) const;
 
   /// The verdict on a report from Simulate.
   PlacementVerdict Judge(const robot::sim::ExecutionReport& report) const;

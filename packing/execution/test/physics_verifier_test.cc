@@ -71,6 +71,30 @@ TEST(PhysicsVerifier, RejectsAStepWhenAnEarlierItemHasDriftedTooFarFromItsPlan) 
   EXPECT_THROW(PhysicsVerifier(options, CacheDir()), std::invalid_argument);
 }
 
+TEST(PhysicsVerifier, RobustnessDropsRejectACandidateTooCloseToATallNeighbour) {
+  const PackItem tower = MakePackItem("tower", geometry::MakeBox({0.06, 0.06, 0.2}), 0.4);
+  const PackItem cube = MakePackItem("cube", geometry::MakeBox({0.06, 0.06, 0.06}), 0.2);
+  // The cube is planned 2 mm beside the tower, whose top is far above the cube's start.
+  const std::vector<VerifiedBody> pile = {Resting(tower, 0.10, 0.15, 0.0)};
+  const VerifiedBody next = Resting(cube, 0.162, 0.15, 0.0);
+  PhysicsVerifierOptions options;
+  const PlacementVerdict nominal = PhysicsVerifier(options, CacheDir()).Verify(kBox, pile, next);
+  EXPECT_TRUE(nominal.accepted) << nominal.reason;
+  options.release_offsets_m = DiagonalReleaseOffsets(0.004);
+  ASSERT_EQ(options.release_offsets_m.size(), 4u);
+  const PlacementVerdict robust = PhysicsVerifier(options, CacheDir()).Verify(kBox, pile, next);
+  EXPECT_FALSE(robust.accepted);
+  EXPECT_EQ(robust.severity, 1.0) << "the nominal drop passed";
+  EXPECT_NE(robust.reason.find("shifted by (-0.004"), std::string::npos) << robust.reason;
+  EXPECT_NE(robust.reason.find("'tower'"), std::string::npos) << robust.reason;
+  // 1 cm away, the shifted drops pass too.
+  const PlacementVerdict clear =
+      PhysicsVerifier(options, CacheDir()).Verify(kBox, pile, Resting(cube, 0.17, 0.15, 0.0));
+  EXPECT_TRUE(clear.accepted) << clear.reason;
+  EXPECT_THROW(DiagonalReleaseOffsets(-0.001), std::invalid_argument);
+  EXPECT_TRUE(DiagonalReleaseOffsets(0.0).empty());
+}
+
 TEST(PhysicsVerifier, RejectsAStickThatTipsOffItsSupportWithAReason) {
   const PhysicsVerifier verifier({}, CacheDir());
   const PackItem support = MakePackItem("support", geometry::MakeBox({0.04, 0.04, 0.04}), 0.2);
