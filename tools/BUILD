@@ -128,6 +128,7 @@ pb_cc_binary(
 pb_cc_binary(
     name = "bench_offline",
     srcs = ["bench_offline.cc"],
+    visibility = ["//tools:__subpackages__"],
     data = [
         "//tests/data:containers.json",
         "//tests/data:item_library",

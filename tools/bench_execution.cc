@@ -2,6 +2,7 @@
 // every plan found in the physics simulator and prints the dissertation's Table 2.3.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -302,6 +303,9 @@ int Run(int argc, char** argv) {
     }
     if (physics) {
       PhysicsVerifierOptions vo;
+      if (!(physics_offset >= 0.0) || !std::isfinite(physics_offset)) {
+        throw std::invalid_argument("--physics-offset must be a finite distance >= 0 (metres)");
+      }
       vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
       vo.execution = exec.execution;
       vo.shape_mode = exec.shape_mode;

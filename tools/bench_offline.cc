@@ -46,12 +46,19 @@ median time per order. Parameters as in the seed (Sec. 2.5): c = 1, 2 mm heightm
 steps, dr = pi/4 over [0, pi), top 4 planar-stable poses, N = 100, mu = 0.7.
 
 Orders for 2.1/2.2 are verified like the seed's: kept only if some method (HM, DBLF or MTA,
-non-overlap) packs them. Run optimised: bazel run -c opt //tools:bench_offline -- ...)";
+non-overlap) packs them. All-constraints successes must pass the independent check too.
+--contact-scale/--contact-gap/--disturbance/--toppling-margin choose the all-constraints
+stability model (default: the library's, the seed's 1.03 scale without a push).
+Run optimised: bazel run -c opt //tools:bench_offline -- ...
+
+Exit status: 0 done, 2 bad input (options, item library, container catalog).)";
 
 using Clock = std::chrono::steady_clock;
 
 struct Outcome {
   bool success = false;
+  /// The planner found a plan that the independent check rejected (not a success).
+  bool check_failed = false;
   double time_s = 0.0;
   int items = 0;
   int fallback_items = 0;
@@ -80,6 +87,11 @@ struct Row {
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
   }
+  int CheckFailed() const {
+    int n = 0;
+    for (const auto& o : outcomes) n += o.check_failed;
+    return n;
+  }
   double FallbackPercent() const {
     int items = 0, fb = 0;
     for (const auto& o : outcomes) items += o.items, fb += o.fallback_items;
@@ -87,8 +99,13 @@ struct Row {
   }
 };
 
-PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp) {
+// `all_stability`: the all-constraints stability model (--contact-scale, --contact-gap,
+// --disturbance, --toppling-margin; the defaults are the library's: the seed's 1.03 scale,
+// no push).
+PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp,
+                           const StabilityOptions& all_stability) {
   PlannerOptions o;
+  if (level == ConstraintLevel::kAll) o.stability = all_stability;
   o.heuristic = h;
   o.constraints = level;
   o.grasp_mode = grasp;
@@ -114,10 +131,30 @@ Outcome RunPlanner(const std::vector<PackItem>& items, const ContainerSpec& box,
     };
   }
   const auto t0 = Clock::now();
-  const PlannerResult r = Planner(box, o).Pack(items);  // fresh planner: per-item work is timed
   Outcome out;
-  out.success = r.success;
+  PlannerResult r;
+  try {
+    r = Planner(box, o).Pack(items);  // fresh planner: per-item work is timed
+  } catch (const std::exception& e) {
+    out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::lock_guard<std::mutex> lock(g_print_mutex);
+    std::fprintf(stderr, "  [%s %s] error (a failed order): %s\n", HeuristicName(o.heuristic),
+                 ConstraintLevelName(o.constraints), e.what());
+    return out;
+  }
   out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.success = r.success;
+  if (r.success && o.constraints == ConstraintLevel::kAll) {
+    // A success must pass the independent check (its own stability settings).
+    const PlanCheckReport check = CheckPlan(r.plan, items, IndependentCheckOptions(o, box));
+    out.success = check.valid;
+    out.check_failed = !check.valid;
+    if (!check.valid && g_verbose) {
+      std::lock_guard<std::mutex> lock(g_print_mutex);
+      std::fprintf(stderr, "  [%s all] check failed: %s\n", HeuristicName(o.heuristic),
+                   check.violations.empty() ? "?" : check.violations[0].c_str());
+    }
+  }
   out.items = static_cast<int>(items.size());
   out.fallback_items = r.fallback_items;
   out.stages = r.times;
@@ -152,6 +189,7 @@ int Run(int argc, char** argv) {
   double gls_cap_s = 10.0, min_fill = 0.0;
   std::uint64_t seed = 1;
   bool no_gls = false;
+  StabilityOptions all_stability;
   app.add_flag("--verbose", g_verbose, "print items deferred to the fallback or failed");
   app.add_option("--items", items_path, "items.json")->capture_default_str();
   app.add_option("--containers", containers_path, "container catalog")->capture_default_str();
@@ -166,6 +204,21 @@ int Run(int argc, char** argv) {
   app.add_option("--gls-cap-s", gls_cap_s, "GLS time cap per restart (s)")->capture_default_str();
   app.add_option("--gls-restarts", gls_restarts, "GLS restarts")->capture_default_str();
   app.add_flag("--no-gls", no_gls, "skip the GLS column");
+  app.add_option("--contact-scale", all_stability.contact_scale,
+                 "all constraints: stability contacts where the surfaces scaled by this about "
+                 "the centre of mass cross (StabilityOptions::contact_scale)")
+      ->capture_default_str();
+  app.add_option("--contact-gap", all_stability.contact_gap_m,
+                 "all constraints: stability contacts within this gap (m) instead of the scale "
+                 "(StabilityOptions::contact_gap_m; 0: off)")
+      ->capture_default_str();
+  app.add_option("--disturbance", all_stability.disturbance_fraction,
+                 "all constraints: the placed item must resist a horizontal push of this "
+                 "fraction of its weight (StabilityOptions::disturbance_fraction)")
+      ->capture_default_str();
+  app.add_option("--toppling-margin", all_stability.min_toppling_margin_m,
+                 "all constraints: absolute toppling margin (m; StabilityOptions::min_toppling_margin_m)")
+      ->capture_default_str();
   app.add_option("--min-fill", min_fill,
                  "10-item orders: keep only those whose items' volume is at least this fraction of the box")
       ->capture_default_str();
@@ -182,6 +235,12 @@ int Run(int argc, char** argv) {
     return 2;
   }
   bool compliant_cup = false;
+  try {
+    ValidatePlannerOptions(SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability));
+  } catch (const std::exception& e) {
+    std::cerr << "bench_offline: " << e.what() << "\n";
+    return 2;
+  }
   try {
     compliant_cup = CupIsCompliant(cup);
   } catch (const std::exception& e) {
@@ -230,7 +289,7 @@ int Run(int argc, char** argv) {
         for (const auto& item : loaded[k]) volume += item.volume_m3;
         if (volume < min_fill * tall.Volume_m3()) return;  // too sparse: not planned
         for (Heuristic h : heuristics) {
-          results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre));
+          results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre, all_stability));
         }
       });
       for (size_t k = 0; k < fresh.size(); ++k) {
@@ -273,7 +332,7 @@ int Run(int argc, char** argv) {
       for (Heuristic h : heuristics) {
         std::vector<Outcome> out(n);
         tools::ParallelFor(n, threads, [&](int k) {
-          out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre));
+          out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability));
         });
         for (const auto& o : out) all[h].Add(o);
       }
@@ -319,11 +378,20 @@ int Run(int argc, char** argv) {
                   cell(all[Heuristic::kHm].SuccessPercent(), "97.1").c_str(),
                   cell(all[Heuristic::kDblf].SuccessPercent(), "96.3").c_str(),
                   cell(all[Heuristic::kMta].SuccessPercent(), "86.3").c_str(), "-");
+      std::printf("  %-30s %-18d %-18d %-18d %-18s\n", "  of those: check failed",
+                  all[Heuristic::kHm].CheckFailed(), all[Heuristic::kDblf].CheckFailed(),
+                  all[Heuristic::kMta].CheckFailed(), "-");
       std::printf("  %-30s %-18s %-18s %-18s %-18s\n", "Time, all constraints (s)",
                   tcell(all[Heuristic::kHm].MeanTime(), "34.9").c_str(),
                   tcell(all[Heuristic::kDblf].MeanTime(), "50.1").c_str(),
                   tcell(all[Heuristic::kMta].MeanTime(), "95.4").c_str(), "-");
-      std::printf("  median time per order, HM all constraints: %.3f s (goal <= 0.5 s)\n",
+      std::printf("  all constraints: stability contacts %s, push %g x weight, toppling margin %g mm; "
+                  "a success passes CheckPlan (contacts within 0.5 mm, 8 cone edges, no push)\n",
+                  all_stability.contact_gap_m > 0
+                      ? ("within a " + std::to_string(all_stability.contact_gap_m * 1e3).substr(0, 5) + " mm gap").c_str()
+                      : ("at scale " + std::to_string(all_stability.contact_scale).substr(0, 5)).c_str(),
+                  all_stability.disturbance_fraction, all_stability.min_toppling_margin_m * 1e3);
+      std::printf("  median time per order, HM all constraints: %.3f s (goal <= 0.25 s)\n",
                   all[Heuristic::kHm].MedianTime());
       std::printf("  items placed by the 5D fallback, HM all constraints: %.1f%% [seed 3.2%%]\n",
                   all[Heuristic::kHm].FallbackPercent());
@@ -350,7 +418,7 @@ int Run(int argc, char** argv) {
       for (const auto& c : configs) {
         std::vector<Outcome> out(n);
         tools::ParallelFor(n, threads, [&](int k) {
-          PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre);
+          PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability);
           o.orientations.yaw_step_rad = c.dr;
           o.fallback_step_rad = c.dr;
           o.max_checked_candidates = c.N;
@@ -384,7 +452,7 @@ int Run(int argc, char** argv) {
       try {
         const auto items = LoadOrder(library, ids[k]);
         for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
-          PlannerOptions o = SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches);
+          PlannerOptions o = SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches, all_stability);
           o.cup.compliant = compliant_cup;
           if (Planner(largest, o).Pack(items).success) {
             verified[k] = 1;
@@ -404,7 +472,7 @@ int Run(int argc, char** argv) {
       std::vector<Outcome> out(ids.size());
       std::vector<char> check_failed(ids.size(), 0);
       std::vector<std::string> errors(ids.size());
-      PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches);
+      PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches, all_stability);
       options.cup.compliant = compliant_cup;
       tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
         out[k].container = "none";

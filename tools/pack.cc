@@ -1,5 +1,6 @@
 // pack: plans a robot-packable packing of an order's items into a box (dissertation Ch. 2).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -200,6 +201,9 @@ int Run(int argc, char** argv) {
         }
       }
       PhysicsVerifierOptions vo;
+      if (!(physics_offset >= 0.0) || !std::isfinite(physics_offset)) {
+        throw std::invalid_argument("--physics-offset must be a finite distance >= 0 (metres)");
+      }
       vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
       options.verifier = std::make_shared<PhysicsVerifier>(vo, dir);
       options.verify_candidates = physics_candidates;

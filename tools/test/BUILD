@@ -64,10 +64,12 @@ sh_test(
     args = [
         "$(location //tools:bench_execution)",
         "$(location //tools:bench_grasps)",
+        "$(location //tools:bench_offline)",
     ],
     data = [
         "//tools:bench_execution",
         "//tools:bench_grasps",
+        "//tools:bench_offline",
     ],
 )
 

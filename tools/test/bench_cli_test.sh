@@ -4,10 +4,11 @@
 set -uo pipefail
 bench_execution="$1"
 bench_grasps="$2"
+bench_offline="$3"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp="$TEST_TMPDIR"
 
-for b in "$bench_execution" "$bench_grasps"; do
+for b in "$bench_execution" "$bench_grasps" "$bench_offline"; do
   grep -q "Exit status" <<<"$("$b" --help)" || fail "$b --help does not document the exit status"
 done
 expect_2() {  # expect_2 NAME PATTERN CMD...
@@ -23,4 +24,8 @@ expect_2 exec_cup "strict or compliant" "$bench_execution" --cup soft --orders 1
 expect_2 exec_items "--items" "$bench_execution" --items 5-3 --orders 1
 expect_2 exec_budget "verify_item_budget" "$bench_execution" --physics --physics-budget 0 --orders 1
 expect_2 exec_gap "check-contact-gap" "$bench_execution" --check-contact-gap 0 --orders 1
+expect_2 exec_policy "place, defer or require" "$bench_execution" --physics --physics-unverified maybe --orders 1
+expect_2 exec_offset "--physics-offset" "$bench_execution" --physics --physics-offset -0.001 --orders 1
+expect_2 offline_gap "contact_gap_m" "$bench_offline" --contact-gap -1 --orders 1
+expect_2 offline_cup "strict or compliant" "$bench_offline" --cup soft --orders 1
 echo "bench CLIs: all checks passed"
