@@ -1,0 +1,44 @@
+#include "perception/camera/pinhole_camera.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace packbot::perception {
+
+void ValidateIntrinsics(const PinholeIntrinsics& k) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("PinholeIntrinsics: " + what); };
+  if (k.width_px < 1 || k.height_px < 1) fail("width_px and height_px must be >= 1");
+  if (!(std::isfinite(k.fx_px) && k.fx_px > 0.0) || !(std::isfinite(k.fy_px) && k.fy_px > 0.0)) {
+    fail("fx_px and fy_px must be finite and > 0");
+  }
+  if (!std::isfinite(k.cx_px) || !std::isfinite(k.cy_px)) fail("cx_px and cy_px must be finite");
+}
+
+PinholeIntrinsics IntrinsicsFromFieldOfView(int width_px, int height_px, double horizontal_fov_rad) {
+  if (width_px < 1 || height_px < 1) {
+    throw std::invalid_argument("IntrinsicsFromFieldOfView: the image size must be >= 1 x 1 pixels");
+  }
+  if (!(horizontal_fov_rad > 0.0 && horizontal_fov_rad < std::numbers::pi)) {
+    throw std::invalid_argument("IntrinsicsFromFieldOfView: the field of view must be in (0, pi) rad");
+  }
+  PinholeIntrinsics k;
+  k.width_px = width_px;
+  k.height_px = height_px;
+  k.fx_px = k.fy_px = 0.5 * width_px / std::tan(0.5 * horizontal_fov_rad);
+  k.cx_px = 0.5 * (width_px - 1);
+  k.cy_px = 0.5 * (height_px - 1);
+  return k;
+}
+
+std::optional<Eigen::Vector2d> Project(const PinholeIntrinsics& k, const Eigen::Vector3d& p) {
+  if (!(p.z() > 0.0)) return std::nullopt;
+  return Eigen::Vector2d(k.fx_px * p.x() / p.z() + k.cx_px, k.fy_px * p.y() / p.z() + k.cy_px);
+}
+
+Eigen::Vector3d PixelRay(const PinholeIntrinsics& k, double u, double v) {
+  return Eigen::Vector3d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
+}
+
+}  // namespace packbot::perception

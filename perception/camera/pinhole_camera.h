@@ -1,0 +1,39 @@
+#pragma once
+// The pinhole camera model shared by every camera of the stack (the overhead box camera, the
+// picking-area camera, in-hand scanning, button panels). Camera frame: the OpenCV convention,
+// x right, y down, z along the optical axis; the centre of pixel (column u, row v) is at image
+// coordinates (u, v), as in OpenCV. Lens distortion is not modelled (rectified images).
+
+#include <Eigen/Core>
+#include <optional>
+
+namespace packbot::perception {
+
+struct PinholeIntrinsics {
+  int width_px = 0;
+  int height_px = 0;
+  double fx_px = 0.0;
+  double fy_px = 0.0;
+  double cx_px = 0.0;
+  double cy_px = 0.0;
+};
+
+/// Throws std::invalid_argument naming the field for a non-positive size or focal length,
+/// or a non-finite principal point.
+void ValidateIntrinsics(const PinholeIntrinsics& intrinsics);
+
+/// Intrinsics of a `width_px` x `height_px` camera with horizontal field of view
+/// `horizontal_fov_rad` (square pixels, principal point at the image centre). Throws
+/// std::invalid_argument for a size < 1 or a field of view outside (0, pi).
+PinholeIntrinsics IntrinsicsFromFieldOfView(int width_px, int height_px, double horizontal_fov_rad);
+
+/// Pixel coordinates of a point in the camera frame; nullopt when it is not in front of the
+/// camera (z <= 0). The pixel may lie outside the image.
+std::optional<Eigen::Vector2d> Project(const PinholeIntrinsics& intrinsics,
+                                       const Eigen::Vector3d& p_camera_m);
+
+/// The viewing ray through pixel coordinates (u, v), scaled so that its z is 1: a point at
+/// depth d (metres along the optical axis) is d times it.
+Eigen::Vector3d PixelRay(const PinholeIntrinsics& intrinsics, double u_px, double v_px);
+
+}  // namespace packbot::perception

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "perception/camera/depth_image.h"
+#include "perception/camera/depth_noise.h"
+#include "perception/camera/pinhole_camera.h"
+#include "perception/camera/point_cloud.h"
+
+namespace packbot::perception {
+namespace {
+
+PinholeIntrinsics Small() { return IntrinsicsFromFieldOfView(64, 48, std::numbers::pi / 3); }
+
+TEST(PinholeCamera, ProjectsWhatPixelRayBackprojects) {
+  const PinholeIntrinsics k = Small();
+  EXPECT_NEAR(k.fx_px, 32.0 / std::tan(std::numbers::pi / 6), 1e-9);
+  EXPECT_DOUBLE_EQ(k.cx_px, 31.5);
+  for (double u : {0.0, 10.5, 63.0}) {
+    for (double v : {0.0, 47.0}) {
+      const auto p = Project(k, 1.7 * PixelRay(k, u, v));
+      ASSERT_TRUE(p.has_value());
+      EXPECT_NEAR(p->x(), u, 1e-9);
+      EXPECT_NEAR(p->y(), v, 1e-9);
+    }
+  }
+  EXPECT_DOUBLE_EQ(PixelRay(k, 5, 6).z(), 1.0);
+  EXPECT_FALSE(Project(k, Eigen::Vector3d(0, 0, -1)).has_value()) << "behind the camera";
+  EXPECT_FALSE(Project(k, Eigen::Vector3d(0, 0, 0)).has_value());
+}
+
+TEST(PinholeCamera, RejectsBadIntrinsics) {
+  PinholeIntrinsics k = Small();
+  EXPECT_NO_THROW(ValidateIntrinsics(k));
+  k.fx_px = 0;
+  EXPECT_THROW(ValidateIntrinsics(k), std::invalid_argument);
+  k = Small();
+  k.width_px = 0;
+  EXPECT_THROW(ValidateIntrinsics(k), std::invalid_argument);
+  k = Small();
+  k.cy_px = NAN;
+  EXPECT_THROW(ValidateIntrinsics(k), std::invalid_argument);
+  EXPECT_THROW(IntrinsicsFromFieldOfView(64, 48, std::numbers::pi), std::invalid_argument);
+  EXPECT_THROW(IntrinsicsFromFieldOfView(0, 48, 1.0), std::invalid_argument);
+}
+
+TEST(DepthImage, StoresRowsOfColumnsAndChecksBounds) {
+  DepthImage d(4, 3);
+  EXPECT_EQ(d.NumValid(), 0);
+  d(3, 2) = 1.5f;
+  EXPECT_EQ(d.values().back(), 1.5f);
+  EXPECT_TRUE(d.Valid(3, 2));
+  EXPECT_EQ(d.NumValid(), 1);
+  EXPECT_THROW(d.At(4, 0), std::out_of_range);
+  EXPECT_THROW(DepthImage(-1, 2), std::invalid_argument);
+  EXPECT_THROW(DepthImage(2, 2, -1.0f), std::invalid_argument);
+}
+
+TEST(DepthNoise, SigmaGrowsWithTheSquareOfDepthAndDrawsAreSeeded) {
+  DepthNoiseModel m;
+  m.dropout_probability = 0.0;
+  m.edge_dropout_probability = 0.0;
+  const DepthImage flat(200, 200, 1.2f);
+  const DepthImage a = ApplyDepthNoise(flat, m, 7), b = ApplyDepthNoise(flat, m, 7),
+                   c = ApplyDepthNoise(flat, m, 8);
+  EXPECT_EQ(a.values(), b.values());
+  EXPECT_NE(a.values(), c.values());
+  double sum = 0, sum2 = 0;
+  for (float z : a.values()) sum += z - 1.2, sum2 += (z - 1.2) * (z - 1.2);
+  const double n = static_cast<double>(a.values().size());
+  const double sigma = DepthSigma_m(m, 1.2);
+  EXPECT_NEAR(sigma, 0.0005 + 0.0015 * 1.44, 1e-12);
+  EXPECT_NEAR(sum / n, 0.0, 4 * sigma / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), sigma, 0.05 * sigma);
+  // No noise at all: the image is unchanged.
+  DepthNoiseModel none{0, 0, 0, 0.02, 0};
+  EXPECT_EQ(ApplyDepthNoise(flat, none, 1).values(), flat.values());
+}
+
+TEST(DepthNoise, DropsReturnsAtRandomAndAtDepthEdges) {
+  DepthNoiseModel m{0, 0, 0.1, 0.02, 1.0};
+  DepthImage step(100, 100, 1.0f);
+  for (int v = 0; v < 100; ++v) {
+    for (int u = 50; u < 100; ++u) step(u, v) = 0.9f;  // a 10 cm step at u = 50
+  }
+  const DepthImage noisy = ApplyDepthNoise(step, m, 3);
+  for (int v = 0; v < 100; ++v) {
+    EXPECT_FALSE(noisy.Valid(49, v));
+    EXPECT_FALSE(noisy.Valid(50, v));
+  }
+  const double kept = static_cast<double>(noisy.NumValid()) / (100 * 98);
+  EXPECT_NEAR(kept, 0.9, 0.02);
+  DepthNoiseModel bad;
+  bad.dropout_probability = 1.5;
+  EXPECT_THROW(ApplyDepthNoise(step, bad, 1), std::invalid_argument);
+  bad = DepthNoiseModel{};
+  bad.sigma_base_m = -1;
+  EXPECT_THROW(ValidateDepthNoise(bad), std::invalid_argument);
+}
+
+TEST(PointCloud, BackprojectsReturnsIntoTheGivenFrame) {
+  const PinholeIntrinsics k = Small();
+  DepthImage d(64, 48, 2.0f);
+  d(0, 0) = 0.0f;  // no return
+  const auto camera = BackprojectDepth(d, k, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(camera.size(), 64u * 48u - 1u);
+  for (const auto& p : camera) EXPECT_DOUBLE_EQ(p.z(), 2.0);
+  // Camera 2 m above the world origin looking down (camera z = -world z).
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+  T_world_camera.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T_world_camera.translation() = Eigen::Vector3d(0.1, 0.2, 2.0);
+  const auto world = BackprojectDepth(d, k, T_world_camera, 4);
+  EXPECT_EQ(world.size(), 16u * 12u - 1u);
+  for (const auto& p : world) EXPECT_NEAR(p.z(), 0.0, 1e-12);
+  EXPECT_THROW(BackprojectDepth(DepthImage(10, 10), k, Eigen::Isometry3d::Identity()), std::invalid_argument);
+  EXPECT_THROW(BackprojectDepth(d, k, Eigen::Isometry3d::Identity(), 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace packbot::perception
