@@ -1,0 +1,51 @@
+# The robust packing cell of Ch. 5: the placement error model, what the overhead camera tells
+# the cell (sensed heightmap, deviation and protrusion detectors), the push maneuver. The
+# executive (V1-V4) sits on these and on a Robot/Gripper/Camera interface that the simulator
+# or the drivers implement.
+load("//tools/skylark:cc.bzl", "pb_cc_library")
+
+package(default_visibility = ["//visibility:private"])
+
+CELL_USERS = [
+    "//packing:__subpackages__",
+    "//tools:__subpackages__",
+]
+
+pb_cc_library(
+    name = "place_error",
+    srcs = ["place_error.cc"],
+    hdrs = ["place_error.h"],
+    visibility = CELL_USERS,
+    deps = ["//third_party/eigen"],
+)
+
+pb_cc_library(
+    name = "sensed_heightmap",
+    srcs = ["sensed_heightmap.cc"],
+    hdrs = ["sensed_heightmap.h"],
+    visibility = CELL_USERS,
+    deps = [
+        "//geometry:heightmap",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
+    name = "deviation",
+    srcs = ["deviation.cc"],
+    hdrs = ["deviation.h"],
+    visibility = CELL_USERS,
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:mesh",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
+    name = "protrusion",
+    srcs = ["protrusion.cc"],
+    hdrs = ["protrusion.h"],
+    visibility = CELL_USERS,
+    deps = ["//third_party/eigen"],
+)

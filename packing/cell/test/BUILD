@@ -1,0 +1,45 @@
+load("//tools/skylark:cc.bzl", "pb_cc_test")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_test(
+    name = "place_error_test",
+    srcs = ["place_error_test.cc"],
+    deps = [
+        "//packing/cell:place_error",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_test(
+    name = "sensed_heightmap_test",
+    srcs = ["sensed_heightmap_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing/cell:sensed_heightmap",
+        "//perception/camera:depth_noise",
+        "//perception/camera:point_cloud",
+        "//perception/synthetic:depth_renderer",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_test(
+    name = "deviation_test",
+    srcs = ["deviation_test.cc"],
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:primitives",
+        "//packing/cell:deviation",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_test(
+    name = "protrusion_test",
+    srcs = ["protrusion_test.cc"],
+    deps = [
+        "//packing/cell:protrusion",
+        "//third_party/eigen",
+    ],
+)
