@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -153,6 +154,53 @@ struct ExecutionReport {
   double mean_horizontal_shift_m = 0.0;
   double simulated_time_s = 0.0;
   long num_steps = 0;
+};
+
+/// A straight push of the bare gripper (no item held): the tool tip moves from start to end
+/// (container frame) at constant speed, its axis vertical; the guard stops it.
+struct PushResult {
+  GripperMoveResult move;
+  /// Items that moved more than the displacement tolerances during the push.
+  std::vector<DisplacedItem> moved;
+};
+
+/// One open-loop execution, a step at a time (the Ch. 5 cell's loop: sense, decide, place,
+/// push): a SimWorld with the container, items added by Place (loaded by the gripper) or
+/// Preplace (already in the box), and a report that Finish completes with the end-of-run
+/// checks. ExecutePlacements is Preplace + Place for every placement + Finish.
+class ExecutionSession {
+ public:
+  /// Throws std::invalid_argument for invalid options or container size.
+  ExecutionSession(const Eigen::Vector3d& container_inner_size_m, const ExecutionOptions& options = {});
+  ~ExecutionSession();
+  ExecutionSession(ExecutionSession&&) noexcept;
+  ExecutionSession& operator=(ExecutionSession&&) noexcept;
+
+  /// Items already in the box, at rest at their planned poses; the world settles once and
+  /// their results compare the settled poses with the plans. Only before the first Place.
+  /// Throws std::invalid_argument as ExecutePlacements does, std::logic_error after a Place.
+  void Preplace(const std::vector<PlacementToExecute>& pile);
+  /// Loads one item by the protocol (approach, guarded descent, release, settling) and
+  /// returns its result (also kept for the report). Throws std::invalid_argument for a
+  /// non-rigid pose or grasp, a duplicate name or an invalid item, naming the placement.
+  const ItemExecutionResult& Place(const PlacementToExecute& placement);
+  /// Pushes with the bare tool from `start_m` to `end_m` (container frame, metres) at
+  /// `speed_m_s`, then lets the world settle. Throws std::invalid_argument for non-finite
+  /// points or a speed <= 0.
+  PushResult Push(const Eigen::Vector3d& start_m, const Eigen::Vector3d& end_m, double speed_m_s = 0.05);
+
+  /// The items so far: name, mesh and where they are now (container frame), in loading order.
+  int num_items() const;
+  const SimItemSpec& item(int index) const;
+  Eigen::Isometry3d ItemPose(int index) const;
+  const SimWorld& world() const;
+
+  /// The report of everything so far with the end-of-run checks (at the current state).
+  ExecutionReport Finish() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Executes `placements` in order in a fresh SimWorld with a container of the given inner

@@ -466,6 +466,21 @@ void SimWorld::Attach(ItemId id, const Eigen::Isometry3d& T_item_gripper) {
   w.T_gripper_item = T_item_gripper.inverse();
 }
 
+void SimWorld::PlaceGripper(const Eigen::Isometry3d& T_world_gripper) {
+  Impl& w = *impl_;
+  PB_CHECK_MSG(!w.held, "PlaceGripper: the gripper holds '" << w.item(*w.held).name << "'; release it first");
+  if (!IsFinitePose(T_world_gripper)) {
+    throw std::invalid_argument("SimWorld::PlaceGripper: T_world_gripper must be a finite rigid transform");
+  }
+  if (!w.gripper) {
+    w.BuildGripper(T_world_gripper);
+  } else {
+    w.gripper->rigid->setWorldTransform(ToBt(T_world_gripper));
+    w.gripper->rigid->setInterpolationWorldTransform(ToBt(T_world_gripper));
+    w.gripper->motion->setWorldTransform(ToBt(T_world_gripper));
+  }
+}
+
 std::optional<ItemId> SimWorld::held_item() const { return impl_->held; }
 
 std::optional<Eigen::Isometry3d> SimWorld::GripperPose() const {

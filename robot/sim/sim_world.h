@@ -191,6 +191,10 @@ class SimWorld {
   /// the item becomes kinematic and follows the gripper rigidly. Creates the gripper body.
   /// Throws std::logic_error if the gripper already holds an item.
   void Attach(ItemId id, const Eigen::Isometry3d& T_item_gripper);
+  /// Puts the bare gripper (no item) at T_world_gripper, creating it if needed: for pushes.
+  /// Throws std::logic_error while it holds an item, std::invalid_argument for a pose that
+  /// is not a finite rigid transform.
+  void PlaceGripper(const Eigen::Isometry3d& T_world_gripper);
   /// The held item, if any.
   std::optional<ItemId> held_item() const;
   /// Pose of the gripper frame (origin at the suction tip, z along the tool), if it exists.

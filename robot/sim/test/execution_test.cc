@@ -100,6 +100,47 @@ TEST(ExecutionTest, StackedPileSucceeds) {
   for (const auto& r : report.items) EXPECT_LT(r.final_translation_error_m, 5e-3) << r.name;
 }
 
+TEST(ExecutionSessionTest, StepByStepIsTheSameRunAsExecutePlacements) {
+  const auto pile = testing::FiveBoxPile(CollisionShapeMode::kConvexDecomposition);
+  const ExecutionReport whole = ExecutePlacements(kContainer, pile, {}, 1);
+  ExecutionSession session(kContainer);
+  session.Preplace({pile[0]});
+  for (size_t i = 1; i < pile.size(); ++i) {
+    const ItemExecutionResult& r = session.Place(pile[i]);
+    EXPECT_EQ(r.name, pile[i].item.name);
+    EXPECT_EQ(session.num_items(), static_cast<int>(i) + 1);
+  }
+  EXPECT_THROW(session.Preplace({}), std::logic_error) << "the pile comes first";
+  EXPECT_THROW(session.Place(pile[2]), std::invalid_argument) << "a name used twice";
+  const ExecutionReport stepped = session.Finish();
+  ASSERT_EQ(stepped.items.size(), whole.items.size());
+  EXPECT_EQ(stepped.success, whole.success);
+  EXPECT_EQ(stepped.num_steps, whole.num_steps) << "deterministic: the very same simulation";
+  for (size_t i = 0; i < whole.items.size(); ++i) {
+    EXPECT_TRUE(stepped.items[i].T_container_item_final.isApprox(whole.items[i].T_container_item_final, 1e-12));
+    EXPECT_TRUE(session.ItemPose(static_cast<int>(i)).isApprox(whole.items[i].T_container_item_final, 1e-12));
+  }
+  EXPECT_EQ(session.item(0).name, "a");
+}
+
+TEST(ExecutionSessionTest, ABareToolPushMovesTheItemItMeets) {
+  ExecutionSession session(kContainer);
+  session.Place(BoxOnFloor("box", {0.05, 0.05, 0.05}, 0.10, 0.15, 0.2));
+  session.Place(BoxOnFloor("far", {0.05, 0.05, 0.05}, 0.10, 0.26, 0.2));
+  // The tool tip 2 cm above the floor, from x = 2 cm to 20 cm along y = 15 cm.
+  const PushResult push = session.Push({0.02, 0.15, 0.02}, {0.20, 0.15, 0.02});
+  EXPECT_TRUE(push.move.reached_target) << push.move.guard_reason;
+  ASSERT_EQ(push.moved.size(), 1u);
+  EXPECT_EQ(push.moved[0].name, "box");
+  EXPECT_GT(session.ItemPose(0).translation().x(), 0.17) << "pushed ahead of the tool";
+  EXPECT_NEAR(session.ItemPose(1).translation().x(), 0.10, 3e-3) << "the other box stays";
+  EXPECT_FALSE(session.world().held_item().has_value());
+  EXPECT_THROW(session.Push({0, 0, 0}, {NAN, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(session.Push({0, 0, 0}, {0.1, 0, 0}, 0.0), std::invalid_argument);
+  const ExecutionReport report = session.Finish();
+  EXPECT_FALSE(report.success) << "the pushed box is off its plan";
+}
+
 TEST(ExecutionTest, GraspOffsetHookShiftsTheItem) {
   PlacementToExecute p = BoxOnFloor("box", {0.06, 0.06, 0.06}, 0.15, 0.15);
   p.T_offset = At(0.03, 0.0, 0.0);
