@@ -49,3 +49,20 @@ pb_cc_library(
     visibility = CELL_USERS,
     deps = ["//third_party/eigen"],
 )
+
+pb_cc_library(
+    name = "overhead_camera",
+    srcs = ["overhead_camera.cc"],
+    hdrs = ["overhead_camera.h"],
+    visibility = CELL_USERS,
+    deps = [
+        ":sensed_heightmap",
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//perception/camera:depth_noise",
+        "//perception/camera:pinhole_camera",
+        "//perception/camera:point_cloud",
+        "//perception/synthetic:depth_renderer",
+        "//third_party/eigen",
+    ],
+)

@@ -14,6 +14,8 @@ SensedHeightmap HeightmapFromPoints(const std::vector<Eigen::Vector3d>& points,
   if (options.min_points_for_median < 1) {
     throw std::invalid_argument("HeightmapFromPoints: min_points_for_median must be >= 1");
   }
+  if (!(options.wall_margin_m >= 0.0)) throw std::invalid_argument("HeightmapFromPoints: wall_margin_m must be >= 0");
+  const double margin = options.wall_margin_m;
   SensedHeightmap out;
   out.map = geometry::MakeContainerHeightmap(size.x(), size.y(), options.resolution_m);
   const int nx = out.map.nx(), ny = out.map.ny();
@@ -21,6 +23,7 @@ SensedHeightmap HeightmapFromPoints(const std::vector<Eigen::Vector3d>& points,
   std::vector<std::vector<float>> cells(static_cast<size_t>(nx) * ny);
   for (const Eigen::Vector3d& p : points) {
     if (!p.allFinite()) continue;
+    if (p.x() < margin || p.y() < margin || p.x() > size.x() - margin || p.y() > size.y() - margin) continue;
     const int i = static_cast<int>(std::floor(p.x() / r)), j = static_cast<int>(std::floor(p.y() / r));
     if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
     cells[static_cast<size_t>(i) * ny + j].push_back(static_cast<float>(std::clamp(p.z(), 0.0, size.z())));

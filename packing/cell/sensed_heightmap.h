@@ -15,6 +15,11 @@ struct SensedHeightmapOptions {
   /// A cell with at least `min_points_for_median` points takes their median height (depth
   /// noise then does not raise flat surfaces); with fewer, their highest.
   int min_points_for_median = 3;
+  /// Points closer than this to a wall's inner face (horizontally, metres) are ignored: an
+  /// overhead camera sees the walls' inner faces, and depth noise puts some of their points
+  /// just inside the box, where they would read as a pile as high as the wall. The cells
+  /// along the walls are then filled from their neighbours inside.
+  double wall_margin_m = 0.004;
 };
 
 struct SensedHeightmap {
@@ -29,7 +34,7 @@ struct SensedHeightmap {
 };
 
 /// Throws std::invalid_argument for a container without a positive size, a resolution that
-/// is not positive, or min_points_for_median < 1. Points outside the inner footprint or not
+/// is not positive, min_points_for_median < 1, or a negative wall margin. Points outside the inner footprint or not
 /// finite are ignored; heights are clipped to [0, inner height]. Without any point inside,
 /// every cell is unseen and the map is all zero.
 SensedHeightmap HeightmapFromPoints(const std::vector<Eigen::Vector3d>& points_container_m,

@@ -43,3 +43,15 @@ pb_cc_test(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_test(
+    name = "overhead_camera_test",
+    srcs = ["overhead_camera_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing/cell:deviation",
+        "//packing/cell:overhead_camera",
+        "//packing/cell:protrusion",
+        "//third_party/eigen",
+    ],
+)

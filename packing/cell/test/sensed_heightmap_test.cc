@@ -25,13 +25,15 @@ TEST(SensedHeightmap, BinsPointsAndTakesTheMedianOfACell) {
   }
   points.emplace_back(-0.01, 0.05, 0.1);  // outside the footprint
   points.emplace_back(0.1, 0.05, NAN);
-  const SensedHeightmap s = HeightmapFromPoints(points, kBox);
+  SensedHeightmapOptions no_margin;
+  no_margin.wall_margin_m = 0.0;
+  const SensedHeightmap s = HeightmapFromPoints(points, kBox, no_margin);
   EXPECT_EQ(s.map.nx(), 100);
   EXPECT_EQ(s.map.ny(), 50);
   EXPECT_EQ(s.points_used, 100 * 50 * 3);
   EXPECT_EQ(s.unseen_cells, 0);
   EXPECT_FLOAT_EQ(s.map(10, 10), 0.05f);
-  SensedHeightmapOptions max_only;
+  SensedHeightmapOptions max_only = no_margin;
   max_only.min_points_for_median = 4;
   EXPECT_FLOAT_EQ(HeightmapFromPoints(points, kBox, max_only).map(10, 10), 0.09f);
 }
@@ -47,17 +49,27 @@ TEST(SensedHeightmap, UnseenCellsTakeTheHighestSeenNeighbourAndHeightsAreClipped
   }
   points.emplace_back(0.001, 0.001, 0.5);   // above the box: clipped to its height
   points.emplace_back(0.199, 0.099, -0.01);  // below the floor: 0
-  const SensedHeightmap s = HeightmapFromPoints(points, kBox);
+  SensedHeightmapOptions no_margin;
+  no_margin.wall_margin_m = 0.0;
+  const SensedHeightmap s = HeightmapFromPoints(points, kBox, no_margin);
   EXPECT_EQ(s.unseen_cells, 16);
   EXPECT_FLOAT_EQ(s.map(41, 21), 0.07f) << "never lower than what surrounds it";
   EXPECT_FLOAT_EQ(s.map(0, 0), 0.15f);
   EXPECT_FLOAT_EQ(s.map(99, 49), 0.07f) << "the highest of the cell's points (2 < 3)";
+  // With the default 4 mm margin, the points by the walls are ignored and their cells filled
+  // from inside.
+  const SensedHeightmap margin = HeightmapFromPoints(points, kBox);
+  EXPECT_FLOAT_EQ(margin.map(0, 0), 0.03f);
+  EXPECT_EQ(margin.points_used, 96 * 46 - 16);
   const SensedHeightmap none = HeightmapFromPoints({}, kBox);
   EXPECT_EQ(none.unseen_cells, 100 * 50);
   EXPECT_EQ(none.map.MaxFinite(), 0.0f);
   EXPECT_THROW(HeightmapFromPoints({}, Eigen::Vector3d(0, 1, 1)), std::invalid_argument);
   SensedHeightmapOptions bad;
   bad.min_points_for_median = 0;
+  EXPECT_THROW(HeightmapFromPoints({}, kBox, bad), std::invalid_argument);
+  bad = SensedHeightmapOptions{};
+  bad.wall_margin_m = -0.001;
   EXPECT_THROW(HeightmapFromPoints({}, kBox, bad), std::invalid_argument);
 }
 
@@ -85,7 +97,7 @@ TEST(SensedHeightmap, AnOverheadDepthFrameOfACubeInTheBoxGivesItsHeightmap) {
   options.resolution_m = 0.004;
   const SensedHeightmap s =
       HeightmapFromPoints(perception::BackprojectDepth(depth, k, T_container_camera), size, options);
-  EXPECT_GT(s.points_used, 30000);
+  EXPECT_GT(s.points_used, 15000);
   // Inside the cube's footprint (away from its edges) and on the floor far from it, within
   // about 3 sigma of the depth noise (1.7 mm at 0.9 m) of the median of a few points.
   for (int i = 19; i < 30; ++i) {
