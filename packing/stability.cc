@@ -62,6 +62,8 @@ struct Body {
   double half_diagonal_m = 0.0;  // torque row scale
   std::shared_ptr<const geometry::CollisionMesh> scaled_mesh;
   Eigen::AlignedBox3d bounds_m;  // of the scaled mesh, container frame (conservative)
+  // Immovable (AddFixed): supports others like the container, needs no equilibrium itself.
+  bool fixed = false;
 };
 
 std::string BodyName(const Body& body, int index) {
@@ -573,12 +575,14 @@ struct PileStability::Impl {
     std::vector<int> block(n, -1);  // first LP row of each included body
     int num_rows = 0;
     for (int i = 0; i < n; ++i) {
-      if (included[i]) block[i] = num_rows, num_rows += 6, ++report.num_bodies;
+      if (included[i] && !all_bodies[i]->fixed) block[i] = num_rows, num_rows += 6, ++report.num_bodies;
     }
     std::vector<const PairContacts*> used;
     std::vector<int> contact_count(n, 0);
     for (const PairContacts* pair : pairs) {
       if (!included[pair->b] || (pair->a != kContainer && !included[pair->a])) continue;
+      // A pair of two immovable bodies (or the container and one) carries nothing.
+      if (all_bodies[pair->b]->fixed && (pair->a == kContainer || all_bodies[pair->a]->fixed)) continue;
       used.push_back(pair);
       report.num_contacts += static_cast<int>(pair->points.size());
       contact_count[pair->b] += static_cast<int>(pair->points.size());
@@ -589,7 +593,7 @@ struct PileStability::Impl {
       return report;
     }
     for (int i = 0; i < n; ++i) {
-      if (included[i] && contact_count[i] == 0) {
+      if (included[i] && !all_bodies[i]->fixed && contact_count[i] == 0) {
         report.reason = BodyName(*all_bodies[i], i) + " has no contact";
         return report;
       }
@@ -599,7 +603,7 @@ struct PileStability::Impl {
     // Columns: lambda >= 0 per cone edge, in units of the heaviest body's weight.
     double reference_n = 0.0;
     for (int i = 0; i < n; ++i) {
-      if (included[i]) reference_n = std::max(reference_n, all_bodies[i]->weight_n);
+      if (block[i] >= 0) reference_n = std::max(reference_n, all_bodies[i]->weight_n);
     }
     std::vector<CoinBigIndex> starts{0};
     std::vector<int> rows;
@@ -630,8 +634,8 @@ struct PileStability::Impl {
           }
         }
         for (const Eigen::Vector3d& d : edge_directions) {
-          add_body_entries(pair->b, c.position_m, d);
-          if (pair->a != kContainer) add_body_entries(pair->a, c.position_m, -d);
+          if (block[pair->b] >= 0) add_body_entries(pair->b, c.position_m, d);
+          if (pair->a != kContainer && block[pair->a] >= 0) add_body_entries(pair->a, c.position_m, -d);
           starts.push_back(static_cast<CoinBigIndex>(rows.size()));
         }
       }
@@ -641,7 +645,7 @@ struct PileStability::Impl {
     const double tol = options.equilibrium_tolerance;
     std::vector<double> row_lower(num_rows, -tol), row_upper(num_rows, tol);
     for (int i = 0; i < n; ++i) {
-      if (!included[i]) continue;
+      if (block[i] < 0) continue;
       row_lower[block[i] + 2] = 1.0 - tol;
       row_upper[block[i] + 2] = 1.0 + tol;
     }
@@ -670,7 +674,7 @@ struct PileStability::Impl {
       // must cancel gravity and the push; a push at the centre of mass has no torque),
       // warm-started from the previous solution.
       int last = n - 1;
-      while (!included[last]) --last;
+      while (last >= 0 && block[last] < 0) --last;
       double a = options.disturbance_fraction;
       if (options.min_toppling_margin_m > 0.0) {
         // A push of fraction a tips the body over a support edge closer than a x h to the
@@ -753,6 +757,16 @@ PileStability& PileStability::operator=(const PileStability& other) {
 }
 PileStability::PileStability(PileStability&&) noexcept = default;
 PileStability& PileStability::operator=(PileStability&&) noexcept = default;
+
+int PileStability::AddFixed(const PackItem& item, const Eigen::Isometry3d& T_container_item) {
+  const int index = size();
+  Body body = impl_->MakeBody(item, T_container_item);
+  body.fixed = true;
+  std::vector<PairContacts> pairs = impl_->ComputeContacts(body, index);
+  impl_->bodies.push_back(std::move(body));
+  impl_->contacts.push_back(std::move(pairs));
+  return index;
+}
 
 int PileStability::Add(const PackItem& item, const Eigen::Isometry3d& T_container_item) {
   const int index = size();

@@ -167,6 +167,11 @@ class PileStability {
   /// non-finite centre of mass, or the pose is not a finite rigid transform.
   int Add(const PackItem& item, const Eigen::Isometry3d& T_container_item);
 
+  /// Adds an immovable body (the closed loop's sensed pile where no tracked item explains it,
+  /// Sec. 5.3.4): it supports the others like the container does and is not itself asked
+  /// for equilibrium. Otherwise as Add (its mass is not used). Returns its index.
+  int AddFixed(const PackItem& item, const Eigen::Isometry3d& T_container_item);
+
   /// Removes the body added last (and its contacts). Throws std::out_of_range when empty.
   void RemoveLast();
 

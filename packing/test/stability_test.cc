@@ -83,6 +83,27 @@ TEST(PileStabilityTest, FloatingBodyIsUnstableAndNamed) {
   EXPECT_NE(report.reason.find("no contact"), std::string::npos) << report.reason;
 }
 
+TEST(PileStabilityTest, AFixedBodySupportsLikeTheContainerAndNeedsNoSupportItself) {
+  // A shelf hanging in the air: as a normal body it falls; fixed, it holds a box put on it,
+  // and under a push the box still needs friction on it.
+  const PackItem shelf = Box("shelf", Vector3d(0.2, 0.2, 0.02), 1.0);
+  const PackItem box = Box("box", Vector3d(0.08, 0.08, 0.08), 0.5);
+  PileStability free_shelf(kContainer);
+  free_shelf.Add(shelf, At(0.25, 0.2, 0.2));
+  EXPECT_FALSE(free_shelf.Check().stable);
+  PileStability pile(kContainer);
+  EXPECT_EQ(pile.AddFixed(shelf, At(0.25, 0.2, 0.2)), 0);
+  const StabilityReport alone = pile.Check();
+  EXPECT_TRUE(alone.stable) << alone.reason;
+  EXPECT_EQ(alone.num_bodies, 0) << "a fixed body is not a body of the equilibrium";
+  const StabilityReport on_shelf = pile.CheckWith(box, At(0.25, 0.2, 0.25));
+  EXPECT_TRUE(on_shelf.stable) << on_shelf.reason;
+  EXPECT_EQ(on_shelf.num_bodies, 1);
+  EXPECT_FALSE(pile.CheckWith(box, At(0.25, 0.2, 0.3)).stable) << "floating above it";
+  pile.Add(box, At(0.25, 0.2, 0.25));
+  EXPECT_TRUE(pile.Check().stable);
+}
+
 TEST(PileStabilityTest, BoxOnTopOfBallIsUnstable) {
   const double r = 0.05;
   const PackItem ball = MakePackItem("ball", geometry::MakeSphere(r, 32, 16), 0.5);
