@@ -123,6 +123,19 @@ pb_cc_library(
 
 # Alg. 3/4 pipeline with the 5D fallback, the Offline-Pack oracle (Sec. 3.3.1) and
 # container optimisation.
+# The closed loop's unexplained sensed pile as an immovable obstacle (Sec. 5.3.4).
+pb_cc_library(
+    name = "sensed_obstacle",
+    srcs = ["sensed_obstacle.cc"],
+    hdrs = ["sensed_obstacle.h"],
+    visibility = PACKING_USERS,
+    deps = [
+        ":pack_item",
+        "//geometry:heightmap",
+        "//geometry:mesh",
+    ],
+)
+
 pb_cc_library(
     name = "planner",
     srcs = ["planner.cc"],
@@ -136,6 +149,7 @@ pb_cc_library(
         ":pack_item",
         ":placement_verifier",
         ":plan",
+        ":sensed_obstacle",
         ":stability",
         "//geometry:heightmap",
         "//geometry:pose",

@@ -502,7 +502,7 @@ struct Planner::Impl {
 
   PlannerResult Run(const std::vector<PackItem>& items, const std::vector<PriorPlacement>& fixed,
                     const std::vector<PriorPlacement>& prior, const std::vector<std::string>& next,
-                    double robust_delta_m) const {
+                    const SensedObstacle* obstacle, double robust_delta_m) const {
     const auto start = Clock::now();
     PlannerResult result;
     std::unordered_map<std::string, int> index;
@@ -532,6 +532,24 @@ struct Planner::Impl {
              f.T_item_gripper);
       done[k] = 1;
       result.rejections[f.item].accepted = 1;
+    }
+    if (obstacle != nullptr) {
+      // What the camera sees and the fixed items do not explain: raises the map, supports in
+      // the stability check like the container.
+      if (obstacle->map.nx() != pile.map.nx() || obstacle->map.ny() != pile.map.ny() ||
+          obstacle->map.resolution_m() != pile.map.resolution_m()) {
+        throw std::invalid_argument("the sensed obstacle's map is " + std::to_string(obstacle->map.nx()) + " x " +
+                                    std::to_string(obstacle->map.ny()) + " cells of " +
+                                    std::to_string(obstacle->map.resolution_m()) + " m; the planner's is " +
+                                    std::to_string(pile.map.nx()) + " x " + std::to_string(pile.map.ny()) +
+                                    " of " + std::to_string(pile.map.resolution_m()) + " m");
+      }
+      for (int a = 0; a < pile.map.nx(); ++a) {
+        for (int b = 0; b < pile.map.ny(); ++b) pile.map(a, b) = std::max(pile.map(a, b), obstacle->map(a, b));
+      }
+      if (obstacle->body && options.constraints == ConstraintLevel::kAll) {
+        pile.stability.AddFixed(*obstacle->body, Eigen::Isometry3d::Identity());
+      }
     }
     std::unordered_map<std::string, const PriorPlacement*> prior_of;
     for (const auto& p : prior) prior_of[p.item] = &p;
@@ -701,16 +719,20 @@ struct Planner::Impl {
   }
 
   PlannerResult RunRobust(const std::vector<PackItem>& items, const std::vector<PriorPlacement>& fixed,
-                          const std::vector<PriorPlacement>& prior,
-                          const std::vector<std::string>& next) const {
-    if (!(options.robust_margin_m > 0.0)) return Run(items, fixed, prior, next, 0.0);
+                          const std::vector<PriorPlacement>& prior, const std::vector<std::string>& next,
+                          const SensedObstacle* obstacle) const {
+    if (obstacle != nullptr && options.verifier) {
+      throw std::invalid_argument(
+          "the physics check does not see a sensed obstacle; plan around one without PlannerOptions::verifier");
+    }
+    if (!(options.robust_margin_m > 0.0)) return Run(items, fixed, prior, next, obstacle, 0.0);
     // Sec. 5.3.3: replan with delta decreasing linearly to 0.
     PlannerResult result;
     double total_s = 0.0, physics_s = 0.0;
     int physics_calls = 0;
     for (int k = 0; k <= options.robust_margin_steps; ++k) {
       const double delta = options.robust_margin_m * (1.0 - static_cast<double>(k) / options.robust_margin_steps);
-      result = Run(items, fixed, prior, next, delta);
+      result = Run(items, fixed, prior, next, obstacle, delta);
       total_s += result.planning_time_s;
       physics_s += result.times.physics_s;
       physics_calls += result.times.physics_calls;
@@ -751,15 +773,16 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 PlannerResult Planner::Pack(const std::vector<PackItem>& items) const {
   if (impl_->options.on_call) impl_->options.on_call();
-  return impl_->RunRobust(items, {}, {}, {});
+  return impl_->RunRobust(items, {}, {}, {}, nullptr);
 }
 
 PlannerResult Planner::OfflinePack(const std::vector<PackItem>& items,
                                    const std::vector<PriorPlacement>& fixed,
                                    const std::vector<PriorPlacement>& prior,
-                                   const std::vector<std::string>& next) const {
+                                   const std::vector<std::string>& next,
+                                   const SensedObstacle* obstacle) const {
   if (impl_->options.on_call) impl_->options.on_call();
-  return impl_->RunRobust(items, fixed, prior, next);
+  return impl_->RunRobust(items, fixed, prior, next, obstacle);
 }
 
 const ContainerSpec& Planner::container() const { return impl_->container; }

@@ -31,6 +31,7 @@
 #include "packing/pack_item.h"
 #include "packing/placement_verifier.h"
 #include "packing/plan.h"
+#include "packing/sensed_obstacle.h"
 #include "packing/stability.h"
 #include "robot/kinematics/arm_kinematics.h"
 #include "robot/kinematics/top_down_reach.h"
@@ -245,12 +246,16 @@ class Planner {
   /// (in that loading order, not re-checked); then the items of `next` are placed in that
   /// order; then the remaining items in the planner's sequence. Free items (neither fixed
   /// nor next) with a pose in `prior` try that pose before any other (Sec. 3.4.2); so do
-  /// `next` items. Succeeds only if every item is placed. Throws std::invalid_argument when
-  /// an id is unknown or listed twice.
+  /// `next` items. Succeeds only if every item is placed. With `obstacle` (the closed loop's
+  /// replanning, sensed_obstacle.h), the container map starts raised by its map above the
+  /// fixed items and its body supports in the stability check. Throws
+  /// std::invalid_argument when an id is unknown or listed twice, when the obstacle's grid
+  /// is not the planner's, or for an obstacle with a physics check (which cannot see it).
   PlannerResult OfflinePack(const std::vector<PackItem>& items,
                             const std::vector<PriorPlacement>& fixed,
                             const std::vector<PriorPlacement>& prior,
-                            const std::vector<std::string>& next) const;
+                            const std::vector<std::string>& next,
+                            const SensedObstacle* obstacle = nullptr) const;
 
   const ContainerSpec& container() const;
   /// The options in use (with the cell layout filled in).

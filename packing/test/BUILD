@@ -94,3 +94,16 @@ pb_cc_test(
         "//robot/kinematics:staubli_tx90",
     ],
 )
+
+pb_cc_test(
+    name = "sensed_obstacle_test",
+    srcs = ["sensed_obstacle_test.cc"],
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing:sensed_obstacle",
+    ],
+)
