@@ -211,7 +211,7 @@ GapMap MakeGapMap(const ItemOrientation& orientation, double resolution_m, int R
 }
 
 double Clearance(const geometry::Heightmap& container, const GapMap& gaps, const Candidate& c,
-                 double search_radius_m) {
+                 double search_radius_m, bool include_walls = true) {
   const float z = static_cast<float>(c.z_m) + 1e-4f;
   double best = search_radius_m;
   for (int i = -gaps.R; i < gaps.nx - gaps.R; ++i) {
@@ -221,7 +221,7 @@ double Clearance(const geometry::Heightmap& container, const GapMap& gaps, const
       if (g < 0.0 || g >= best) continue;
       const int b = c.y_cell + j;
       const bool wall = a < 0 || b < 0 || a >= container.nx() || b >= container.ny();
-      if (wall || container(a, b) > z) best = g;
+      if (wall ? include_walls : container(a, b) > z) best = g;
     }
   }
   return best;
@@ -263,6 +263,30 @@ std::vector<double> RobustMarginTerms(const geometry::Heightmap& container,
     out[k] = weight / std::max(Clearance(container, *gaps[o], candidates[k], 2 * delta_m), delta_m);
   }
   return out;
+}
+
+struct ClearanceMeter::Impl {
+  const geometry::Heightmap* container;
+  const std::vector<ItemOrientation>* orientations;
+  double search_radius_m;
+  bool include_walls;
+  int R;
+  std::vector<std::optional<GapMap>> gaps;
+};
+
+ClearanceMeter::ClearanceMeter(const geometry::Heightmap& container, const std::vector<ItemOrientation>& orientations,
+                               double search_radius_m, bool include_walls)
+    : impl_(std::make_unique<Impl>(Impl{&container, &orientations, search_radius_m, include_walls,
+                                        WindowCells(search_radius_m, container.resolution_m()),
+                                        std::vector<std::optional<GapMap>>(orientations.size())})) {}
+ClearanceMeter::~ClearanceMeter() = default;
+
+double ClearanceMeter::operator()(const Candidate& c) {
+  Impl& m = *impl_;
+  if (!(m.search_radius_m > 0.0)) return 0.0;
+  auto& g = m.gaps.at(static_cast<size_t>(c.orientation));
+  if (!g) g = MakeGapMap((*m.orientations)[c.orientation], m.container->resolution_m(), m.R);
+  return Clearance(*m.container, *g, c, m.search_radius_m, m.include_walls);
 }
 
 }  // namespace packbot::packing

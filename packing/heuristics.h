@@ -4,6 +4,7 @@
 // (Wang et al. 2010, evaluated on the heightmaps: contact with the pile or floor under the
 // item, plus contact with the container walls).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,23 @@ std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightm
 double HorizontalClearance_m(const geometry::Heightmap& container,
                              const ItemOrientation& orientation, const Candidate& candidate,
                              double search_radius_m);
+
+/// HorizontalClearance_m of many candidates of one container map, the footprint gap maps
+/// built once per orientation; with `include_walls` false, only pile cells count (an item
+/// may be flush with a wall). The map and orientations must outlive the meter.
+class ClearanceMeter {
+ public:
+  ClearanceMeter(const geometry::Heightmap& container, const std::vector<ItemOrientation>& orientations,
+                 double search_radius_m, bool include_walls);
+  ~ClearanceMeter();
+  ClearanceMeter(const ClearanceMeter&) = delete;
+  ClearanceMeter& operator=(const ClearanceMeter&) = delete;
+  double operator()(const Candidate& candidate);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The robust term of eq. 5.6: weight / max(d_min, delta) with d_min from
 /// HorizontalClearance_m searched up to 2 delta (so placements farther than delta from

@@ -73,6 +73,9 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (!(o.orientations.resolution_m > 0.0)) fail("orientations.resolution_m must be > 0");
   if (!(o.dependency_weight >= 0.0)) fail("dependency_weight must be >= 0");
   if (!(o.robust_margin_m >= 0.0)) fail("robust_margin_m must be >= 0");
+  if (!(o.min_item_clearance_m >= 0.0) || !std::isfinite(o.min_item_clearance_m)) {
+    fail("min_item_clearance_m must be finite and >= 0");
+  }
   if (o.robust_margin_m > 0.0 && o.robust_margin_steps < 1) fail("robust_margin_steps must be >= 1");
   if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
   if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
@@ -93,6 +96,7 @@ RejectionCounts& RejectionCounts::operator+=(const RejectionCounts& o) {
   no_grasp += o.no_grasp;
   path_collision += o.path_collision;
   no_ik += o.no_ik;
+  too_close += o.too_close;
   physics += o.physics;
   accepted += o.accepted;
   unverified += o.unverified;
@@ -106,6 +110,7 @@ std::string RejectionCounts::Summary() const {
       {containment, "outside the box"}, {collision, "overlapping (prior pose)"},
       {unstable, "unstable"},           {no_grasp, "no grasp"},
       {path_collision, "tool path blocked"}, {no_ik, "no IK"},
+      {too_close, "too close to a neighbour"},
       {physics, "moved in the physics check"},
       {not_checked, "not checked (beyond N)"}};
   bool first = true;
@@ -400,7 +405,7 @@ struct Planner::Impl {
     }
     std::vector<int> order(candidates.size());
     std::iota(order.begin(), order.end(), 0);
-    const int n = std::min<int>(options.max_checked_candidates, static_cast<int>(order.size()));
+    int n = std::min<int>(options.max_checked_candidates, static_cast<int>(order.size()));
     auto by_score = [&](int a, int b) { return scores[a] < scores[b] || (scores[a] == scores[b] && a < b); };
     if (options.dependency_weight > 0.0) {
       // Dependency count (Sec. 3.4.1) is costlier than the base score and only raises it,
@@ -421,10 +426,32 @@ struct Planner::Impl {
       }
       scores = std::move(total);
     }
-    std::partial_sort(order.begin(), order.begin() + n, order.end(), by_score);
+    // `n` candidates are checked (fewer when fewer are left); the others are counted as
+    // not checked.
+    int not_checked = static_cast<int>(candidates.size()) - n;
+    if (options.min_item_clearance_m > 0.0 && options.constraints == ConstraintLevel::kAll) {
+      // Candidates too close to a taller neighbour are dropped in score order until N
+      // remain (or none is left); they do not use up the N checked.
+      std::sort(order.begin(), order.end(), by_score);
+      ClearanceMeter clearance(pile->map, orientations, options.min_item_clearance_m, false);
+      std::vector<int> kept;
+      size_t k = 0;
+      for (; k < order.size() && static_cast<int>(kept.size()) < n; ++k) {
+        if (clearance(candidates[order[k]]) < options.min_item_clearance_m - 1e-12) {
+          ++counts->too_close;
+        } else {
+          kept.push_back(order[k]);
+        }
+      }
+      not_checked = static_cast<int>(order.size() - k);
+      order = std::move(kept);
+      n = static_cast<int>(order.size());
+    } else {
+      std::partial_sort(order.begin(), order.begin() + n, order.end(), by_score);
+    }
     times->scoring_s += Seconds(t0);
 
-    counts->not_checked += static_cast<int>(candidates.size()) - n;
+    counts->not_checked += not_checked;
     const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
     int verified = 0;
     // The least severe candidate the verifier rejected: (rank, grasp, verdict).

@@ -142,6 +142,13 @@ struct PlannerOptions {
   int robust_margin_steps = 4;
   /// The constant C of eq. 5.6 (score units times metres).
   double robust_margin_weight = 1000.0;
+  /// With ConstraintLevel::kAll: a candidate whose footprint comes closer than this
+  /// (horizontally, between heightmap cell edges) to a pile cell higher than its bottom is
+  /// rejected before the other checks and does not count towards max_checked_candidates
+  /// (RejectionCounts::too_close). Walls do not count: an item lowered flush against a
+  /// wall slides along it, but one lowered flush against a neighbour that cannot give way
+  /// (pinned by a wall or other items) scrapes it and trips the guarded move. 0: off.
+  double min_item_clearance_m = 0.0;
   /// Physics in the loop (placement_verifier.h), with ConstraintLevel::kAll: when set, the
   /// best `verify_candidates` candidates of a step (per orientation set searched: the
   /// planar-stable set, then each set of the 5D fallback) that pass every static check are
@@ -179,6 +186,8 @@ struct RejectionCounts {
   int no_grasp = 0;
   int path_collision = 0;
   int no_ik = 0;
+  /// Candidates closer than PlannerOptions::min_item_clearance_m to a taller neighbour.
+  int too_close = 0;
   /// Candidates that passed the static checks but that the physics verifier rejected.
   int physics = 0;
   /// Candidates that passed every check (0 or 1 per orientation set).

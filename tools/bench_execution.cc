@@ -128,6 +128,7 @@ int Run(int argc, char** argv) {
   int physics_budget = 16;
   std::string physics_unverified = "place";
   double physics_offset = 0.0;
+  double min_clearance = 0.0;
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
@@ -172,6 +173,10 @@ int Run(int argc, char** argv) {
   app.add_option("--physics-budget", physics_budget,
                  "with --physics: drops per item (over all its orientation sets) before its "
                  "candidates are placed unverified")
+      ->capture_default_str();
+  app.add_option("--min-clearance", min_clearance,
+                 "all constraints: reject candidates closer than this (m) to a taller neighbour "
+                 "(PlannerOptions::min_item_clearance_m; walls do not count; 0: off)")
       ->capture_default_str();
   app.add_option("--physics-offset", physics_offset,
                  "with --physics: also drop each accepted candidate shifted by (+-D, +-D) m in "
@@ -277,6 +282,7 @@ int Run(int argc, char** argv) {
     all.robust_margin_m = robust_margin;
     all.robust_margin_weight = robust_weight;
     all.robust_margin_steps = robust_steps;
+    all.min_item_clearance_m = min_clearance;
     ValidatePlannerOptions(non_overlap);
     ValidatePlannerOptions(all);
     if (only.empty() || only == "non-overlap")
@@ -428,10 +434,11 @@ int Run(int argc, char** argv) {
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
   std::printf(
       "all constraints: stability contacts %s, push %g x weight, toppling margin %g mm, robust margin %g mm "
-      "(C %g, %d replan steps), physics in the loop %s; sim friction %g, rolling %g, damping %g/%g\n",
+      "(C %g, %d replan steps), clearance to neighbours %g mm, physics in the loop %s; sim friction %g, rolling "
+      "%g, damping %g/%g\n",
       contact_gap > 0 ? ("within a " + std::to_string(contact_gap * 1e3).substr(0, 5) + " mm gap").c_str()
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
-      disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps,
+      disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps, min_clearance * 1e3,
       physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step, " +
                  std::to_string(physics_budget) + " per item, unverified: " + physics_unverified +
                  ", offsets " + std::to_string(physics_offset * 1e3).substr(0, 4) + " mm)")

@@ -60,7 +60,7 @@ int Run(int argc, char** argv) {
   bool optimize = false, demo = false, given_order = false, no_fallback = false, check = false;
   int candidates = 100, top_poses = 4;
   double yaw_step_deg = 45, yaw_range_deg = 360, xy_step_m = 0.01, dc_weight = 0, robust_m = 0;
-  double robust_weight = PlannerOptions{}.robust_margin_weight, disturbance = 0;
+  double robust_weight = PlannerOptions{}.robust_margin_weight, disturbance = 0, min_clearance = 0;
   double contact_scale = StabilityOptions{}.contact_scale;
   bool physics = false, for_execution = false;
   double contact_gap = 0.0, toppling_margin = 0.0;
@@ -90,6 +90,10 @@ int Run(int argc, char** argv) {
   app.add_flag("--given-order", given_order, "pack in the given order instead of by volume");
   app.add_flag("--no-fallback", no_fallback, "disable the 5D fallback");
   app.add_option("--dc-weight", dc_weight, "weight of the dependency-count heuristic")->capture_default_str();
+  app.add_option("--min-clearance", min_clearance,
+                 "all constraints: reject placements closer than this (m) to a taller neighbour "
+                 "(walls do not count; 0: off)")
+      ->capture_default_str();
   app.add_option("--robust-margin", robust_m, "delta (m) of the robust margin term, eq. 5.6")
       ->capture_default_str();
   app.add_option("--robust-weight", robust_weight, "the constant C of eq. 5.6 (1 with --robust-margin "
@@ -179,6 +183,7 @@ int Run(int argc, char** argv) {
     options.dependency_weight = dc_weight;
     options.robust_margin_m = robust_m;
     options.robust_margin_weight = robust_weight;
+    options.min_item_clearance_m = min_clearance;
     options.stability.disturbance_fraction = disturbance;
     options.stability.contact_scale = contact_scale;
     options.stability.contact_gap_m = contact_gap;

@@ -66,3 +66,31 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_library(
+    name = "cell_strategy",
+    srcs = ["cell_strategy.cc"],
+    hdrs = ["cell_strategy.h"],
+    visibility = CELL_USERS,
+)
+
+pb_cc_library(
+    name = "sim_cell",
+    srcs = ["sim_cell.cc"],
+    hdrs = ["sim_cell.h"],
+    visibility = CELL_USERS,
+    deps = [
+        ":cell_strategy",
+        ":deviation",
+        ":overhead_camera",
+        ":place_error",
+        ":protrusion",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing:sensed_obstacle",
+        "//packing/execution:plan_execution",
+        "//packing/items:container_catalog",
+        "//robot/sim:execution",
+        "//third_party/eigen",
+    ],
+)

@@ -265,6 +265,36 @@ TEST(Planner, RobustMarginKeepsAGapWhenThereIsRoom) {
   EXPECT_TRUE(tight.Pack(items).success);
 }
 
+TEST(Planner, MinItemClearanceKeepsItemsOffTheirNeighboursButNotOffTheWalls) {
+  // Cubes: no turn of one makes room in the box they fill exactly.
+  const std::vector<PackItem> items = {MakePackItem("a", geometry::MakeBox({0.06, 0.06, 0.06}), 0.2),
+                                       MakePackItem("b", geometry::MakeBox({0.06, 0.06, 0.06}), 0.2)};
+  PlannerOptions o = Fast();
+  const ContainerSpec low = Box("b", {0.3, 0.2, 0.08});  // too low to stack them
+  const auto flush = Planner(low, o).Pack(items);
+  ASSERT_TRUE(flush.success);
+  auto gap = [](const PlannerResult& r) {
+    const Vector3d d =
+        r.plan.placements[0].T_container_item.translation() - r.plan.placements[1].T_container_item.translation();
+    return std::max(std::abs(d.x()), std::abs(d.y())) - 0.06;
+  };
+  EXPECT_LT(gap(flush), 0.004) << "without the option the boxes go side by side";
+  o.min_item_clearance_m = 0.004;
+  const auto spaced = Planner(low, o).Pack(items);
+  ASSERT_TRUE(spaced.success);
+  EXPECT_GE(gap(spaced), 0.004 - 1e-9);
+  EXPECT_GT(spaced.rejections.at("b").too_close, 0);
+  EXPECT_NE(spaced.rejections.at("b").Summary().find("too close to a neighbour"), std::string::npos);
+  // Against the walls: the first box still goes into the corner.
+  const Vector3d a = spaced.plan.placements[0].T_container_item.translation();
+  EXPECT_NEAR(std::min(a.x(), a.y()), 0.03, 1e-6);
+  // A box the two fill exactly has no room for the clearance.
+  const auto tight = Planner(Box("t", {0.12, 0.06, 0.08}), o).Pack(items);
+  EXPECT_FALSE(tight.success);
+  o.min_item_clearance_m = -0.001;
+  EXPECT_THROW(Planner(low, o), std::invalid_argument);
+}
+
 TEST(Planner, ContainerOptimisationPicksTheCheapestBoxThatWorks) {
   const auto small = LoadOrder(Library(), {"ycb_009_gelatin_box"});
   const auto choice = PackSmallestContainer(small, Catalog(), Fast());

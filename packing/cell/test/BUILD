@@ -55,3 +55,17 @@ pb_cc_test(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_test(
+    name = "sim_cell_test",
+    size = "medium",
+    srcs = ["sim_cell_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/cell:cell_strategy",
+        "//packing/cell:sim_cell",
+        "//third_party/eigen",
+    ],
+)
