@@ -266,3 +266,30 @@ pb_cc_binary(
         "//third_party/cli11",
     ],
 )
+
+# The Ch. 5 cell in simulation: V1-V4 under scaled grasp errors (Fig. 5.7, Table 5.2).
+pb_cc_binary(
+    name = "bench_robustness",
+    srcs = ["bench_robustness.cc"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:image_io",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/benchmark:line_plot",
+        "//packing/benchmark:robustness_protocol",
+        "//packing/cell:sim_cell",
+        "//packing/execution:plan_execution",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//robot/kinematics:staubli_tx90",
+        "//third_party/cli11",
+    ],
+)

@@ -35,3 +35,28 @@ pb_cc_library(
         "//packing/items:container_catalog",
     ],
 )
+
+pb_cc_library(
+    name = "robustness_protocol",
+    srcs = ["robustness_protocol.cc"],
+    hdrs = ["robustness_protocol.h"],
+    visibility = [
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//packing/cell:sim_cell",
+        "//packing/execution:plan_execution",
+    ],
+)
+
+pb_cc_library(
+    name = "line_plot",
+    srcs = ["line_plot.cc"],
+    hdrs = ["line_plot.h"],
+    visibility = [
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = ["//geometry:image_io"],
+)

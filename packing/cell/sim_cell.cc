@@ -36,15 +36,7 @@ std::uint64_t FrameSeed(std::uint64_t seed, int k) { return seed * 1000003ull + 
 
 }  // namespace
 
-SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpec& container,
-                          const SimCellOptions& options) {
-  ValidatePlaceError(options.error);
-  if (!(options.track_fraction >= 0.0 && options.track_fraction <= 1.0) || !(options.track_tolerance_m >= 0.0) ||
-      options.max_pushes_per_step < 0) {
-    throw std::invalid_argument(
-        "SimCellOptions: track_fraction must be in [0, 1], track_tolerance_m >= 0, max_pushes_per_step >= 0");
-  }
-  const bool closed = IsClosedLoop(options.strategy);
+PlannerOptions StrategyPlannerOptions(const SimCellOptions& options) {
   PlannerOptions plan_options = options.planner;
   if (IsRobust(options.strategy)) {
     plan_options.robust_margin_m = options.robust_margin_m;
@@ -52,6 +44,19 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
   } else {
     plan_options.robust_margin_m = 0.0;
   }
+  return plan_options;
+}
+
+SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpec& container,
+                          const SimCellOptions& options, const PlannerResult* initial_plan) {
+  ValidatePlaceError(options.error);
+  if (!(options.track_fraction >= 0.0 && options.track_fraction <= 1.0) || !(options.track_tolerance_m >= 0.0) ||
+      options.max_pushes_per_step < 0) {
+    throw std::invalid_argument(
+        "SimCellOptions: track_fraction must be in [0, 1], track_tolerance_m >= 0, max_pushes_per_step >= 0");
+  }
+  const bool closed = IsClosedLoop(options.strategy);
+  const PlannerOptions plan_options = StrategyPlannerOptions(options);
   const double r = plan_options.orientations.resolution_m;
   if (closed && std::abs(options.camera.heightmap.resolution_m - r) > 1e-12) {
     throw std::invalid_argument("SimCellOptions: the camera's heightmap resolution (" +
@@ -62,10 +67,11 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
   for (const PackItem& item : items) by_id[item.instance_id] = &item;
 
   SimCellOutcome out;
-  const Planner planner(container, plan_options);
   auto t0 = Clock::now();
-  const PlannerResult first = planner.Pack(items);
-  out.plan_s = Seconds(t0);
+  PlannerResult planned_here;
+  if (initial_plan == nullptr) planned_here = Planner(container, plan_options).Pack(items);
+  const PlannerResult& first = initial_plan ? *initial_plan : planned_here;
+  out.plan_s = initial_plan ? initial_plan->planning_time_s : Seconds(t0);
   if (!first.success) {
     for (const Unplaced& u : first.plan.unplaced) out.plan_failure += (out.plan_failure.empty() ? "" : "; ") + u.item + ": " + u.reason;
     return out;

@@ -80,10 +80,16 @@ struct SimCellOutcome {
   std::vector<CellEvent> events;
 };
 
-/// Plans `items` into `container` and executes them by `options.strategy`. Throws
+/// The planner options the strategy plans with (the robust margin set or cleared).
+PlannerOptions StrategyPlannerOptions(const SimCellOptions& options);
+
+/// Plans `items` into `container` and executes them by `options.strategy`. With
+/// `initial_plan` (a result of Planner(container, StrategyPlannerOptions(options)).Pack on
+/// the same items: the plan does not depend on the error scale, so a bench plans once per
+/// order and strategy), that plan is executed instead of planning again. Throws
 /// std::invalid_argument for invalid options (as the planner, the simulator and the error
 /// model do).
 SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpec& container,
-                          const SimCellOptions& options);
+                          const SimCellOptions& options, const PlannerResult* initial_plan = nullptr);
 
 }  // namespace packbot::packing

@@ -65,11 +65,13 @@ sh_test(
         "$(location //tools:bench_execution)",
         "$(location //tools:bench_grasps)",
         "$(location //tools:bench_offline)",
+        "$(location //tools:bench_robustness)",
     ],
     data = [
         "//tools:bench_execution",
         "//tools:bench_grasps",
         "//tools:bench_offline",
+        "//tools:bench_robustness",
     ],
 )
 

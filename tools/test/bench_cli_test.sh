@@ -5,10 +5,11 @@ set -uo pipefail
 bench_execution="$1"
 bench_grasps="$2"
 bench_offline="$3"
+bench_robustness="$4"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp="$TEST_TMPDIR"
 
-for b in "$bench_execution" "$bench_grasps" "$bench_offline"; do
+for b in "$bench_execution" "$bench_grasps" "$bench_offline" "$bench_robustness"; do
   grep -q "Exit status" <<<"$("$b" --help)" || fail "$b --help does not document the exit status"
 done
 expect_2() {  # expect_2 NAME PATTERN CMD...
@@ -28,4 +29,7 @@ expect_2 exec_policy "place, defer or require" "$bench_execution" --physics --ph
 expect_2 exec_offset "--physics-offset" "$bench_execution" --physics --physics-offset -0.001 --orders 1
 expect_2 offline_gap "contact_gap_m" "$bench_offline" --contact-gap -1 --orders 1
 expect_2 offline_cup "strict or compliant" "$bench_offline" --cup soft --orders 1
+expect_2 robust_variant "V1, V2, V3 or V4" "$bench_robustness" --variants V1,V5 --orders 1
+expect_2 robust_scale "--scales" "$bench_robustness" --scales 0,-1 --orders 1
+expect_2 robust_container "NOPE" "$bench_robustness" --container NOPE --orders 1
 echo "bench CLIs: all checks passed"

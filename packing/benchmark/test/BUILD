@@ -20,3 +20,15 @@ pb_cc_test(
         "//robot/kinematics:staubli_tx90",
     ],
 )
+
+pb_cc_test(
+    name = "robustness_protocol_test",
+    srcs = ["robustness_protocol_test.cc"],
+    deps = ["//packing/benchmark:robustness_protocol"],
+)
+
+pb_cc_test(
+    name = "line_plot_test",
+    srcs = ["line_plot_test.cc"],
+    deps = ["//packing/benchmark:line_plot"],
+)
