@@ -10,7 +10,6 @@
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,15 +55,6 @@ Run it optimised: bazel run -c opt //tools:bench_robustness -- ...
 
 Exit status: 0 done, 2 bad input.)";
 
-std::vector<std::string> Split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) {
-    if (!part.empty()) out.push_back(part);
-  }
-  return out;
-}
-
 int Run(int argc, char** argv) {
   CLI::App app{kHelp};
   std::string items_path, containers_path, container_id = "tall", scales_text = "0,0.5,1,1.5,2",
@@ -107,13 +97,13 @@ int Run(int argc, char** argv) {
     if (orders < 1 || items_per_order < 1 || threads < 1) {
       throw std::invalid_argument("--orders, --items and --threads must be >= 1");
     }
-    for (const std::string& s : Split(scales_text)) {
+    for (const std::string& s : tools::SplitIds(scales_text)) {
       std::size_t used = 0;
       const double v = std::stod(s, &used);
       if (used != s.size() || !(v >= 0.0)) throw std::invalid_argument("--scales: '" + s + "' is not a factor >= 0");
       scales.push_back(v);
     }
-    for (const std::string& v : Split(variants_text)) variants.push_back(CellStrategyByName(v));
+    for (const std::string& v : tools::SplitIds(variants_text)) variants.push_back(CellStrategyByName(v));
     if (scales.empty() || variants.empty()) throw std::invalid_argument("--scales and --variants must not be empty");
     library = LoadItemLibrary(items_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(items_path));
     container = FindContainer(LoadContainerCatalog(containers_path.empty() ? "tests/data/containers.json"

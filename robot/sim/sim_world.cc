@@ -218,6 +218,17 @@ struct SimWorld::Impl {
     world->addRigidBody(container->rigid.get(), kGroupContainer, kMaskContainer);
   }
 
+  // Creates the gripper at T_world_gripper, or moves it there.
+  void PutGripper(const Eigen::Isometry3d& T_world_gripper) {
+    if (!gripper) {
+      BuildGripper(T_world_gripper);
+      return;
+    }
+    gripper->rigid->setWorldTransform(ToBt(T_world_gripper));
+    gripper->rigid->setInterpolationWorldTransform(ToBt(T_world_gripper));
+    gripper->motion->setWorldTransform(ToBt(T_world_gripper));
+  }
+
   void BuildGripper(const Eigen::Isometry3d& T_world_gripper) {
     gripper = std::make_unique<Body>();
     gripper->name = kGripperName;
@@ -443,14 +454,7 @@ void SimWorld::Attach(ItemId id, const Eigen::Isometry3d& T_item_gripper) {
   PB_CHECK_MSG(!w.held, "the gripper already holds '" << w.item(*w.held).name << "'");
   PB_CHECK_MSG(IsFinitePose(T_item_gripper), "T_item_gripper must be a finite rigid transform");
   Body& body = w.item(id);
-  const Eigen::Isometry3d T_world_gripper = w.ItemPose(body) * T_item_gripper;
-  if (!w.gripper) {
-    w.BuildGripper(T_world_gripper);
-  } else {
-    w.gripper->rigid->setWorldTransform(ToBt(T_world_gripper));
-    w.gripper->rigid->setInterpolationWorldTransform(ToBt(T_world_gripper));
-    w.gripper->motion->setWorldTransform(ToBt(T_world_gripper));
-  }
+  w.PutGripper(w.ItemPose(body) * T_item_gripper);
   btRigidBody* rigid = body.rigid.get();
   w.world->removeRigidBody(rigid);
   rigid->setMassProps(0, btVector3(0, 0, 0));
@@ -472,13 +476,7 @@ void SimWorld::PlaceGripper(const Eigen::Isometry3d& T_world_gripper) {
   if (!IsFinitePose(T_world_gripper)) {
     throw std::invalid_argument("SimWorld::PlaceGripper: T_world_gripper must be a finite rigid transform");
   }
-  if (!w.gripper) {
-    w.BuildGripper(T_world_gripper);
-  } else {
-    w.gripper->rigid->setWorldTransform(ToBt(T_world_gripper));
-    w.gripper->rigid->setInterpolationWorldTransform(ToBt(T_world_gripper));
-    w.gripper->motion->setWorldTransform(ToBt(T_world_gripper));
-  }
+  w.PutGripper(T_world_gripper);
 }
 
 std::optional<ItemId> SimWorld::held_item() const { return impl_->held; }
