@@ -80,6 +80,8 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        ":physics_cli",
+        ":execution_cli",
         ":cli_util",
         "//geometry:image_io",
         "//packing/execution:physics_verifier",
@@ -102,8 +104,21 @@ pb_cc_library(
     srcs = ["execution_cli.cc"],
     hdrs = ["execution_cli.h"],
     deps = [
+        ":cli_util",
         "//packing/execution:plan_execution",
         "//robot/sim:execution",
+        "//third_party/cli11",
+    ],
+)
+
+# The physics-check flags shared by pack and bench_execution.
+pb_cc_library(
+    name = "physics_cli",
+    srcs = ["physics_cli.cc"],
+    hdrs = ["physics_cli.h"],
+    deps = [
+        "//packing:planner",
+        "//packing/execution:physics_verifier",
         "//third_party/cli11",
     ],
 )
@@ -182,6 +197,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        ":physics_cli",
         ":cli_util",
         ":execution_cli",
         "//packing/execution:plan_execution",
@@ -279,6 +295,7 @@ pb_cc_binary(
     visibility = ["//tools:__subpackages__"],
     deps = [
         ":cli_util",
+        ":execution_cli",
         "//geometry:image_io",
         "//packing:pack_item",
         "//packing:planner",

@@ -32,6 +32,7 @@
 #include "robot/sim/execution.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
+#include "tools/physics_cli.h"
 #include "packing/execution/plan_execution.h"
 
 namespace {
@@ -123,11 +124,8 @@ int Run(int argc, char** argv) {
   double robust_margin = 0.005, robust_weight = 1.0;
   int robust_steps = 1;
   bool physics = false;
-  int physics_candidates = 8;
   std::string cup = "strict";
-  int physics_budget = 16;
-  std::string physics_unverified = "place";
-  double physics_offset = 0.0;
+  tools::PhysicsFlags physics_flags;
   double min_clearance = 0.0;
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
@@ -167,24 +165,10 @@ int Run(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--physics", physics,
                "all constraints: physics in the planning loop (PlannerOptions::verifier)");
-  app.add_option("--physics-candidates", physics_candidates,
-                 "with --physics: candidates dropped in the simulator per step")
-      ->capture_default_str();
-  app.add_option("--physics-budget", physics_budget,
-                 "with --physics: drops per item (over all its orientation sets) before its "
-                 "candidates are placed unverified")
-      ->capture_default_str();
+  tools::AddPhysicsFlags(app, &physics_flags, /*with_budget=*/true);
   app.add_option("--min-clearance", min_clearance,
                  "all constraints: reject candidates closer than this (m) to a taller neighbour "
                  "(PlannerOptions::min_item_clearance_m; walls do not count; 0: off)")
-      ->capture_default_str();
-  app.add_option("--physics-offset", physics_offset,
-                 "with --physics: also drop each accepted candidate shifted by (+-D, +-D) m in "
-                 "the gripper, and accept it only when all four drops pass (0: off)")
-      ->capture_default_str();
-  app.add_option("--physics-unverified", physics_unverified,
-                 "with --physics: an item no candidate of which passes is placed at once "
-                 "(place), after the others (defer), or never (require)")
       ->capture_default_str();
   app.add_option("--check-contact-gap", check_contact_gap,
                  "stability contact gap of the independent plan check (m)")
@@ -296,32 +280,15 @@ int Run(int argc, char** argv) {
       save_dir = std::filesystem::absolute(tools::ResolveUserPath(save_dir)).string();
       std::filesystem::create_directories(save_dir);
     }
-    if (!execution_flags.cache_dir.empty()) {
-      const std::filesystem::path dir = tools::ResolveUserPath(execution_flags.cache_dir);
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (!std::filesystem::is_directory(dir)) {
-        throw std::invalid_argument("--cache-dir '" + dir.string() + "' cannot be created");
-      }
-      exec.execution.world.decomposition_cache_dir = dir;
-    } else {
-      exec.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
-    }
+    exec.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(execution_flags.cache_dir);
     if (physics) {
       PhysicsVerifierOptions vo;
-      if (!(physics_offset >= 0.0) || !std::isfinite(physics_offset)) {
-        throw std::invalid_argument("--physics-offset must be a finite distance >= 0 (metres)");
-      }
-      vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
       vo.execution = exec.execution;
       vo.shape_mode = exec.shape_mode;
       for (Condition& c : conditions) {
         if (c.options.constraints != ConstraintLevel::kAll) continue;
-        c.options.verifier = std::make_shared<PhysicsVerifier>(
-            vo, exec.execution.world.decomposition_cache_dir);
-        c.options.verify_candidates = physics_candidates;
-        c.options.verify_item_budget = physics_budget;
-        c.options.unverified_policy = UnverifiedPolicyByName(physics_unverified);
+        tools::ApplyPhysicsFlags(physics_flags, /*with_budget=*/true, vo,
+                                 exec.execution.world.decomposition_cache_dir, &c.options);
         ValidatePlannerOptions(c.options);
       }
     }
@@ -439,9 +406,9 @@ int Run(int argc, char** argv) {
       contact_gap > 0 ? ("within a " + std::to_string(contact_gap * 1e3).substr(0, 5) + " mm gap").c_str()
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps, min_clearance * 1e3,
-      physics ? ("on (" + std::to_string(physics_candidates) + " candidates per step, " +
-                 std::to_string(physics_budget) + " per item, unverified: " + physics_unverified +
-                 ", offsets " + std::to_string(physics_offset * 1e3).substr(0, 4) + " mm)")
+      physics ? ("on (" + std::to_string(physics_flags.candidates) + " candidates per step, " +
+                 std::to_string(physics_flags.budget) + " per item, unverified: " + physics_flags.unverified +
+                 ", offsets " + std::to_string(physics_flags.offset_m * 1e3).substr(0, 4) + " mm)")
                     .c_str()
               : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,

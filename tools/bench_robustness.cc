@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -25,6 +24,7 @@
 #include "packing/planner.h"
 #include "robot/kinematics/staubli_tx90.h"
 #include "tools/cli_util.h"
+#include "tools/execution_cli.h"
 
 namespace {
 
@@ -123,8 +123,7 @@ int Run(int argc, char** argv) {
     base.planner.min_item_clearance_m = min_clearance;
     base.robust_margin_m = 0.01;
     base.planner.robust_margin_weight = 1.0;
-    base.execution.world.decomposition_cache_dir =
-        cache_dir.empty() ? DefaultDecompositionCacheDir() : std::filesystem::path(tools::ResolveUserPath(cache_dir));
+    base.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(cache_dir);
     ValidatePlannerOptions(base.planner);
   } catch (const std::exception& e) {
     std::cerr << "bench_robustness: " << e.what() << "\n";

@@ -1,6 +1,9 @@
 #include "tools/execution_cli.h"
 
 #include <stdexcept>
+#include <system_error>
+
+#include "tools/cli_util.h"
 
 namespace packbot::tools {
 
@@ -60,6 +63,17 @@ void ApplyExecutionFlags(const ExecutionFlags& flags, packing::PlanExecutionOpti
   options->execution.world.spinning_friction = flags.spinning_friction;
   options->execution.world.linear_damping = flags.linear_damping;
   options->execution.world.angular_damping = flags.angular_damping;
+}
+
+std::filesystem::path DecompositionCacheDirFromFlag(const std::string& cache_dir) {
+  if (cache_dir.empty()) return packing::DefaultDecompositionCacheDir();
+  const std::filesystem::path dir = ResolveUserPath(cache_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw std::invalid_argument("--cache-dir '" + dir.string() + "' is not a directory and cannot be created");
+  }
+  return dir;
 }
 
 }  // namespace packbot::tools

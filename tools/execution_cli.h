@@ -4,6 +4,7 @@
 // cache directory, registered on a CLI11 app and checked into PlanExecutionOptions.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 
 #include "packing/execution/plan_execution.h"
@@ -41,5 +42,11 @@ void AddExecutionFlags(CLI::App& app, ExecutionFlags* flags);
 /// left to the caller). Throws std::invalid_argument for an unknown shape or a negative
 /// threshold (the world parameters are checked when the simulator starts).
 void ApplyExecutionFlags(const ExecutionFlags& flags, packing::PlanExecutionOptions* options);
+
+/// The decomposition cache directory for a --cache-dir value: the default
+/// (packing::DefaultDecompositionCacheDir) when empty, else the path resolved against the
+/// user's directory and created if missing. Throws std::invalid_argument naming it when it is
+/// not a directory and cannot be created.
+std::filesystem::path DecompositionCacheDirFromFlag(const std::string& cache_dir);
 
 }  // namespace packbot::tools

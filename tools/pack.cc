@@ -1,6 +1,5 @@
 // pack: plans a robot-packable packing of an order's items into a box (dissertation Ch. 2).
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +18,8 @@
 #include "robot/kinematics/staubli_tx90.h"
 #include "robot/kinematics/ur5e.h"
 #include "tools/cli_util.h"
+#include "tools/execution_cli.h"
+#include "tools/physics_cli.h"
 
 namespace {
 
@@ -64,9 +65,7 @@ int Run(int argc, char** argv) {
   double contact_scale = StabilityOptions{}.contact_scale;
   bool physics = false, for_execution = false;
   double contact_gap = 0.0, toppling_margin = 0.0;
-  int physics_candidates = 8;
-  std::string physics_unverified = "place";
-  double physics_offset = 0.0;
+  tools::PhysicsFlags physics_flags;
   std::string cup = "strict";
   std::string cache_dir;
   app.add_option("--items", items_path, "items.json of the item library (default: the shipped one)");
@@ -119,17 +118,7 @@ int Run(int argc, char** argv) {
                "physics in the planning loop: drop the best candidates of each step onto the "
                "pile in the Bullet simulator and keep the first that stays put (slower; "
                "decompositions cached in --cache-dir)");
-  app.add_option("--physics-candidates", physics_candidates,
-                 "with --physics: candidates simulated per step")
-      ->capture_default_str();
-  app.add_option("--physics-offset", physics_offset,
-                 "with --physics: also drop each accepted candidate shifted by (+-D, +-D) m in "
-                 "the gripper, and accept it only when all four drops pass (0: off)")
-      ->capture_default_str();
-  app.add_option("--physics-unverified", physics_unverified,
-                 "with --physics: an item no candidate of which passes is placed at once "
-                 "(place), after the others (defer), or never (require)")
-      ->capture_default_str();
+  tools::AddPhysicsFlags(app, &physics_flags, /*with_budget=*/false);
   app.add_option("--cache-dir", cache_dir,
                  "with --physics: convex decomposition cache (default: ~/.cache/packbot/hulls)");
   app.add_flag("--for-execution", for_execution,
@@ -196,23 +185,8 @@ int Run(int argc, char** argv) {
       throw std::invalid_argument("unknown arm '" + arm_name + "'; use tx90, ur5e or none");
     }
     if (physics) {
-      std::filesystem::path dir = DefaultDecompositionCacheDir();
-      if (!cache_dir.empty()) {
-        dir = tools::ResolveUserPath(cache_dir);
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (!std::filesystem::is_directory(dir)) {
-          throw std::invalid_argument("--cache-dir '" + dir.string() + "' cannot be created");
-        }
-      }
-      PhysicsVerifierOptions vo;
-      if (!(physics_offset >= 0.0) || !std::isfinite(physics_offset)) {
-        throw std::invalid_argument("--physics-offset must be a finite distance >= 0 (metres)");
-      }
-      vo.release_offsets_m = DiagonalReleaseOffsets(physics_offset);
-      options.verifier = std::make_shared<PhysicsVerifier>(vo, dir);
-      options.verify_candidates = physics_candidates;
-      options.unverified_policy = UnverifiedPolicyByName(physics_unverified);
+      tools::ApplyPhysicsFlags(physics_flags, /*with_budget=*/false, PhysicsVerifierOptions{},
+                               tools::DecompositionCacheDirFromFlag(cache_dir), &options);
     }
     ValidatePlannerOptions(options);
     const std::string lib_path =

@@ -138,14 +138,7 @@ int Run(int argc, char** argv) {
       if (!execution_flags.cache_dir.empty())
         throw std::invalid_argument("give at most one of --cache-dir and --no-cache");
     } else if (!execution_flags.cache_dir.empty()) {
-      const std::filesystem::path dir = tools::ResolveUserPath(execution_flags.cache_dir);
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (!std::filesystem::is_directory(dir)) {
-        throw std::invalid_argument("--cache-dir '" + dir.string() +
-                                    "' is not a directory and cannot be created");
-      }
-      options.execution.world.decomposition_cache_dir = dir;
+      options.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(execution_flags.cache_dir);
     } else if (options.shape_mode == sim::CollisionShapeMode::kConvexDecomposition) {
       options.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
     }

@@ -34,6 +34,59 @@ std::vector<Placement> InStepOrder(std::vector<Placement> placements) {
 // The camera's noise stream of sensing number k of the order.
 std::uint64_t FrameSeed(std::uint64_t seed, int k) { return seed * 1000003ull + 7919ull * static_cast<std::uint64_t>(k + 1); }
 
+// The closed loop's pile model for a replan: the placed items whose planned top surface the
+// camera still sees where it was planned (each item's top where it is the planned pile's top,
+// `track_fraction` of it within `track_tolerance_m`) stay bodies at their planned poses; what
+// they do not explain becomes the obstacle.
+struct SensedPileModel {
+  std::vector<PriorPlacement> tracked;
+  std::string untracked;  // "a, b" (empty: none)
+  SensedObstacle obstacle;
+};
+
+SensedPileModel ModelSensedPile(const geometry::Heightmap& sensed, const std::vector<Placement>& placed,
+                                const std::map<std::string, const PackItem*>& by_id, const Eigen::Vector3d& size,
+                                double r, const SimCellOptions& options) {
+  std::vector<const geometry::TriangleMesh*> meshes;
+  std::vector<Eigen::Isometry3d> poses;
+  for (const Placement& p : placed) {
+    meshes.push_back(by_id.at(p.item)->mesh.get());
+    poses.push_back(p.T_container_item);
+  }
+  const geometry::Heightmap planned_pile = RenderPileHeightmap(meshes, poses, size, r);
+  SensedPileModel model;
+  std::vector<const geometry::TriangleMesh*> tracked_meshes;
+  std::vector<Eigen::Isometry3d> tracked_poses;
+  const int nx = std::min(sensed.nx(), planned_pile.nx()), ny = std::min(sensed.ny(), planned_pile.ny());
+  for (size_t k = 0; k < placed.size(); ++k) {
+    const geometry::Heightmap alone = RenderPileHeightmap({meshes[k]}, {poses[k]}, size, r);
+    int visible = 0, matching = 0;
+    for (int a = 0; a < nx; ++a) {
+      for (int b = 0; b < ny; ++b) {
+        if (!(alone(a, b) > 0.0f) || alone(a, b) < planned_pile(a, b) - 0.001f) continue;
+        ++visible;
+        if (std::abs(sensed(a, b) - alone(a, b)) <= options.track_tolerance_m) ++matching;
+      }
+    }
+    if (visible > 0 && matching >= options.track_fraction * visible) {
+      model.tracked.push_back({placed[k].item, placed[k].T_container_item, placed[k].T_item_gripper});
+      tracked_meshes.push_back(meshes[k]);
+      tracked_poses.push_back(poses[k]);
+    } else {
+      model.untracked += (model.untracked.empty() ? "" : ", ") + placed[k].item;
+    }
+  }
+  const geometry::Heightmap explained = RenderPileHeightmap(tracked_meshes, tracked_poses, size, r);
+  geometry::Heightmap unexplained = geometry::MakeContainerHeightmap(size.x(), size.y(), r);
+  for (int a = 0; a < std::min(nx, unexplained.nx()); ++a) {
+    for (int b = 0; b < std::min(ny, unexplained.ny()); ++b) {
+      if (sensed(a, b) > explained(a, b) + options.track_tolerance_m) unexplained(a, b) = sensed(a, b);
+    }
+  }
+  model.obstacle = MakeSensedObstacle(unexplained);
+  return model;
+}
+
 }  // namespace
 
 PlannerOptions StrategyPlannerOptions(const SimCellOptions& options) {
@@ -101,48 +154,12 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
       if (dev.replan) {
         ++out.replans;
         t0 = Clock::now();
-        // The planned pile, and each placed item's top where it is the pile's top.
-        std::vector<const geometry::TriangleMesh*> meshes;
-        std::vector<Eigen::Isometry3d> poses;
-        for (const Placement& p : placed) {
-          meshes.push_back(by_id.at(p.item)->mesh.get());
-          poses.push_back(p.T_container_item);
-        }
-        const geometry::Heightmap planned_pile = RenderPileHeightmap(meshes, poses, size, r);
-        std::vector<PriorPlacement> fixed;
-        std::vector<const geometry::TriangleMesh*> tracked_meshes;
-        std::vector<Eigen::Isometry3d> tracked_poses;
+        const SensedPileModel model = ModelSensedPile(sensed, placed, by_id, size, r, options);
+        const std::vector<PriorPlacement>& fixed = model.tracked;
+        const std::string& untracked = model.untracked;
+        const SensedObstacle& obstacle = model.obstacle;
         std::vector<PackItem> replan_items;
-        std::string untracked;
-        const int nx = std::min(sensed.nx(), planned_pile.nx()), ny = std::min(sensed.ny(), planned_pile.ny());
-        for (size_t k = 0; k < placed.size(); ++k) {
-          const geometry::Heightmap alone = RenderPileHeightmap({meshes[k]}, {poses[k]}, size, r);
-          int visible = 0, matching = 0;
-          for (int a = 0; a < nx; ++a) {
-            for (int b = 0; b < ny; ++b) {
-              if (!(alone(a, b) > 0.0f) || alone(a, b) < planned_pile(a, b) - 0.001f) continue;
-              ++visible;
-              if (std::abs(sensed(a, b) - alone(a, b)) <= options.track_tolerance_m) ++matching;
-            }
-          }
-          if (visible > 0 && matching >= options.track_fraction * visible) {
-            fixed.push_back({placed[k].item, placed[k].T_container_item, placed[k].T_item_gripper});
-            tracked_meshes.push_back(meshes[k]);
-            tracked_poses.push_back(poses[k]);
-            replan_items.push_back(*by_id.at(placed[k].item));
-          } else {
-            untracked += (untracked.empty() ? "" : ", ") + placed[k].item;
-          }
-        }
-        // What the tracked items do not explain is an obstacle.
-        const geometry::Heightmap explained = RenderPileHeightmap(tracked_meshes, tracked_poses, size, r);
-        geometry::Heightmap unexplained = geometry::MakeContainerHeightmap(size.x(), size.y(), r);
-        for (int a = 0; a < std::min(nx, unexplained.nx()); ++a) {
-          for (int b = 0; b < std::min(ny, unexplained.ny()); ++b) {
-            if (sensed(a, b) > explained(a, b) + options.track_tolerance_m) unexplained(a, b) = sensed(a, b);
-          }
-        }
-        const SensedObstacle obstacle = MakeSensedObstacle(unexplained);
+        for (const PriorPlacement& f : fixed) replan_items.push_back(*by_id.at(f.item));
         std::vector<PriorPlacement> prior;
         for (const Placement& p : remaining) {
           replan_items.push_back(*by_id.at(p.item));
@@ -184,9 +201,7 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
     const int pick = static_cast<int>(placed.size());
     p.T_offset = DrawGraspOffset(options.error, options.seed, pick);
     if (pick < static_cast<int>(options.injected_shifts_m.size())) {
-      const Eigen::Isometry3d T_item_gripper = p.T_item_gripper.value_or(sim::DefaultGrasp(*item.mesh, p.T_container_item));
-      const Eigen::Matrix3d R_container_gripper = (p.T_container_item * T_item_gripper).linear();
-      p.T_offset = Eigen::Translation3d(R_container_gripper.transpose() * options.injected_shifts_m[pick]) * p.T_offset;
+      p.T_offset = sim::ShiftInGripper(p, options.injected_shifts_m[pick]) * p.T_offset;
     }
     const sim::ItemExecutionResult& result = session.Place(p);
     if (result.guarded_stop) ++out.guarded_stops;

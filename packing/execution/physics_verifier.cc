@@ -105,15 +105,8 @@ sim::ExecutionReport PhysicsVerifier::Simulate(const Eigen::Vector3d& container_
   for (size_t k = 0; k < pile.size(); ++k) placements.push_back(ToSim(pile[k], options_.shape_mode, k));
   placements.push_back(ToSim(next, options_.shape_mode, pile.size()));
   if (!release_offset_m.isZero()) {
-    // T_offset moves the item about the suction tip in gripper axes; the shift is wanted in
-    // container axes.
-    sim::PlacementToExecute& p = placements.back();
-    const Eigen::Isometry3d T_item_gripper =
-        p.T_item_gripper.value_or(sim::DefaultGrasp(p.item.mesh, p.T_container_item));
-    const Eigen::Matrix3d R_container_gripper = (p.T_container_item * T_item_gripper).linear();
-    p.T_offset = Eigen::Translation3d(R_container_gripper.transpose() *
-                                      Eigen::Vector3d(release_offset_m.x(), release_offset_m.y(), 0.0)) *
-                 Eigen::Isometry3d::Identity();
+    placements.back().T_offset =
+        sim::ShiftInGripper(placements.back(), Eigen::Vector3d(release_offset_m.x(), release_offset_m.y(), 0.0));
   }
   // Above the pile's top nothing can touch the held item: start the descent there (plus a
   // margin) when that is lower than approach_height_m, which saves most of the simulated

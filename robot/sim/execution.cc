@@ -50,7 +50,31 @@ std::string Fmt(double value) {
   return out.str();
 }
 
+// Throws std::invalid_argument naming placement i when its poses are not rigid or its name
+// is among `names` (the items before it).
+void CheckPlacementInput(const PlacementToExecute& p, size_t i, const std::set<std::string>& names) {
+  const std::string where = "placements[" + std::to_string(i) + "] ('" + p.item.name + "'): ";
+  if (!IsRigid(p.T_container_item)) {
+    throw std::invalid_argument(where + "T_container_item is not a finite rigid transform");
+  }
+  if (p.T_item_gripper && !IsRigid(*p.T_item_gripper)) {
+    throw std::invalid_argument(where + "T_item_gripper is not a finite rigid transform");
+  }
+  if (!IsRigid(p.T_offset)) {
+    throw std::invalid_argument(where + "T_offset is not a finite rigid transform");
+  }
+  if (names.count(p.item.name)) {
+    throw std::invalid_argument(where + "the item name is used twice; names must be unique");
+  }
+}
+
 }  // namespace
+
+Eigen::Isometry3d ShiftInGripper(const PlacementToExecute& p, const Eigen::Vector3d& shift_container_m) {
+  const Eigen::Isometry3d T_item_gripper = p.T_item_gripper.value_or(DefaultGrasp(p.item.mesh, p.T_container_item));
+  const Eigen::Matrix3d R_container_gripper = (p.T_container_item * T_item_gripper).linear();
+  return Eigen::Translation3d(R_container_gripper.transpose() * shift_container_m) * Eigen::Isometry3d::Identity();
+}
 
 Eigen::Isometry3d DefaultGrasp(const geometry::TriangleMesh& mesh,
                                const Eigen::Isometry3d& T_container_item) {
@@ -75,21 +99,7 @@ struct ExecutionSession::Impl {
 
   Eigen::Vector3d Com(size_t k, const Eigen::Isometry3d& T) const { return T * specs[k].com_mesh_m; }
 
-  void CheckPlacement(const PlacementToExecute& p, size_t i) {
-    const std::string where = "placements[" + std::to_string(i) + "] ('" + p.item.name + "'): ";
-    if (!IsRigid(p.T_container_item)) {
-      throw std::invalid_argument(where + "T_container_item is not a finite rigid transform");
-    }
-    if (p.T_item_gripper && !IsRigid(*p.T_item_gripper)) {
-      throw std::invalid_argument(where + "T_item_gripper is not a finite rigid transform");
-    }
-    if (!IsRigid(p.T_offset)) {
-      throw std::invalid_argument(where + "T_offset is not a finite rigid transform");
-    }
-    if (names.count(p.item.name)) {
-      throw std::invalid_argument(where + "the item name is used twice; names must be unique");
-    }
-  }
+  void CheckPlacement(const PlacementToExecute& p, size_t i) const { CheckPlacementInput(p, i, names); }
 
   ItemId Add(const PlacementToExecute& p, size_t i, const Eigen::Isometry3d& T) {
     ItemId id = -1;
@@ -364,20 +374,10 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
                                 "] (the number of placements)");
   }
   // Every placement is checked before anything is simulated.
-  {
-    std::set<std::string> names;
-    for (size_t i = 0; i < placements.size(); ++i) {
-      const PlacementToExecute& p = placements[i];
-      const std::string where = "placements[" + std::to_string(i) + "] ('" + p.item.name + "'): ";
-      if (!IsRigid(p.T_container_item)) throw std::invalid_argument(where + "T_container_item is not a finite rigid transform");
-      if (p.T_item_gripper && !IsRigid(*p.T_item_gripper)) {
-        throw std::invalid_argument(where + "T_item_gripper is not a finite rigid transform");
-      }
-      if (!IsRigid(p.T_offset)) throw std::invalid_argument(where + "T_offset is not a finite rigid transform");
-      if (!names.insert(p.item.name).second) {
-        throw std::invalid_argument(where + "the item name is used twice; names must be unique");
-      }
-    }
+  std::set<std::string> names;
+  for (size_t i = 0; i < placements.size(); ++i) {
+    CheckPlacementInput(placements[i], i, names);
+    names.insert(placements[i].item.name);
   }
   ExecutionSession session(container_inner_size_m, options);
   session.Preplace(std::vector<PlacementToExecute>(placements.begin(), placements.begin() + preplaced));

@@ -220,6 +220,10 @@ ExecutionReport ExecutePlacements(const Eigen::Vector3d& container_inner_size_m,
                                   const std::vector<PlacementToExecute>& placements,
                                   const ExecutionOptions& options = {}, int preplaced = 0);
 
+/// The grasp offset (PlacementToExecute::T_offset, gripper axes) that moves the item of `p`
+/// by `shift_container_m` in the container frame at its planned pose: a pure translation.
+Eigen::Isometry3d ShiftInGripper(const PlacementToExecute& p, const Eigen::Vector3d& shift_container_m);
+
 /// The default grasp: gripper axes parallel to the container's, tip at the top centre of
 /// the axis-aligned bounding box of `mesh` placed at T_container_item.
 Eigen::Isometry3d DefaultGrasp(const geometry::TriangleMesh& mesh,
