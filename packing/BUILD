@@ -67,6 +67,19 @@ pb_cc_library(
     ],
 )
 
+# Heightmap-only support test that orders the candidates the stability LP sees.
+pb_cc_library(
+    name = "heightmap_support",
+    srcs = ["heightmap_support.cc"],
+    hdrs = ["heightmap_support.h"],
+    visibility = ["//packing:__subpackages__"],
+    deps = [
+        ":candidates",
+        "//geometry:heightmap",
+        "//third_party/eigen",
+    ],
+)
+
 # Vacuum grasps: flat-patch candidates per item, selection at a placement, top-centre mode.
 pb_cc_library(
     name = "grasps",
@@ -145,6 +158,7 @@ pb_cc_library(
         ":candidates",
         ":grasps",
         ":gripper_path",
+        ":heightmap_support",
         ":heuristics",
         ":pack_item",
         ":placement_verifier",

@@ -17,6 +17,7 @@
 #include "geometry/heightmap.h"
 #include "geometry/pose.h"
 #include "geometry/stable_poses.h"
+#include "packing/heightmap_support.h"
 
 namespace packbot::packing {
 
@@ -76,6 +77,8 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (!(o.min_item_clearance_m >= 0.0) || !std::isfinite(o.min_item_clearance_m)) {
     fail("min_item_clearance_m must be finite and >= 0");
   }
+  if (o.failed_first_restarts < 0) fail("failed_first_restarts must be >= 0");
+  if (o.prefer_supported && o.supported_scan_factor < 1) fail("supported_scan_factor must be >= 1");
   if (o.robust_margin_m > 0.0 && o.robust_margin_steps < 1) fail("robust_margin_steps must be >= 1");
   if (!(o.tool_clearance_m >= 0.0)) fail("tool_clearance_m must be >= 0");
   if (!(o.gripper.length_m > 0.0) || !(o.gripper.radius_m > 0.0)) fail("gripper size must be > 0");
@@ -125,6 +128,8 @@ std::string RejectionCounts::Summary() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr const char* kNotAttempted = "not attempted";
+
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
@@ -429,21 +434,50 @@ struct Planner::Impl {
     // `n` candidates are checked (fewer when fewer are left); the others are counted as
     // not checked.
     int not_checked = static_cast<int>(candidates.size()) - n;
-    if (options.min_item_clearance_m > 0.0 && options.constraints == ConstraintLevel::kAll) {
-      // Candidates too close to a taller neighbour are dropped in score order until N
-      // remain (or none is left); they do not use up the N checked.
+    const bool all = options.constraints == ConstraintLevel::kAll;
+    const bool clearance_on = options.min_item_clearance_m > 0.0 && all;
+    const bool support_on = options.prefer_supported && all;
+    if (clearance_on || support_on) {
+      // In score order: candidates too close to a taller neighbour are dropped (they do not
+      // use up the N checked); with prefer_supported, candidates the heightmaps show
+      // unsupported wait behind the supported ones, looked for among the first
+      // supported_scan_factor x N.
       std::sort(order.begin(), order.end(), by_score);
-      ClearanceMeter clearance(pile->map, orientations, options.min_item_clearance_m, false);
-      std::vector<int> kept;
+      std::optional<ClearanceMeter> clearance;
+      if (clearance_on) clearance.emplace(pile->map, orientations, options.min_item_clearance_m, false);
+      HeightmapSupportOptions support;
+      support.push_fraction = options.stability.disturbance_fraction;
+      if (options.stability.contact_gap_m > 0.0) {
+        support.contact_tolerance_m = options.stability.contact_gap_m;
+      } else {
+        support.contact_tolerance_m = 1e-4;
+        support.contact_scale = options.stability.contact_scale;
+      }
+      const long scan_limit = static_cast<long>(options.supported_scan_factor) * n;
+      long scanned = 0;
+      std::vector<int> kept, waiting;
+      int dropped = 0;
       size_t k = 0;
       for (; k < order.size() && static_cast<int>(kept.size()) < n; ++k) {
-        if (clearance(candidates[order[k]]) < options.min_item_clearance_m - 1e-12) {
+        const Candidate& c = candidates[order[k]];
+        if (clearance && (*clearance)(c) < options.min_item_clearance_m - 1e-12) {
           ++counts->too_close;
-        } else {
-          kept.push_back(order[k]);
+          ++dropped;
+          continue;
         }
+        if (support_on) {
+          if (scanned >= scan_limit) break;
+          ++scanned;
+          if (!HeightmapSupported(pile->map, orientations[c.orientation], c, c.T_container_item * item.com_mesh_m,
+                                  support)) {
+            if (static_cast<int>(waiting.size()) < n) waiting.push_back(order[k]);
+            continue;
+          }
+        }
+        kept.push_back(order[k]);
       }
-      not_checked = static_cast<int>(order.size() - k);
+      for (size_t w = 0; w < waiting.size() && static_cast<int>(kept.size()) < n; ++w) kept.push_back(waiting[w]);
+      not_checked = static_cast<int>(order.size()) - dropped - static_cast<int>(kept.size());
       order = std::move(kept);
       n = static_cast<int>(order.size());
     } else {
@@ -720,7 +754,7 @@ struct Planner::Impl {
       plan.unplaced.push_back(
           {items[k].instance_id,
            attempted ? "no feasible placement (" + result.rejections[items[k].instance_id].Summary() + ")"
-                     : "not attempted: an item required earlier in the order could not be placed"});
+                     : std::string(kNotAttempted) + ": an item required earlier in the order could not be placed"});
     }
     result.success = plan.unplaced.empty();
     result.robust_margin_used_m = robust_delta_m;
@@ -752,21 +786,39 @@ struct Planner::Impl {
       throw std::invalid_argument(
           "the physics check does not see a sensed obstacle; plan around one without PlannerOptions::verifier");
     }
-    if (!(options.robust_margin_m > 0.0)) return Run(items, fixed, prior, next, obstacle, 0.0);
-    // Sec. 5.3.3: replan with delta decreasing linearly to 0.
+    // Sec. 5.3.3: replan with delta decreasing linearly to 0 (one run without a margin).
+    const int steps = options.robust_margin_m > 0.0 ? options.robust_margin_steps : 0;
     PlannerResult result;
     double total_s = 0.0, physics_s = 0.0;
-    int physics_calls = 0;
-    for (int k = 0; k <= options.robust_margin_steps; ++k) {
-      const double delta = options.robust_margin_m * (1.0 - static_cast<double>(k) / options.robust_margin_steps);
-      result = Run(items, fixed, prior, next, obstacle, delta);
-      total_s += result.planning_time_s;
-      physics_s += result.times.physics_s;
-      physics_calls += result.times.physics_calls;
+    int physics_calls = 0, restarts = 0;
+    for (int k = 0; k <= steps; ++k) {
+      const double delta = steps == 0 ? 0.0 : options.robust_margin_m * (1.0 - static_cast<double>(k) / steps);
+      std::vector<std::string> first = next;
+      // Items that failed go to the front of the sequence (after `next`) and the plan is
+      // made again, up to failed_first_restarts times per margin.
+      for (int r = 0;; ++r) {
+        result = Run(items, fixed, prior, first, obstacle, delta);
+        total_s += result.planning_time_s;
+        physics_s += result.times.physics_s;
+        physics_calls += result.times.physics_calls;
+        if (result.success || r >= options.failed_first_restarts) break;
+        bool promoted = false;
+        for (const auto& u : result.plan.unplaced) {
+          if (u.reason.rfind(kNotAttempted, 0) == 0) continue;
+          if (std::find(first.begin(), first.end(), u.item) == first.end()) {
+            first.push_back(u.item);
+            promoted = true;
+          }
+        }
+        if (!promoted) break;  // a failed item failed at the front already
+        ++restarts;
+      }
       if (result.success) break;
     }
     result.planning_time_s = total_s;
     result.plan.stats["planning_time_s"] = total_s;
+    if (options.failed_first_restarts > 0) result.plan.stats["restarts"] = restarts;
+    result.restarts = restarts;
     // The physics work of every replan (the other stage times are the returned plan's).
     result.times.physics_s = physics_s;
     result.times.physics_calls = physics_calls;

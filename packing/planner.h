@@ -149,6 +149,22 @@ struct PlannerOptions {
   /// wall slides along it, but one lowered flush against a neighbour that cannot give way
   /// (pinned by a wall or other items) scrapes it and trips the guarded move. 0: off.
   double min_item_clearance_m = 0.0;
+  /// With ConstraintLevel::kAll: the N candidates checked are the best-ranked ones that the
+  /// heightmaps show supported from below (heightmap_support.h, with the stability
+  /// options' push fraction and contact gap or scale), looked for among the best
+  /// `supported_scan_factor` x N candidates; when fewer are found, the best-ranked
+  /// unsupported ones fill the N, after the supported ones. A pure re-ordering: every
+  /// candidate still passes all checks (the friction-cone LP decides stability). Without it,
+  /// the N best-ranked candidates of a round item are often N shifts of one flat spot where
+  /// it rolls, and the item fails with a million candidates never checked.
+  bool prefer_supported = false;
+  /// When a plan fails, the items that could not be placed move to the front of the
+  /// sequence (after OfflinePack's `next` items, in the order they failed) and the plan is
+  /// made again, at most this many times (per robust margin of the fall-back): a plate or
+  /// a long marker sequenced late by volume often has no room left, but fits first. 0: the
+  /// dissertation's single pass.
+  int failed_first_restarts = 0;
+  int supported_scan_factor = 20;
   /// Physics in the loop (placement_verifier.h), with ConstraintLevel::kAll: when set, the
   /// best `verify_candidates` candidates of a step (per orientation set searched: the
   /// planar-stable set, then each set of the 5D fallback) that pass every static check are
@@ -222,6 +238,8 @@ struct PlannerResult {
   std::map<std::string, RejectionCounts> rejections;
   /// Items placed by the 5D fallback.
   int fallback_items = 0;
+  /// Replans with failed items moved to the front (PlannerOptions::failed_first_restarts).
+  int restarts = 0;
   /// Robust margin delta used by the returned plan (m).
   double robust_margin_used_m = 0.0;
   StageTimes times;

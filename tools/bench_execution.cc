@@ -127,6 +127,8 @@ int Run(int argc, char** argv) {
   std::string cup = "strict";
   tools::PhysicsFlags physics_flags;
   double min_clearance = 0.0;
+  bool prefer_supported = false;
+  int restarts = 0;
   double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
@@ -166,6 +168,13 @@ int Run(int argc, char** argv) {
   app.add_flag("--physics", physics,
                "all constraints: physics in the planning loop (PlannerOptions::verifier)");
   tools::AddPhysicsFlags(app, &physics_flags, /*with_budget=*/true);
+  app.add_flag("--prefer-supported", prefer_supported,
+               "all constraints: the N candidates checked are the best the heightmaps show supported "
+               "from below (PlannerOptions::prefer_supported)");
+  app.add_option("--restarts", restarts,
+                 "all constraints: replans with the items that failed moved to the front "
+                 "(PlannerOptions::failed_first_restarts)")
+      ->capture_default_str();
   app.add_option("--min-clearance", min_clearance,
                  "all constraints: reject candidates closer than this (m) to a taller neighbour "
                  "(PlannerOptions::min_item_clearance_m; walls do not count; 0: off)")
@@ -267,6 +276,8 @@ int Run(int argc, char** argv) {
     all.robust_margin_weight = robust_weight;
     all.robust_margin_steps = robust_steps;
     all.min_item_clearance_m = min_clearance;
+    all.prefer_supported = prefer_supported;
+    all.failed_first_restarts = restarts;
     ValidatePlannerOptions(non_overlap);
     ValidatePlannerOptions(all);
     if (only.empty() || only == "non-overlap")
@@ -401,12 +412,12 @@ int Run(int argc, char** argv) {
       max_faces > 0 ? (", items of at most " + std::to_string(max_faces) + " faces").c_str() : "");
   std::printf(
       "all constraints: stability contacts %s, push %g x weight, toppling margin %g mm, robust margin %g mm "
-      "(C %g, %d replan steps), clearance to neighbours %g mm, physics in the loop %s; sim friction %g, rolling "
+      "(C %g, %d replan steps), clearance to neighbours %g mm, supported candidates first %s, failed-first restarts %d, physics in the loop %s; sim friction %g, rolling "
       "%g, damping %g/%g\n",
       contact_gap > 0 ? ("within a " + std::to_string(contact_gap * 1e3).substr(0, 5) + " mm gap").c_str()
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps, min_clearance * 1e3,
-      physics ? ("on (" + std::to_string(physics_flags.candidates) + " candidates per step, " +
+      prefer_supported ? "on" : "off", restarts, physics ? ("on (" + std::to_string(physics_flags.candidates) + " candidates per step, " +
                  std::to_string(physics_flags.budget) + " per item, unverified: " + physics_flags.unverified +
                  ", offsets " + std::to_string(physics_flags.offset_m * 1e3).substr(0, 4) + " mm)")
                     .c_str()

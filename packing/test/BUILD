@@ -43,6 +43,16 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "heightmap_support_test",
+    srcs = ["heightmap_support_test.cc"],
+    deps = [
+        "//geometry:heightmap",
+        "//geometry:primitives",
+        "//packing:heightmap_support",
+    ],
+)
+
+pb_cc_test(
     name = "grasps_test",
     srcs = ["grasps_test.cc"],
     deps = [
@@ -84,6 +94,7 @@ pb_cc_test(
         "//tests/data:item_library",
     ],
     deps = [
+        "//geometry:pose",
         "//geometry:primitives",
         "//packing:pack_item",
         "//packing:plan_checker",

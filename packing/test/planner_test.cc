@@ -6,6 +6,7 @@
 #include <numbers>
 #include <set>
 
+#include "geometry/pose.h"
 #include "geometry/primitives.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
@@ -144,6 +145,38 @@ TEST(Planner, StabilityRejectsAPlateOnABall) {
   const PlannerResult t = Planner(box, loose).Pack(items);
   ASSERT_TRUE(t.success);
   EXPECT_GT(t.plan.placements[1].T_container_item.translation().z(), 0.05);  // on the ball
+}
+
+TEST(Planner, FailedItemsFirstRestartFindsThePlateOnTheFloor) {
+  // The ball goes first by volume and the plate then has nowhere stable to go; with the
+  // plate moved to the front it lies on the floor and the ball on it.
+  const std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.03, 32, 16), 0.1),
+                                       MakePackItem("plate", geometry::MakeBox({0.10, 0.10, 0.01}), 0.2)};
+  PlannerOptions o = Fast();
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.fallback = false;
+  o.stability.container_friction = 0.0;
+  const ContainerSpec box = Box("b", {0.12, 0.12, 0.2});
+  ASSERT_FALSE(Planner(box, o).Pack(items).success);
+  o.failed_first_restarts = 2;
+  const Planner planner(box, o);
+  const PlannerResult r = planner.Pack(items);
+  ASSERT_TRUE(r.success) << r.plan.unplaced[0].reason;
+  EXPECT_EQ(r.restarts, 1);
+  EXPECT_EQ(r.plan.stats.at("restarts"), 1.0);
+  EXPECT_EQ(r.plan.placements[0].item, "plate");
+  ExpectValid(r, items, o, planner);
+  // An item that fails at the front too ends the restarts.
+  std::vector<PackItem> hopeless = items;
+  hopeless.push_back(MakePackItem("big", geometry::MakeBox({0.5, 0.1, 0.1}), 0.3));
+  const PlannerResult h = planner.Pack(hopeless);
+  EXPECT_FALSE(h.success);
+  EXPECT_LE(h.restarts, 2);
+  bool big_unplaced = false;
+  for (const auto& u : h.plan.unplaced) big_unplaced |= u.item == "big";
+  EXPECT_TRUE(big_unplaced);
+  o.failed_first_restarts = -1;
+  EXPECT_THROW(Planner(box, o), std::invalid_argument);
 }
 
 // A square frame of four bars, `side_m` across, lying in the xy plane.
@@ -293,6 +326,51 @@ TEST(Planner, MinItemClearanceKeepsItemsOffTheirNeighboursButNotOffTheWalls) {
   EXPECT_FALSE(tight.success);
   o.min_item_clearance_m = -0.001;
   EXPECT_THROW(Planner(low, o), std::invalid_argument);
+}
+
+TEST(Planner, PreferSupportedFindsThePocketBeyondTheCandidatesChecked) {
+  // Slabs 1 cm high cover the floor but for a 2 cm square hole; a 4 cm ball pushed with
+  // a quarter of its weight only stays in the hole. The flat slab tops rank first (lower),
+  // so with one candidate checked the planner only finds the hole when it looks for
+  // supported candidates first.
+  auto slab = [](const std::string& id, double x0, double x1, double y0, double y1) {
+    return std::make_pair(MakePackItem(id, geometry::MakeBox({x1 - x0, y1 - y0, 0.01}), 0.5),
+                          geometry::MakePose(Eigen::Matrix3d::Identity(),
+                                             Vector3d((x0 + x1) / 2, (y0 + y1) / 2, 0.005)));
+  };
+  // The hole's edges lie 0.1 mm inside grid cells 70 and 80 (2 mm cells), so the heightmap
+  // sees the hole 2 cm wide, as the solids are to a tenth of a millimetre.
+  const double a = 0.1399, b = 0.1601;
+  const std::vector<std::pair<PackItem, Eigen::Isometry3d>> slabs = {
+      slab("s0", 0.0, a, 0.0, 0.2), slab("s1", b, 0.2, 0.0, 0.2), slab("s2", a, b, 0.0, a), slab("s3", a, b, b, 0.2)};
+  std::vector<PackItem> items;
+  std::vector<PriorPlacement> fixed;
+  for (const auto& [item, T] : slabs) {
+    items.push_back(item);
+    fixed.push_back({item.instance_id, T, std::nullopt});
+  }
+  items.push_back(MakePackItem("ball", geometry::MakeSphere(0.02, 32, 16), 0.05));
+  PlannerOptions o = Fast();
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.fallback = false;
+  o.max_checked_candidates = 1;
+  o.stability.contact_scale = 1.005;
+  o.stability.disturbance_fraction = 0.25;
+  const ContainerSpec box = Box("b", {0.2, 0.2, 0.1});
+  const PlannerResult plain = Planner(box, o).OfflinePack(items, fixed, {}, {});
+  EXPECT_FALSE(plain.success);
+  EXPECT_EQ(plain.rejections.at("ball").unstable, 1);
+  o.prefer_supported = true;
+  o.supported_scan_factor = 2000;  // the hole ranks after all slab-top candidates
+  const Planner planner(box, o);
+  const PlannerResult pocket = planner.OfflinePack(items, fixed, {}, {});
+  ASSERT_TRUE(pocket.success) << pocket.plan.unplaced[0].reason;
+  const Vector3d c = pocket.plan.placements.back().T_container_item.translation();
+  EXPECT_NEAR(c.x(), 0.15, 0.006);
+  EXPECT_NEAR(c.y(), 0.15, 0.006);
+  EXPECT_LT(c.z(), 0.029);  // sunk into the hole (0.03 on a slab)
+  o.supported_scan_factor = 0;
+  EXPECT_THROW(Planner(box, o), std::invalid_argument);
 }
 
 TEST(Planner, ContainerOptimisationPicksTheCheapestBoxThatWorks) {
