@@ -43,10 +43,12 @@ and scale sees the same draws for the same pick. V3/V4 sense the box with a simu
 overhead depth camera before every placement, replan when the next item's footprint collides
 with the sensed pile on more than 20 % of it, and push items protruding over a wall back.
 
-Printed per strategy and scale: success by the seed's criterion (no loading collision,
-everything inside the box) and by ours (also every item within 2 cm / 0.3 rad of the plan it
-was placed by), of all orders (an order without a plan, or whose run threw, is a failure);
-guarded stops, pushes and replans per order; replan time; failure causes.
+Printed per strategy and scale, of all orders (an order without a plan, or whose run threw,
+is a failure), by three criteria: the seed's for the cell (Secs. 5.4.4-5.4.5: every item
+inside the box at the end; a 20 N guarded stop, the seed's "max force exceeded", is counted
+per order but is no failure by itself), Table 2.3's (also no loading collision) and ours
+(also every item within 2 cm / 0.3 rad of the plan it was placed by); guarded stops, pushes
+and replans per order; replan time; failure causes. The --png plot is the cell's criterion.
 
   bench_robustness --orders 20 --threads 2                 Fig. 5.7 table
   bench_robustness --items 5 --scales 1 --png fig57.png    Table 5.2 analogue and a plot
@@ -203,6 +205,7 @@ int Run(int argc, char** argv) {
                  : !outcome.planned        ? "no plan"
                  : outcome.report.success  ? "SUCCESS"
                  : outcome.report.seed_success ? "SEED-OK"
+                 : outcome.report.contained_success ? "CONTAINED"
                                                : "FAILED",
                  outcome.replans || outcome.pushes
                      ? (" (" + std::to_string(outcome.replans) + " replans, " + std::to_string(outcome.pushes) + " pushes)").c_str()
@@ -218,16 +221,24 @@ int Run(int argc, char** argv) {
               "(1.02 cm, 0.41 rad) RMS\n",
               n, items_per_order, container.id.c_str(), static_cast<unsigned long long>(seed), contact_scale,
               disturbance, min_clearance * 1e3);
-  std::printf("success of all orders, seed's criterion (ours in brackets):\n%-6s", "scale");
-  for (double s : scales) std::printf(" %15.0f%%", 100 * s);
-  std::printf("\n");
-  for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
-    std::printf("%-6s", CellStrategyName(variants[v]));
-    for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
-      const RobustnessTally& t = tallies[{v, s}];
-      std::printf("   %5.1f (%5.1f)", t.Pct(t.seed_success), t.Pct(t.success));
-    }
+  // One table per criterion, each of all orders.
+  const std::array<std::pair<const char*, int RobustnessTally::*>, 3> criteria{{
+      {"the cell's criterion (Fig. 5.7, Table 5.2: every item inside the box at the end)",
+       &RobustnessTally::contained_success},
+      {"Table 2.3's criterion (also no loading collision)", &RobustnessTally::seed_success},
+      {"ours (also every item within 2 cm / 0.3 rad of the plan it was placed by)", &RobustnessTally::success}}};
+  for (const auto& [title, field] : criteria) {
+    std::printf("success %% of all orders, %s:\n%-6s", title, "scale");
+    for (double s : scales) std::printf(" %7.0f%%", 100 * s);
     std::printf("\n");
+    for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
+      std::printf("%-6s", CellStrategyName(variants[v]));
+      for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
+        const RobustnessTally& t = tallies[{v, s}];
+        std::printf("   %5.1f", t.Pct(t.*field));
+      }
+      std::printf("\n");
+    }
   }
   std::printf("(seed: all strategies just under 98 %% at 0 %%; V4 94.5 %% at 200 %%)\n");
   std::printf("per cell: plans, guarded stops / pushes / replans (failed) per order, replan s mean / max, "
@@ -252,7 +263,7 @@ int Run(int argc, char** argv) {
       p.rgb = colours[static_cast<int>(variants[v])];
       for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
         p.x.push_back(scales[s]);
-        p.y.push_back(tallies[{v, s}].Pct(tallies[{v, s}].seed_success));
+        p.y.push_back(tallies[{v, s}].Pct(tallies[{v, s}].contained_success));
       }
       series.push_back(p);
     }
@@ -261,7 +272,7 @@ int Run(int argc, char** argv) {
     po.x_max = std::max(2.0, *std::max_element(scales.begin(), scales.end()));
     try {
       geometry::WritePng(RenderLinePlot(series, po), tools::ResolveUserPath(png));
-      std::printf("plot: %s (x: error scale 0-%g, ticks 0.5; y: success %% by the seed's criterion 0-100, ticks "
+      std::printf("plot: %s (x: error scale 0-%g, ticks 0.5; y: success %% by the cell's criterion 0-100, ticks "
                   "10; V1 red, V2 blue, V3 green, V4 black)\n",
                   png.c_str(), po.x_max);
     } catch (const std::exception& e) {

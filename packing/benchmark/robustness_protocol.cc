@@ -20,6 +20,7 @@ void AddOutcome(RobustnessTally* t, const SimCellOutcome& o) {
   ++t->planned;
   t->success += o.report.success;
   t->seed_success += o.report.seed_success;
+  t->contained_success += o.report.contained_success;
   t->guarded_stops += o.guarded_stops;
   t->pushes += o.pushes;
   t->replans += o.replans;

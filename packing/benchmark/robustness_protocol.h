@@ -14,10 +14,12 @@ namespace packbot::packing {
 struct RobustnessTally {
   int orders = 0;
   int planned = 0;
-  /// Our criterion (every item within 2 cm / 0.3 rad of the plan it was placed by) and the
-  /// seed's (no loading collision, everything inside the box).
+  /// Our criterion (every item within 2 cm / 0.3 rad of the plan it was placed by), the
+  /// seed's of Ch. 2 (no loading collision, everything inside the box) and of Ch. 5.
   int success = 0;
   int seed_success = 0;
+  /// The seed's cell criterion (Ch. 5): everything inside the box at the end.
+  int contained_success = 0;
   /// Runs that threw (planning or simulation): failures, with their messages.
   int errors = 0;
   std::vector<std::string> error_messages;

@@ -359,6 +359,8 @@ ExecutionReport ExecutionSession::Finish() const {
   report.seed_success = std::all_of(report.items.begin(), report.items.end(), [](const ItemExecutionResult& r) {
     return r.loading_collisions.empty() && r.contained_after_placement && r.contained_at_end;
   });
+  report.contained_success = std::all_of(report.items.begin(), report.items.end(),
+                                         [](const ItemExecutionResult& r) { return r.contained_at_end; });
   report.simulated_time_s = w.world.time_s();
   report.num_steps = w.world.num_steps();
   return report;

@@ -146,6 +146,10 @@ struct ExecutionReport {
   /// The seed's criterion (Sec. 2.5.4): no loading collision and every item inside the
   /// container after its placement and at the end, wherever in the box it settled.
   bool seed_success = false;
+  /// The seed's packing-cell criterion (Ch. 5, Secs. 5.4.4-5.4.5): every item inside the
+  /// container at the end. A loading collision or a guarded stop (the 20 N "smash" the
+  /// seed counts per order) is not by itself a failure.
+  bool contained_success = false;
   std::vector<ItemExecutionResult> items;
   /// One sentence per failure, naming the item.
   std::vector<std::string> failures;

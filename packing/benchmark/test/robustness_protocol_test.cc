@@ -10,6 +10,7 @@ SimCellOutcome Executed(bool ours, bool seed, int replans, double replan_s) {
   o.planned = true;
   o.report.success = ours;
   o.report.seed_success = seed;
+  o.report.contained_success = true;
   robot::sim::ItemExecutionResult item;
   item.name = "mug";
   item.placed_ok = item.ok_at_end = ours;
@@ -37,6 +38,7 @@ TEST(RobustnessProtocol, EveryOrderCountsAndErrorsAreFailures) {
   EXPECT_EQ(t.success, 1);
   EXPECT_EQ(t.seed_success, 1);
   EXPECT_DOUBLE_EQ(t.Pct(t.seed_success), 25.0) << "of every order attempted";
+  EXPECT_EQ(t.contained_success, 2) << "a loading collision is no failure by the cell's criterion";
   EXPECT_EQ(t.errors, 1);
   ASSERT_EQ(t.error_messages.size(), 1u);
   EXPECT_EQ(t.loading_collision, 1);

@@ -170,16 +170,19 @@ TEST(ExecutionTest, SeedCriterionIgnoresWhereAContainedItemSettled) {
                          At(centre.x(), centre.y(), centre.z()))});
   EXPECT_FALSE(rolled.success);
   EXPECT_TRUE(rolled.seed_success) << ::testing::PrintToString(rolled.failures);
-  // A loading collision fails both criteria.
+  EXPECT_TRUE(rolled.contained_success);
+  // A loading collision fails both criteria, not the cell's (everything ends in the box).
   const ExecutionReport collided = ExecutePlacements(
       kContainer, {BoxOnFloor("big", {0.12, 0.12, 0.12}, 0.15, 0.15, 0.5),
                    BoxOnFloor("small", {0.05, 0.05, 0.05}, 0.15, 0.15, 0.1)});
   EXPECT_FALSE(collided.success);
   EXPECT_FALSE(collided.seed_success);
-  // Sticking out of the box fails both.
+  EXPECT_TRUE(collided.contained_success) << ::testing::PrintToString(collided.failures);
+  // Sticking out of the box fails all three.
   const ExecutionReport outside =
       ExecutePlacements(kContainer, {BoxOnFloor("tall", {0.05, 0.05, 0.35}, 0.15, 0.15)});
   EXPECT_FALSE(outside.seed_success);
+  EXPECT_FALSE(outside.contained_success);
 }
 
 TEST(ExecutionTest, PreplacedPileStartsAtRestAndOnlyLaterItemsAreLoaded) {
