@@ -133,6 +133,10 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
   // Replans see an obstacle, which the physics check cannot: they plan without it.
   PlannerOptions replan_options = plan_options;
   replan_options.verifier = nullptr;
+  if (!options.replan_fallback) {
+    replan_options.fallback = false;
+    replan_options.failed_first_restarts = 0;
+  }
   std::optional<Planner> replanner;
 
   sim::ExecutionSession session(size, options.execution);

@@ -51,6 +51,10 @@ struct SimCellOptions {
   /// planned top surface is within `track_tolerance_m` of the sensed heightmap.
   double track_fraction = 0.8;
   double track_tolerance_m = 0.01;
+  /// Whether a replan may use the planner's 5D fallback and failed-first restarts (the
+  /// first plan uses what `planner` says). Off by default: a replan that needs them can take
+  /// a minute, the robot waits, and when it fails the old plan goes on anyway.
+  bool replan_fallback = false;
   /// At most this many pushes after one placement.
   int max_pushes_per_step = 2;
   /// For experiments and tests: the k-th pick's item is additionally shifted by
