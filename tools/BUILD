@@ -150,6 +150,7 @@ pb_cc_binary(
         "//tests/data:items/items.json",
     ],
     deps = [
+        "//packing/benchmark:parallel_for",
         ":cli_util",
         "//packing:pack_item",
         "//packing:plan_checker",
@@ -270,6 +271,7 @@ pb_cc_binary(
         "//tests/data:items/items.json",
     ],
     deps = [
+        "//packing/benchmark:parallel_for",
         ":cli_util",
         "//nondeterministic:ndop",
         "//nondeterministic:qop",
@@ -294,6 +296,8 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//packing/benchmark:parallel_for",
+        "//packing/benchmark:robustness_study",
         ":cli_util",
         ":execution_cli",
         "//geometry:image_io",

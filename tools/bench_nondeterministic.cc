@@ -19,6 +19,7 @@
 #include "nondeterministic/ndop.h"
 #include "nondeterministic/qop.h"
 #include "nondeterministic/solver_settings.h"
+#include "packing/benchmark/parallel_for.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
@@ -164,7 +165,7 @@ std::vector<ItemSet> VerifiedSets(const packing::ItemLibrary& library, packing::
   for (int batch = 0; static_cast<int>(out.size()) < count && drawn < static_cast<int>(ids.size()); ++batch) {
     const int need = std::min(count - static_cast<int>(out.size()), static_cast<int>(ids.size()) - drawn);
     std::vector<std::optional<ItemSet>> fresh(need);
-    tools::ParallelFor(need, threads, [&](int k) {
+    packing::ParallelFor(need, threads, [&](int k) {
       ItemSet set;
       set.items = packing::LoadOrder(library, ids[drawn + k]);
       const auto choice = packing::PackSmallestContainer(set.items, arc, options);
@@ -397,7 +398,7 @@ int Run(int argc, char** argv) {
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
-      tools::ParallelFor(static_cast<int>(list.size()), threads,
+      packing::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunNdop(list[k], arc, options, NdopOptions{}, cap_s); });
       PrintRow(r.label, row, r.seed31);
       if (verbose) PrintFailures(row, list);
@@ -417,7 +418,7 @@ int Run(int argc, char** argv) {
       const auto& list = sets_for(r);
       Row row;
       row.outcomes.resize(list.size());
-      tools::ParallelFor(static_cast<int>(list.size()), threads,
+      packing::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunQop(list[k], largest, options, cap_s, !qop_no_merge); });
       PrintRow(r.label, row, r.seed32);
       int solved = 0, nodes = 0, most = 0, merged = 0;
@@ -446,7 +447,7 @@ int Run(int argc, char** argv) {
       nd.use_classes = classes;
       Row row;
       row.outcomes.resize(list.size());
-      tools::ParallelFor(static_cast<int>(list.size()), threads,
+      packing::ParallelFor(static_cast<int>(list.size()), threads,
                   [&](int k) { row.outcomes[k] = RunNdop(list[k], {list[k].offline_box}, options, nd, cap_s); });
       std::printf("  %-24s oracle calls mean %6.2f max %4d  success %5.1f%%  time mean %7.2f s   [seed %s]%s\n",
                   classes ? "with equivalence classes" : "without (distinct items)", row.MeanCalls(), row.MaxCalls(),
@@ -468,7 +469,7 @@ int Run(int argc, char** argv) {
         nd.buffer_size = k;
         Row row;
         row.outcomes.resize(list.size());
-        tools::ParallelFor(static_cast<int>(list.size()), threads,
+        packing::ParallelFor(static_cast<int>(list.size()), threads,
                     [&](int j) { row.outcomes[j] = RunNdop(list[j], {list[j].offline_box}, options, nd, cap_s); });
         std::printf("  %2s items, k = %d: oracle calls mean %6.2f max %4d  success %5.1f%%  time mean %7.2f s%s\n",
                     r.label, k, row.MeanCalls(), row.MaxCalls(), row.Success(), row.MeanTime(),

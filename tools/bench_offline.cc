@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "packing/benchmark/parallel_for.h"
 #include "packing/benchmark/independent_check.h"
 #include "packing/gls/gls.h"
 #include "packing/items/container_catalog.h"
@@ -283,7 +284,7 @@ int Run(int argc, char** argv) {
       drawn += need;
       std::vector<std::map<Heuristic, Outcome>> results(fresh.size());
       std::vector<std::vector<PackItem>> loaded(fresh.size());
-      tools::ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
+      packing::ParallelFor(static_cast<int>(fresh.size()), threads, [&](int k) {
         loaded[k] = LoadOrder(library, fresh[k]);
         double volume = 0;
         for (const auto& item : loaded[k]) volume += item.volume_m3;
@@ -331,7 +332,7 @@ int Run(int argc, char** argv) {
       std::map<Heuristic, Row> all;
       for (Heuristic h : heuristics) {
         std::vector<Outcome> out(n);
-        tools::ParallelFor(n, threads, [&](int k) {
+        packing::ParallelFor(n, threads, [&](int k) {
           out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability));
         });
         for (const auto& o : out) all[h].Add(o);
@@ -339,7 +340,7 @@ int Run(int argc, char** argv) {
       Row gls;
       if (!no_gls) {
         std::vector<Outcome> out(n);
-        tools::ParallelFor(n, threads, [&](int k) {
+        packing::ParallelFor(n, threads, [&](int k) {
           GlsOptions g;
           g.restarts = gls_restarts;
           g.time_cap_per_restart_s = gls_cap_s;
@@ -417,7 +418,7 @@ int Run(int argc, char** argv) {
       std::printf("\nTable 2.2: HM, all constraints, ours [seed]\n");
       for (const auto& c : configs) {
         std::vector<Outcome> out(n);
-        tools::ParallelFor(n, threads, [&](int k) {
+        packing::ParallelFor(n, threads, [&](int k) {
           PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability);
           o.orientations.yaw_step_rad = c.dr;
           o.fallback_step_rad = c.dr;
@@ -448,7 +449,7 @@ int Run(int argc, char** argv) {
     });
     const auto ids = SampleItemsets(library, sample, small_orders, seed + 1000);
     std::vector<char> verified(ids.size(), 0);
-    tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
+    packing::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
       try {
         const auto items = LoadOrder(library, ids[k]);
         for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
@@ -474,7 +475,7 @@ int Run(int argc, char** argv) {
       std::vector<std::string> errors(ids.size());
       PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches, all_stability);
       options.cup.compliant = compliant_cup;
-      tools::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
+      packing::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
         out[k].container = "none";
         const auto t0 = Clock::now();
         try {

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "geometry/image_io.h"
+#include "packing/benchmark/parallel_for.h"
 #include "packing/benchmark/line_plot.h"
 #include "packing/benchmark/robustness_protocol.h"
+#include "packing/benchmark/robustness_study.h"
 #include "packing/cell/sim_cell.h"
 #include "packing/execution/plan_execution.h"
 #include "packing/items/container_catalog.h"
@@ -145,89 +147,35 @@ int Run(int argc, char** argv) {
     return 2;
   }
 
-  // Plans: per order, one without and one with the robust margin (shared by V1/V3, V2/V4).
   const int n = static_cast<int>(sampled.size());
-  std::vector<std::vector<PackItem>> items(n);
-  std::vector<PlannerResult> plain(n), robust(n);
-  std::vector<std::string> plan_errors(n);
-  std::mutex log;
+  RobustnessStudyOptions study;
+  study.variants = variants;
+  study.scales = scales;
+  study.base = base;
+  study.seed = seed;
+  study.threads = threads;
   const auto t_start = Clock::now();
-  bool need_plain = false, need_robust = false;
-  for (CellStrategy v : variants) (IsRobust(v) ? need_robust : need_plain) = true;
-  tools::ParallelFor(n, threads, [&](int k) {
-    try {
-      items[k] = LoadOrder(library, sampled[k]);
-      SimCellOptions o = base;
-      if (need_plain) {
-        o.strategy = CellStrategy::kV1OpenLoop;
-        plain[k] = Planner(container, StrategyPlannerOptions(o)).Pack(items[k]);
-      }
-      if (need_robust) {
-        o.strategy = CellStrategy::kV2Robust;
-        robust[k] = Planner(container, StrategyPlannerOptions(o)).Pack(items[k]);
-      }
-    } catch (const std::exception& e) {
-      plan_errors[k] = std::string("planning: ") + e.what();
-    }
-    std::lock_guard<std::mutex> lock(log);
-    std::fprintf(stderr, "[%6.1f s] order %3d planned: %s / %s\n",
-                 std::chrono::duration<double>(Clock::now() - t_start).count(), k,
-                 need_plain ? (plain[k].success ? "plan" : "no plan") : "-",
-                 need_robust ? (robust[k].success ? "robust plan" : "no robust plan") : "-");
-  });
-
-  struct Job {
-    int order, variant, scale;
-  };
-  std::vector<Job> jobs;
-  for (int k = 0; k < n; ++k) {
-    for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
-      for (int s = 0; s < static_cast<int>(scales.size()); ++s) jobs.push_back({k, v, s});
-    }
-  }
-  std::map<std::pair<int, int>, RobustnessTally> tallies;
-  int done = 0;
-  tools::ParallelFor(static_cast<int>(jobs.size()), threads, [&](int j) {
-    const Job job = jobs[j];
-    const CellStrategy strategy = variants[job.variant];
-    SimCellOptions o = base;
-    o.strategy = strategy;
-    o.error.scale = scales[job.scale];
-    o.seed = seed * 1000 + static_cast<std::uint64_t>(job.order);
-    SimCellOutcome outcome;
-    std::string error = plan_errors[job.order];
-    if (error.empty()) {
-      try {
-        outcome = RunSimCell(items[job.order], container, o, IsRobust(strategy) ? &robust[job.order] : &plain[job.order]);
-      } catch (const std::exception& e) {
-        error = std::string("execution: ") + e.what();
-      }
-    }
-    std::lock_guard<std::mutex> lock(log);
-    RobustnessTally& t = tallies[{job.variant, job.scale}];
-    if (error.empty()) {
-      AddOutcome(&t, outcome);
-    } else {
-      AddError(&t, error);
-    }
-    ++done;
-    std::fprintf(stderr, "[%6.1f s %4d/%zu] order %3d %s x%.2f: %s%s\n",
-                 std::chrono::duration<double>(Clock::now() - t_start).count(), done, jobs.size(), job.order,
-                 CellStrategyName(strategy), scales[job.scale],
-                 !error.empty()            ? ("error: " + error).c_str()
-                 : !outcome.planned        ? "no plan"
-                 : outcome.report.success  ? "SUCCESS"
-                 : outcome.report.seed_success ? "SEED-OK"
-                 : outcome.report.contained_success ? "CONTAINED"
-                                               : "FAILED",
-                 outcome.replans || outcome.pushes
-                     ? (" (" + std::to_string(outcome.replans) + " replans, " + std::to_string(outcome.pushes) + " pushes)").c_str()
-                     : "");
-    if (verbose) {
-      for (const auto& e : outcome.events) std::fprintf(stderr, "    step %d: %s\n", e.step, e.what.c_str());
-      for (const auto& f : outcome.report.failures) std::fprintf(stderr, "    %s\n", f.c_str());
-    }
-  });
+  const RobustnessStudyResult result = RunRobustnessStudy(
+      n, [&](int k) { return LoadOrder(library, sampled[k]); }, container, study, [&](const StudyProgress& p) {
+        const SimCellOutcome* o = p.outcome;
+        std::fprintf(stderr, "[%6.1f s %4d/%d] order %3d %s x%.2f: %s%s\n",
+                     std::chrono::duration<double>(Clock::now() - t_start).count(), p.done, p.total, p.order,
+                     CellStrategyName(p.strategy), p.scale,
+                     !o                              ? ("error: " + p.error).c_str()
+                     : !o->planned                   ? "no plan"
+                     : o->report.success             ? "SUCCESS"
+                     : o->report.seed_success        ? "SEED-OK"
+                     : o->report.contained_success   ? "CONTAINED"
+                                                     : "FAILED",
+                     o && (o->replans || o->pushes)
+                         ? (" (" + std::to_string(o->replans) + " replans, " + std::to_string(o->pushes) + " pushes)").c_str()
+                         : "");
+        if (verbose && o) {
+          for (const auto& e : o->events) std::fprintf(stderr, "    step %d: %s\n", e.step, e.what.c_str());
+          for (const auto& f : o->report.failures) std::fprintf(stderr, "    %s\n", f.c_str());
+        }
+      });
+  auto tally = [&](int v, int s) -> const RobustnessTally& { return result.tallies[v][s]; };
 
   std::printf("Fig. 5.7: %d orders of %d items in '%s' (seed %llu), top-centre grasps, all constraints "
               "(contacts at scale %g, push %g, clearance to neighbours %g mm, supported first %s, %d restarts; "
@@ -248,7 +196,7 @@ int Run(int argc, char** argv) {
     for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
       std::printf("%-6s", CellStrategyName(variants[v]));
       for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
-        const RobustnessTally& t = tallies[{v, s}];
+        const RobustnessTally& t = tally(v, s);
         std::printf("   %5.1f", t.Pct(t.*field));
       }
       std::printf("\n");
@@ -259,7 +207,7 @@ int Run(int argc, char** argv) {
               "failure causes (loading collision, item shifted, pile shifted, not contained), errors\n");
   for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
     for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
-      const RobustnessTally& t = tallies[{v, s}];
+      const RobustnessTally& t = tally(v, s);
       std::printf("  %s x%.2f: %d/%d planned, %.2f / %.2f / %.2f (%ld), %.3f / %.3f s, causes %d %d %d %d, errors %d\n",
                   CellStrategyName(variants[v]), scales[s], t.planned, t.orders, t.PerOrder(t.guarded_stops),
                   t.PerOrder(t.pushes), t.PerOrder(t.replans), t.failed_replans, t.MeanReplanS(), t.MaxReplanS(),
@@ -277,7 +225,7 @@ int Run(int argc, char** argv) {
       p.rgb = colours[static_cast<int>(variants[v])];
       for (int s = 0; s < static_cast<int>(scales.size()); ++s) {
         p.x.push_back(scales[s]);
-        p.y.push_back(tallies[{v, s}].Pct(tallies[{v, s}].contained_success));
+        p.y.push_back(tally(v, s).Pct(tally(v, s).contained_success));
       }
       series.push_back(p);
     }

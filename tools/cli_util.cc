@@ -1,11 +1,9 @@
 #include "tools/cli_util.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
-#include <thread>
 
 namespace packbot::tools {
 
@@ -26,17 +24,6 @@ std::vector<std::string> SplitIds(const std::string& text) {
     if (!id.empty()) out.push_back(id);
   }
   return out;
-}
-
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) {
-    pool.emplace_back([&] {
-      for (int k = next++; k < n; k = next++) fn(k);
-    });
-  }
-  for (auto& th : pool) th.join();
 }
 
 }  // namespace packbot::tools

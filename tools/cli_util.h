@@ -16,8 +16,4 @@ std::string ResolveUserPath(const std::string& path);
 /// are not trimmed.
 std::vector<std::string> SplitIds(const std::string& text);
 
-/// Runs fn(k) for every k in [0, n) on max(1, threads) threads, each taking the next k as it
-/// finishes one; fn must be thread-safe. Returns when all are done.
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn);
-
 }  // namespace packbot::tools

@@ -60,3 +60,31 @@ pb_cc_library(
     ],
     deps = ["//geometry:image_io"],
 )
+
+pb_cc_library(
+    name = "parallel_for",
+    srcs = ["parallel_for.cc"],
+    hdrs = ["parallel_for.h"],
+    linkopts = ["-pthread"],
+    visibility = [
+        "//nondeterministic:__subpackages__",
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+)
+
+pb_cc_library(
+    name = "robustness_study",
+    srcs = ["robustness_study.cc"],
+    hdrs = ["robustness_study.h"],
+    visibility = [
+        "//packing:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":parallel_for",
+        ":robustness_protocol",
+        "//packing:planner",
+        "//packing/cell:sim_cell",
+    ],
+)

@@ -32,3 +32,15 @@ pb_cc_test(
     srcs = ["line_plot_test.cc"],
     deps = ["//packing/benchmark:line_plot"],
 )
+
+pb_cc_test(
+    name = "robustness_study_test",
+    size = "medium",
+    srcs = ["robustness_study_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing/benchmark:parallel_for",
+        "//packing/benchmark:robustness_study",
+    ],
+)
