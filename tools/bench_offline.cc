@@ -100,13 +100,17 @@ struct Row {
   }
 };
 
-// `all_stability`: the all-constraints stability model (--contact-scale, --contact-gap,
-// --disturbance, --toppling-margin; the defaults are the library's: the seed's 1.03 scale,
-// no push).
-PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp,
-                           const StabilityOptions& all_stability) {
+// `all_model`: the all-constraints model (--contact-scale, --contact-gap, --disturbance,
+// --toppling-margin, --min-clearance, --prefer-supported, --restarts; the defaults are the
+// library's: the seed's 1.03 scale, no push, a single pass).
+PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp, const PlannerOptions& all_model) {
   PlannerOptions o;
-  if (level == ConstraintLevel::kAll) o.stability = all_stability;
+  if (level == ConstraintLevel::kAll) {
+    o.stability = all_model.stability;
+    o.min_item_clearance_m = all_model.min_item_clearance_m;
+    o.prefer_supported = all_model.prefer_supported;
+    o.failed_first_restarts = all_model.failed_first_restarts;
+  }
   o.heuristic = h;
   o.constraints = level;
   o.grasp_mode = grasp;
@@ -190,7 +194,8 @@ int Run(int argc, char** argv) {
   double gls_cap_s = 10.0, min_fill = 0.0;
   std::uint64_t seed = 1;
   bool no_gls = false;
-  StabilityOptions all_stability;
+  PlannerOptions all_model;
+  StabilityOptions& all_stability = all_model.stability;
   app.add_flag("--verbose", g_verbose, "print items deferred to the fallback or failed");
   app.add_option("--items", items_path, "items.json")->capture_default_str();
   app.add_option("--containers", containers_path, "container catalog")->capture_default_str();
@@ -220,6 +225,17 @@ int Run(int argc, char** argv) {
   app.add_option("--toppling-margin", all_stability.min_toppling_margin_m,
                  "all constraints: absolute toppling margin (m; StabilityOptions::min_toppling_margin_m)")
       ->capture_default_str();
+  app.add_option("--min-clearance", all_model.min_item_clearance_m,
+                 "all constraints: reject candidates closer than this (m) to a taller neighbour "
+                 "(PlannerOptions::min_item_clearance_m)")
+      ->capture_default_str();
+  app.add_option("--prefer-supported", all_model.prefer_supported,
+                 "all constraints: check the candidates the heightmaps show supported first "
+                 "(PlannerOptions::prefer_supported)")
+      ->capture_default_str();
+  app.add_option("--restarts", all_model.failed_first_restarts,
+                 "all constraints: replans with the failed items first (PlannerOptions::failed_first_restarts)")
+      ->capture_default_str();
   app.add_option("--min-fill", min_fill,
                  "10-item orders: keep only those whose items' volume is at least this fraction of the box")
       ->capture_default_str();
@@ -237,7 +253,7 @@ int Run(int argc, char** argv) {
   }
   bool compliant_cup = false;
   try {
-    ValidatePlannerOptions(SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability));
+    ValidatePlannerOptions(SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_model));
   } catch (const std::exception& e) {
     std::cerr << "bench_offline: " << e.what() << "\n";
     return 2;
@@ -290,7 +306,7 @@ int Run(int argc, char** argv) {
         for (const auto& item : loaded[k]) volume += item.volume_m3;
         if (volume < min_fill * tall.Volume_m3()) return;  // too sparse: not planned
         for (Heuristic h : heuristics) {
-          results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre, all_stability));
+          results[k][h] = RunPlanner(loaded[k], tall, SeedOptions(h, ConstraintLevel::kNonOverlap, GraspMode::kTopCentre, all_model));
         }
       });
       for (size_t k = 0; k < fresh.size(); ++k) {
@@ -333,7 +349,7 @@ int Run(int argc, char** argv) {
       for (Heuristic h : heuristics) {
         std::vector<Outcome> out(n);
         packing::ParallelFor(n, threads, [&](int k) {
-          out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability));
+          out[k] = RunPlanner(verified[k], tall, SeedOptions(h, ConstraintLevel::kAll, GraspMode::kTopCentre, all_model));
         });
         for (const auto& o : out) all[h].Add(o);
       }
@@ -386,12 +402,15 @@ int Run(int argc, char** argv) {
                   tcell(all[Heuristic::kHm].MeanTime(), "34.9").c_str(),
                   tcell(all[Heuristic::kDblf].MeanTime(), "50.1").c_str(),
                   tcell(all[Heuristic::kMta].MeanTime(), "95.4").c_str(), "-");
-      std::printf("  all constraints: stability contacts %s, push %g x weight, toppling margin %g mm; "
-                  "a success passes CheckPlan (contacts within 0.5 mm, 8 cone edges, no push)\n",
+      std::printf("  all constraints: stability contacts %s, push %g x weight, toppling margin %g mm, clearance %g mm, "
+                  "supported first %s, %d restarts; a success passes CheckPlan (contacts within 0.5 mm, 8 cone edges, "
+                  "no push)\n",
                   all_stability.contact_gap_m > 0
                       ? ("within a " + std::to_string(all_stability.contact_gap_m * 1e3).substr(0, 5) + " mm gap").c_str()
                       : ("at scale " + std::to_string(all_stability.contact_scale).substr(0, 5)).c_str(),
-                  all_stability.disturbance_fraction, all_stability.min_toppling_margin_m * 1e3);
+                  all_stability.disturbance_fraction, all_stability.min_toppling_margin_m * 1e3,
+                  all_model.min_item_clearance_m * 1e3, all_model.prefer_supported ? "on" : "off",
+                  all_model.failed_first_restarts);
       std::printf("  median time per order, HM all constraints: %.3f s (goal <= 0.25 s)\n",
                   all[Heuristic::kHm].MedianTime());
       std::printf("  items placed by the 5D fallback, HM all constraints: %.1f%% [seed 3.2%%]\n",
@@ -419,7 +438,7 @@ int Run(int argc, char** argv) {
       for (const auto& c : configs) {
         std::vector<Outcome> out(n);
         packing::ParallelFor(n, threads, [&](int k) {
-          PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_stability);
+          PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_model);
           o.orientations.yaw_step_rad = c.dr;
           o.fallback_step_rad = c.dr;
           o.max_checked_candidates = c.N;
@@ -453,7 +472,7 @@ int Run(int argc, char** argv) {
       try {
         const auto items = LoadOrder(library, ids[k]);
         for (Heuristic h : {Heuristic::kHm, Heuristic::kDblf, Heuristic::kMta}) {
-          PlannerOptions o = SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches, all_stability);
+          PlannerOptions o = SeedOptions(h, ConstraintLevel::kAll, GraspMode::kFlatPatches, all_model);
           o.cup.compliant = compliant_cup;
           if (Planner(largest, o).Pack(items).success) {
             verified[k] = 1;
@@ -473,7 +492,7 @@ int Run(int argc, char** argv) {
       std::vector<Outcome> out(ids.size());
       std::vector<char> check_failed(ids.size(), 0);
       std::vector<std::string> errors(ids.size());
-      PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches, all_stability);
+      PlannerOptions options = SeedOptions(Heuristic::kHm, level, GraspMode::kFlatPatches, all_model);
       options.cup.compliant = compliant_cup;
       packing::ParallelFor(static_cast<int>(ids.size()), threads, [&](int k) {
         out[k].container = "none";

@@ -18,7 +18,7 @@ PACKAGES=(
   # Perception.
   libopencv-dev libopencv-contrib-dev libpcl-dev libapriltag-dev
   # Utilities.
-  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsqlite3-dev
   # Tests and benchmarks (picosat: the SAT solver the Theorem-2 reduction test compares with).
   libgtest-dev libgmock-dev libbenchmark-dev picosat
 )
