@@ -130,6 +130,10 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         ":execution_cli",
+        "//packing/cell:cell_strategy",
+        "//packing/cell:sim_cell",
+        "//packing:pack_item",
+        "//robot/kinematics:staubli_tx90",
         "//packing/execution:plan_execution",
         "//geometry:image_io",
         "//packing:plan",

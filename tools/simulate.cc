@@ -11,7 +11,11 @@
 #include <vector>
 
 #include "geometry/image_io.h"
+#include "packing/cell/cell_strategy.h"
+#include "packing/cell/sim_cell.h"
+#include "packing/pack_item.h"
 #include "packing/plan.h"
+#include "robot/kinematics/staubli_tx90.h"
 #include "robot/sim/execution.h"
 #include "robot/sim/execution_report_json.h"
 #include "tools/cli_util.h"
@@ -56,6 +60,14 @@ $XDG_CACHE_HOME/packbot/hulls or ~/.cache/packbot/hulls; --cache-dir to choose, 
 to recompute), "gimpact" (the exact triangle surface, slower) or "hull" (one convex hull).
 --pose-error-m / --pose-error-rad grasp every item with a random offset (standard deviation
 per axis, in the gripper frame), drawn with --seed.
+
+--variant V1|V2|V3|V4 runs the plan in the packing cell of Ch. 5 instead (see
+bench_robustness): grasp errors of --error-scale x epsilon_place (1.02 cm, 0.41 rad RMS; a
+slip in the cup plane and a turn about the tool, drawn with --seed), and with V3/V4 the
+overhead camera before every placement, replans when the next item's footprint collides with
+the sensed pile, and pushes of items over a wall. Replans use the plans-for-execution
+settings (contacts at 1.005, push 0.1, 4 mm clearance, supported candidates first; V4 with
+the 1 cm robust margin) and --grasp's mode. The verdict then gives all three criteria.
 
 Output: the report JSON ("packbot-execution-report/1") with --report; with --png-dir the
 heightmap of the simulated pile after each item has settled (step_00.png, ...), seen from
@@ -119,6 +131,13 @@ int Run(int argc, char** argv) {
   app.add_option("--pose-error-rad", pose_error_rad, "grasp rotation error, std dev per axis (rad)")
       ->capture_default_str();
   app.add_option("--seed", seed, "seed of the grasp errors")->capture_default_str();
+  std::string variant, grasp = "top-centre";
+  double error_scale = 0.0;
+  app.add_option("--variant", variant, "run the Ch. 5 cell strategy V1, V2, V3 or V4 on the plan");
+  app.add_option("--error-scale", error_scale, "with --variant: grasp error scale (1 = epsilon_place)")
+      ->capture_default_str();
+  app.add_option("--grasp", grasp, "with --variant: the replans' grasp mode, flat or top-centre")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -154,8 +173,50 @@ int Run(int argc, char** argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   sim::ExecutionReport report;
+  packing::SimCellOutcome cell;
   try {
-    report = sim::ExecutePlacements(plan.container_inner_size_m, placements, options.execution);
+    if (!variant.empty()) {
+      if (!png_arg.empty()) throw std::invalid_argument("--png-dir does not work with --variant yet");
+      if (pose_error_m != 0 || pose_error_rad != 0) {
+        throw std::invalid_argument("--variant draws its own grasp errors (--error-scale); drop --pose-error-*");
+      }
+      packing::SimCellOptions o;
+      o.strategy = packing::CellStrategyByName(variant);
+      o.error.scale = error_scale;
+      o.seed = seed;
+      o.execution = options.execution;
+      o.shape_mode = options.shape_mode;
+      o.planner.constraints = packing::ConstraintLevel::kAll;
+      o.planner.grasp_mode = packing::GraspModeByName(grasp);
+      o.planner.arm = std::make_shared<robot::StaubliTx90>();
+      o.planner.stability.contact_scale = 1.005;
+      o.planner.stability.disturbance_fraction = 0.1;
+      o.planner.min_item_clearance_m = 0.004;
+      o.planner.prefer_supported = true;
+      o.planner.robust_margin_weight = 1.0;
+      packing::ValidatePlaceError(o.error);
+      const packing::ItemMeshes meshes = packing::LoadPlanMeshes(plan, plan_path);
+      std::vector<packing::PackItem> items;
+      for (const auto& it : plan.items) {
+        packing::PackItem item = packing::MakePackItem(it.id, *meshes.at(it.id), it.mass_kg);
+        item.mesh_path = it.mesh;
+        items.push_back(std::move(item));
+      }
+      packing::PlannerResult given;
+      given.success = plan.unplaced.empty();
+      given.plan = plan;
+      if (!given.success) throw std::invalid_argument(plan_path + ": --variant needs a complete plan");
+      packing::ContainerSpec box;
+      box.id = plan.container_id;
+      box.inner_size_m = plan.container_inner_size_m;
+      cell = packing::RunSimCell(items, box, o, &given);
+      report = cell.report;
+    } else {
+      report = sim::ExecutePlacements(plan.container_inner_size_m, placements, options.execution);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "simulate: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "simulate: " << plan_path << ": " << e.what() << "\n";
     return 2;
@@ -210,6 +271,13 @@ int Run(int argc, char** argv) {
       std::cerr << "simulate: frames: " << e.what() << "\n";
       status = 2;
     }
+  }
+  if (!variant.empty()) {
+    for (const auto& e : cell.events) std::printf("  step %d: %s\n", e.step, e.what.c_str());
+    std::printf("cell %s at error scale %g: %d guarded stops, %d replans (%d failed), %d pushes; "
+                "the cell's criterion (all inside the box) %s, Table 2.3's %s\n",
+                variant.c_str(), error_scale, cell.guarded_stops, cell.replans, cell.failed_replans, cell.pushes,
+                report.contained_success ? "met" : "missed", report.seed_success ? "met" : "missed");
   }
   if (report.success) {
     std::printf(

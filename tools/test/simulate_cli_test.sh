@@ -75,6 +75,20 @@ expect_2 nan_pose "nan_pose.json" --plan "$tmp/nan_pose.json"
 expect_2 missing_plan "/nonexistent/plan.json" --plan /nonexistent/plan.json
 expect_2 bad_shape "gimpact" --plan "$tmp/plan.json" --shape spheres
 expect_2 bad_pose_error "pose errors" --plan "$tmp/plan.json" --pose-error-m -1
+expect_2 bad_variant "V1, V2" --plan "$tmp/plan.json" --variant V5
+expect_2 bad_error_scale "scale" --plan "$tmp/plan.json" --variant V1 --error-scale -1
+expect_2 variant_with_pose_error "error-scale" --plan "$tmp/plan.json" --variant V1 --pose-error-m 0.01
+
+# The Ch. 5 cell on the demo plan: V3 at zero error senses before every placement and
+# executes it (no replan is needed when nothing deviates).
+set +e
+"$simulate" --plan "$tmp/plan.json" --variant V3 --error-scale 0 --cache-dir "$cache" > "$tmp/v3.out" 2> "$tmp/v3.err"
+rc=$?
+set -e
+[ "$rc" -eq 0 ] || fail "V3 at zero error exited $rc: $(cat "$tmp/v3.out" "$tmp/v3.err")"
+grep -q "^cell V3 at error scale 0: .* 0 replans" "$tmp/v3.out" || fail "V3 line: $(grep '^cell' "$tmp/v3.out")"
+grep -q "the cell's criterion (all inside the box) met" "$tmp/v3.out" || fail "V3: the cell's criterion"
+
 set +e
 "$simulate" > /dev/null 2>&1; [ $? -eq 2 ] || fail "no arguments should exit 2"
 set -e
