@@ -13,3 +13,19 @@ pb_cc_library(
     ],
     deps = ["//third_party/eigen"],
 )
+
+# Camera-to-arm calibration from tip observations (Ceres).
+pb_cc_library(
+    name = "tip_calibration",
+    srcs = ["tip_calibration.cc"],
+    hdrs = ["tip_calibration.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":pan_tilt_extend",
+        "//third_party/ceres",
+        "//third_party/eigen",
+    ],
+)

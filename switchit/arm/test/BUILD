@@ -7,3 +7,12 @@ pb_cc_test(
     srcs = ["pan_tilt_extend_test.cc"],
     deps = ["//switchit/arm:pan_tilt_extend"],
 )
+
+pb_cc_test(
+    name = "tip_calibration_test",
+    srcs = ["tip_calibration_test.cc"],
+    deps = [
+        "//switchit/arm:pan_tilt_extend",
+        "//switchit/arm:tip_calibration",
+    ],
+)
