@@ -46,3 +46,17 @@ pb_cc_library(
         "//switchit/arm:tip_calibration",
     ],
 )
+
+# The arm on its hardware: two MX-64 on a Dynamixel bus and the LAC actuator.
+pb_cc_library(
+    name = "driver_arm",
+    srcs = ["driver_arm.cc"],
+    hdrs = ["driver_arm.h"],
+    visibility = SWITCHIT_USERS,
+    deps = [
+        ":arm_device",
+        "//robot/drivers/dynamixel:dynamixel_bus",
+        "//robot/drivers/dynamixel:mx64",
+        "//robot/drivers/linear_actuator",
+    ],
+)

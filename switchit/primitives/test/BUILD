@@ -11,3 +11,19 @@ pb_cc_test(
         "//switchit/primitives:simulated_arm",
     ],
 )
+
+pb_cc_test(
+    name = "driver_arm_test",
+    size = "medium",
+    srcs = ["driver_arm_test.cc"],
+    deps = [
+        "//robot/drivers/dynamixel:dynamixel_bus",
+        "//robot/drivers/dynamixel:fake_dynamixel",
+        "//robot/drivers/linear_actuator",
+        "//robot/drivers/linear_actuator:fake_lac",
+        "//robot/drivers/serial:serial_port",
+        "//switchit/primitives:driver_arm",
+        "//switchit/primitives:executor",
+        "//switchit/primitives:primitives",
+    ],
+)
