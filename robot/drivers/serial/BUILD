@@ -18,11 +18,20 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "fd_io",
+    srcs = ["fd_io.cc"],
+    hdrs = ["fd_io.h"],
+)
+
+pb_cc_library(
     name = "serial_port",
     srcs = ["serial_port.cc"],
     hdrs = ["serial_port.h"],
     visibility = DRIVER_USERS,
-    deps = [":byte_stream"],
+    deps = [
+        ":byte_stream",
+        ":fd_io",
+    ],
 )
 
 # For fake devices in tests (and --sim modes that run a driver against a fake).
@@ -31,5 +40,8 @@ pb_cc_library(
     srcs = ["pseudo_terminal.cc"],
     hdrs = ["pseudo_terminal.h"],
     visibility = DRIVER_USERS,
-    deps = [":byte_stream"],
+    deps = [
+        ":byte_stream",
+        ":fd_io",
+    ],
 )

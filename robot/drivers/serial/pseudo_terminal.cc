@@ -1,12 +1,12 @@
 #include "robot/drivers/serial/pseudo_terminal.h"
 
+#include "robot/drivers/serial/fd_io.h"
+
 #include <fcntl.h>
-#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -35,26 +35,12 @@ PseudoTerminal::~PseudoTerminal() {
 }
 
 void PseudoTerminal::Write(const std::uint8_t* data, std::size_t size) {
-  std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::write(master_, data + done, size - done);
-    if (n < 0) {
-      if (errno == EINTR || errno == EAGAIN) continue;
-      throw std::runtime_error(std::string("pseudo-terminal: write failed: ") + std::strerror(errno));
-    }
-    done += static_cast<std::size_t>(n);
-  }
+  WriteAll(master_, data, size, "pseudo-terminal " + slave_path_);
 }
 
 std::size_t PseudoTerminal::Read(std::uint8_t* data, std::size_t max, double timeout_s) {
   if (master_ < 0) throw std::runtime_error("pseudo-terminal: hung up");
-  pollfd p{master_, POLLIN, 0};
-  const int ms = timeout_s <= 0.0 ? 0 : static_cast<int>(std::ceil(timeout_s * 1e3));
-  int r;
-  do {
-    r = ::poll(&p, 1, ms);
-  } while (r < 0 && errno == EINTR);
-  if (r <= 0 || !(p.revents & POLLIN)) return 0;
+  if (WaitReadable(master_, timeout_s) != PollResult::kReadable) return 0;
   const ssize_t n = ::read(master_, data, max);
   return n > 0 ? static_cast<std::size_t>(n) : 0;
 }

@@ -1,12 +1,12 @@
 #include "robot/drivers/serial/serial_port.h"
 
+#include "robot/drivers/serial/fd_io.h"
+
 #include <fcntl.h>
-#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -74,31 +74,14 @@ SerialPort::~SerialPort() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void SerialPort::Write(const std::uint8_t* data, std::size_t size) {
-  std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::write(fd_, data + done, size - done);
-    if (n < 0) {
-      if (errno == EINTR || errno == EAGAIN) continue;
-      throw std::runtime_error(SystemError("write failed", path_));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-}
+void SerialPort::Write(const std::uint8_t* data, std::size_t size) { WriteAll(fd_, data, size, "serial " + path_); }
 
 std::size_t SerialPort::Read(std::uint8_t* data, std::size_t max, double timeout_s) {
-  pollfd p{fd_, POLLIN, 0};
-  const int ms = timeout_s <= 0.0 ? 0 : static_cast<int>(std::ceil(timeout_s * 1e3));
-  int r;
-  do {
-    r = ::poll(&p, 1, ms);
-  } while (r < 0 && errno == EINTR);
-  if (r < 0) throw std::runtime_error(SystemError("poll failed", path_));
-  if (r == 0) return 0;
-  if (p.revents & (POLLERR | POLLNVAL)) throw std::runtime_error("serial " + path_ + ": the device is gone");
-  if (!(p.revents & POLLIN)) {
-    // POLLHUP without data: the other end closed (a pseudo-terminal's master, a USB unplug).
-    throw std::runtime_error("serial " + path_ + ": the link is down (hang-up)");
+  switch (WaitReadable(fd_, timeout_s)) {
+    case PollResult::kTimeout: return 0;
+    case PollResult::kError: throw std::runtime_error("serial " + path_ + ": the device is gone");
+    case PollResult::kHangup: throw std::runtime_error("serial " + path_ + ": the link is down (hang-up)");
+    case PollResult::kReadable: break;
   }
   const ssize_t n = ::read(fd_, data, max);
   if (n < 0) {

@@ -1,6 +1,13 @@
-load("//tools/skylark:cc.bzl", "pb_cc_test")
+load("//tools/skylark:cc.bzl", "pb_cc_library", "pb_cc_test")
 
 package(default_visibility = ["//visibility:private"])
+
+pb_cc_library(
+    name = "panel_in_front",
+    testonly = True,
+    hdrs = ["panel_in_front.h"],
+    deps = ["//third_party/eigen"],
+)
 
 pb_cc_test(
     name = "executor_test",
@@ -9,6 +16,7 @@ pb_cc_test(
         "//switchit/primitives:executor",
         "//switchit/primitives:primitives",
         "//switchit/primitives:simulated_arm",
+        ":panel_in_front",
     ],
 )
 
@@ -25,5 +33,6 @@ pb_cc_test(
         "//switchit/primitives:driver_arm",
         "//switchit/primitives:executor",
         "//switchit/primitives:primitives",
+        ":panel_in_front",
     ],
 )

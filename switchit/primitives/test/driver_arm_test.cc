@@ -9,6 +9,7 @@
 #include "robot/drivers/serial/serial_port.h"
 #include "switchit/primitives/executor.h"
 #include "switchit/primitives/primitives.h"
+#include "switchit/primitives/test/panel_in_front.h"
 
 namespace packbot::switchit {
 namespace {
@@ -60,15 +61,7 @@ TEST(DriverArm, MovesTheServosAndTheActuatorToACommand) {
   EXPECT_NEAR(m.extension_m, 0.02, 1e-4);
 }
 
-// A panel right in front of the arm, 15.5 cm from the tilt axis.
-Eigen::Isometry3d PanelPose() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = Eigen::Vector3d(0, -1, 0);
-  T.linear().col(1) = Eigen::Vector3d(0, 0, 1);
-  T.linear().col(2) = Eigen::Vector3d(-1, 0, 0);
-  T.translation() = Eigen::Vector3d(0.155, 0.0, 0.06);
-  return T;
-}
+Eigen::Isometry3d PanelPose() { return fixtures::PanelInFront(); }
 
 TEST(DriverArm, APushStallsAtAHardStopOnTheFakeActuator) {
   Hardware h;

@@ -5,21 +5,13 @@
 #include <stdexcept>
 
 #include "switchit/primitives/primitives.h"
+#include "switchit/primitives/test/panel_in_front.h"
 #include "switchit/primitives/simulated_arm.h"
 
 namespace packbot::switchit {
 namespace {
 
-// The panel 15.5 cm in front of the tilt axis, facing the arm (panel z = base -x, panel x =
-// base -y, panel y = up); the camera frame is the base frame.
-Eigen::Isometry3d PanelPose() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = Eigen::Vector3d(0, -1, 0);
-  T.linear().col(1) = Eigen::Vector3d(0, 0, 1);
-  T.linear().col(2) = Eigen::Vector3d(-1, 0, 0);
-  T.translation() = Eigen::Vector3d(0.155, 0.0, 0.06);
-  return T;
-}
+Eigen::Isometry3d PanelPose() { return fixtures::PanelInFront(); }
 
 // Starts retracted, pointing straight ahead.
 struct Rig {
