@@ -66,7 +66,7 @@ int Run(int argc, char** argv) {
   int orders = 10, items_per_order = 10, threads = 1;
   std::uint64_t seed = 1;
   double min_clearance = 0.004, disturbance = 0.1, contact_scale = 1.005;
-  bool verbose = false, prefer_supported = true, replan_fallback = false;
+  bool verbose = false, prefer_supported = true, replan_fallback = false, keep_partial = true;
   int restarts = 2;
   app.add_option("--items-json", items_path, "item library (default tests/data/items/items.json)");
   app.add_option("--containers", containers_path, "container catalog (default tests/data/containers.json)");
@@ -91,6 +91,10 @@ int Run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--replan-fallback", replan_fallback,
                  "closed loop: replans may use the 5D fallback and restarts (SimCellOptions::replan_fallback)")
+      ->capture_default_str();
+  app.add_option("--keep-partial-replans", keep_partial,
+                 "closed loop: a replan that places only some items is used for those "
+                 "(SimCellOptions::keep_partial_replans)")
       ->capture_default_str();
   app.add_option("--png", png, "also write the Fig. 5.7 plot (seed's criterion vs scale) here");
   app.add_option("--cache-dir", cache_dir, "convex decomposition cache (default ~/.cache/packbot/hulls)");
@@ -138,6 +142,7 @@ int Run(int argc, char** argv) {
     base.planner.prefer_supported = prefer_supported;
     base.planner.failed_first_restarts = restarts;
     base.replan_fallback = replan_fallback;
+    base.keep_partial_replans = keep_partial;
     base.robust_margin_m = 0.01;
     base.planner.robust_margin_weight = 1.0;
     base.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(cache_dir);
@@ -179,10 +184,10 @@ int Run(int argc, char** argv) {
 
   std::printf("Fig. 5.7: %d orders of %d items in '%s' (seed %llu), top-centre grasps, all constraints "
               "(contacts at scale %g, push %g, clearance to neighbours %g mm, supported first %s, %d restarts; "
-              "replans %s the fallback), TX90; grasp error = scale x (1.02 cm, 0.41 rad) RMS\n",
+              "replans %s the fallback, partial replans %s), TX90; grasp error = scale x (1.02 cm, 0.41 rad) RMS\n",
               n, items_per_order, container.id.c_str(), static_cast<unsigned long long>(seed), contact_scale,
               disturbance, min_clearance * 1e3, prefer_supported ? "on" : "off", restarts,
-              replan_fallback ? "with" : "without");
+              replan_fallback ? "with" : "without", keep_partial ? "kept" : "dropped");
   // One table per criterion, each of all orders.
   const std::array<std::pair<const char*, int RobustnessTally::*>, 3> criteria{{
       {"the cell's criterion (Fig. 5.7, Table 5.2: every item inside the box at the end)",

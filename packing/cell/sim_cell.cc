@@ -177,18 +177,33 @@ SimCellOutcome RunSimCell(const std::vector<PackItem>& items, const ContainerSpe
              << " % of its footprint; replanned " << remaining.size() << " items around "
              << (untracked.empty() ? "no" : untracked) << " untracked item(s) (" << obstacle.num_columns
              << " obstacle columns): ";
-        if (again.success) {
-          std::vector<Placement> next;
-          for (const Placement& p : InStepOrder(again.plan.placements)) {
-            if (std::none_of(fixed.begin(), fixed.end(), [&](const PriorPlacement& f) { return f.item == p.item; })) {
-              next.push_back(p);
-            }
+        // The replan's placements of the remaining items; when it could not place them all,
+        // those it did place come first and the rest keep their old poses after them (their
+        // turn comes later, when the camera may call for another replan).
+        std::vector<Placement> next;
+        for (const Placement& p : InStepOrder(again.plan.placements)) {
+          if (std::none_of(fixed.begin(), fixed.end(), [&](const PriorPlacement& f) { return f.item == p.item; })) {
+            next.push_back(p);
           }
+        }
+        if (again.success) {
           remaining = std::move(next);
           what << "ok";
         } else {
           ++out.failed_replans;
-          what << "no plan, the old one goes on";
+          if (next.empty() || !options.keep_partial_replans) {
+            what << "no plan, the old one goes on";
+          } else {
+            const size_t placed_again = next.size();
+            for (const Placement& p : remaining) {
+              if (std::none_of(next.begin(), next.end(), [&](const Placement& q) { return q.item == p.item; })) {
+                next.push_back(p);
+              }
+            }
+            what << "only " << placed_again << " of " << remaining.size()
+                 << " items replanned; they go first, the rest keep their old poses";
+            remaining = std::move(next);
+          }
         }
         out.events.push_back({step, what.str()});
       }

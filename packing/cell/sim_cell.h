@@ -55,6 +55,10 @@ struct SimCellOptions {
   /// first plan uses what `planner` says). Off by default: a replan that needs them can take
   /// a minute, the robot waits, and when it fails the old plan goes on anyway.
   bool replan_fallback = false;
+  /// When a replan cannot place every remaining item, the items it did place go next at
+  /// their new poses and the others keep their old ones (after them); off: the old plan goes
+  /// on unchanged (counted as a failed replan either way).
+  bool keep_partial_replans = true;
   /// At most this many pushes after one placement.
   int max_pushes_per_step = 2;
   /// For experiments and tests: the k-th pick's item is additionally shifted by

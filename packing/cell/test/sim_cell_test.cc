@@ -88,6 +88,34 @@ TEST(SimCell, TheClosedLoopReplansAroundAnItemThatLandedWhereTheNextWasPlanned) 
   EXPECT_TRUE(seen.report.items[1].placed_ok) << "b went where the replan put it";
 }
 
+TEST(SimCell, APartialReplanPlacesWhatFitsAndKeepsTheRestForLater) {
+  // Three 12 cm cubes in a row in a 40 cm corridor. The first lands 4 cm along the row: the
+  // 24 cm left beside it hold one cube with the clearance, not two.
+  ContainerSpec corridor;
+  corridor.id = "corridor";
+  corridor.inner_size_m = {0.40, 0.13, 0.15};
+  const std::vector<PackItem> cubes = {MakePackItem("a", geometry::MakeBox({0.12, 0.12, 0.12}), 0.4),
+                                       MakePackItem("b", geometry::MakeBox({0.12, 0.12, 0.12}), 0.4),
+                                       MakePackItem("c", geometry::MakeBox({0.12, 0.12, 0.12}), 0.4)};
+  SimCellOptions o = Options(CellStrategy::kV3ClosedLoop);
+  const PlannerResult plan = Planner(corridor, o.planner).Pack(cubes);
+  ASSERT_TRUE(plan.success);
+  Eigen::Vector3d towards =
+      plan.plan.placements[1].T_container_item.translation() - plan.plan.placements[0].T_container_item.translation();
+  towards.z() = 0.0;
+  o.injected_shifts_m = {0.04 * towards.normalized()};
+  const SimCellOutcome kept = RunSimCell(cubes, corridor, o);
+  ASSERT_TRUE(kept.planned);
+  ASSERT_GE(kept.replans, 1);
+  EXPECT_GE(kept.failed_replans, 1);
+  bool partial = false;
+  for (const auto& e : kept.events) partial |= e.what.find("only 1 of 2 items replanned") != std::string::npos;
+  EXPECT_TRUE(partial) << ::testing::PrintToString(kept.events.size());
+  o.keep_partial_replans = false;
+  const SimCellOutcome dropped = RunSimCell(cubes, corridor, o);
+  for (const auto& e : dropped.events) EXPECT_EQ(e.what.find("only"), std::string::npos) << e.what;
+}
+
 TEST(SimCell, RejectsBadOptions) {
   SimCellOptions o = Options(CellStrategy::kV3ClosedLoop);
   o.camera.heightmap.resolution_m = 0.004;
