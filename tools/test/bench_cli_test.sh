@@ -27,6 +27,9 @@ expect_2 exec_budget "verify_item_budget" "$bench_execution" --physics --physics
 expect_2 exec_gap "check-contact-gap" "$bench_execution" --check-contact-gap 0 --orders 1
 expect_2 exec_policy "place, defer or require" "$bench_execution" --physics --physics-unverified maybe --orders 1
 expect_2 exec_offset "--physics-offset" "$bench_execution" --physics --physics-offset -0.001 --orders 1
+expect_2 exec_restarts "failed_first_restarts" "$bench_execution" --restarts -1 --orders 1
+expect_2 offline_restarts "failed_first_restarts" "$bench_offline" --restarts -1 --orders 1
+expect_2 robust_restarts "failed_first_restarts" "$bench_robustness" --restarts -1 --orders 1
 expect_2 offline_gap "contact_gap_m" "$bench_offline" --contact-gap -1 --orders 1
 expect_2 offline_cup "strict or compliant" "$bench_offline" --cup soft --orders 1
 expect_2 robust_variant "V1, V2, V3 or V4" "$bench_robustness" --variants V1,V5 --orders 1
