@@ -162,6 +162,13 @@ int Run(int argc, char** argv) {
   const auto t_start = Clock::now();
   const RobustnessStudyResult result = RunRobustnessStudy(
       n, [&](int k) { return LoadOrder(library, sampled[k]); }, container, study, [&](const StudyProgress& p) {
+        if (p.planning) {
+          std::fprintf(stderr, "[%6.1f s %4d/%d] order %3d planned: %s / %s%s\n",
+                       std::chrono::duration<double>(Clock::now() - t_start).count(), p.done, p.total, p.order,
+                       p.plain_planned ? "plan" : "no plan", p.robust_planned ? "robust plan" : "no robust plan",
+                       p.error.empty() ? "" : (" (" + p.error + ")").c_str());
+          return;
+        }
         const SimCellOutcome* o = p.outcome;
         std::fprintf(stderr, "[%6.1f s %4d/%d] order %3d %s x%.2f: %s%s\n",
                      std::chrono::duration<double>(Clock::now() - t_start).count(), p.done, p.total, p.order,

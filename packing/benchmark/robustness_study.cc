@@ -27,6 +27,8 @@ RobustnessStudyResult RunRobustnessStudy(int num_orders,
   // One plan per order and kind: the plan does not depend on the error scale.
   std::vector<PlannerResult> plain(n), robust(n);
   std::vector<std::string> plan_errors(n);
+  std::mutex mutex;
+  int planned = 0;
   ParallelFor(n, options.threads, [&](int k) {
     try {
       orders[k] = load_order(k);
@@ -42,6 +44,19 @@ RobustnessStudyResult RunRobustnessStudy(int num_orders,
     } catch (const std::exception& e) {
       plan_errors[k] = std::string("planning: ") + e.what();
     }
+    std::lock_guard<std::mutex> lock(mutex);
+    ++planned;
+    if (progress) {
+      StudyProgress p;
+      p.planning = true;
+      p.order = k;
+      p.plain_planned = need_plain && plain[k].success;
+      p.robust_planned = need_robust && robust[k].success;
+      p.error = plan_errors[k];
+      p.done = planned;
+      p.total = n;
+      progress(p);
+    }
   });
 
   struct Job {
@@ -55,7 +70,6 @@ RobustnessStudyResult RunRobustnessStudy(int num_orders,
   }
   RobustnessStudyResult result;
   result.tallies.assign(options.variants.size(), std::vector<RobustnessTally>(options.scales.size()));
-  std::mutex mutex;
   int done = 0;
   ParallelFor(static_cast<int>(jobs.size()), options.threads, [&](int j) {
     const Job job = jobs[j];

@@ -25,8 +25,11 @@ struct RobustnessStudyOptions {
   int threads = 1;
 };
 
-/// One finished cell run, for progress output.
+/// One finished cell run (or, with `planning` set, one order planned), for progress output.
 struct StudyProgress {
+  /// An order's plans are made (outcome null; `error` says why planning threw, if it did).
+  bool planning = false;
+  bool plain_planned = false, robust_planned = false;
   int order = 0;
   CellStrategy strategy = CellStrategy::kV1OpenLoop;
   double scale = 0.0;
@@ -42,7 +45,8 @@ struct RobustnessStudyResult {
 
 /// Runs the study on `num_orders` orders in `container`; load_order(k) returns order k's
 /// items (called once per order, from the worker threads; what it throws fails that order in
-/// every cell). `progress`, when set, is called after every cell run (serialised). Throws
+/// every cell). `progress`, when set, is called after every order is planned and after every
+/// cell run (serialised). Throws
 /// std::invalid_argument for empty variants or scales, a negative scale or threads < 1.
 RobustnessStudyResult RunRobustnessStudy(int num_orders,
                                          const std::function<std::vector<PackItem>(int)>& load_order,

@@ -44,8 +44,15 @@ TEST(RobustnessStudy, EveryCellCountsEveryOrderAndALoadFailureFailsAllItsCells) 
     return {MakePackItem("a", geometry::MakeBox({0.16, 0.16, 0.16}), 0.5),
             MakePackItem("b", geometry::MakeBox({0.16, 0.16, 0.16}), 0.4)};
   };
-  int calls = 0, last_done = 0;
+  int calls = 0, last_done = 0, planned_calls = 0;
   const RobustnessStudyResult r = RunRobustnessStudy(2, load, box, o, [&](const StudyProgress& p) {
+    if (p.planning) {
+      ++planned_calls;
+      EXPECT_EQ(p.total, 2);
+      EXPECT_EQ(p.plain_planned, p.order == 0);
+      EXPECT_FALSE(p.robust_planned) << "V1 and V3 need no robust plan";
+      return;
+    }
     ++calls;
     EXPECT_EQ(p.total, 8);
     EXPECT_GT(p.done, last_done);
@@ -57,6 +64,7 @@ TEST(RobustnessStudy, EveryCellCountsEveryOrderAndALoadFailureFailsAllItsCells) 
   });
   EXPECT_EQ(loads, 2) << "each order is loaded once";
   EXPECT_EQ(calls, 8);
+  EXPECT_EQ(planned_calls, 2);
   ASSERT_EQ(r.tallies.size(), 2u);
   for (const auto& row : r.tallies) {
     ASSERT_EQ(row.size(), 2u);
