@@ -446,7 +446,8 @@ int Run(int argc, char** argv) {
                 t.SeedSuccessPctOfOrders(), t.check_failed, t.errors, conditions[c].seed_success_pct,
                 conditions[c].seed_drop_cm, conditions[c].seed_shift_cm);
   }
-  std::printf("ours: drop %s cm, horizontal shift %s cm (means over executed items)\n",
+  std::printf("ours: drop %s cm, horizontal shift %s cm (means over the executed items inside the box after their "
+              "placement; %s left it and fell freely, not averaged)\n",
               [&] {
                 std::string s;
                 for (const auto& t : totals) s += (s.empty() ? "" : " / ") + std::to_string(t.MeanDropCm()).substr(0, 4);
@@ -455,6 +456,11 @@ int Run(int argc, char** argv) {
               [&] {
                 std::string s;
                 for (const auto& t : totals) s += (s.empty() ? "" : " / ") + std::to_string(t.MeanShiftCm()).substr(0, 4);
+                return s;
+              }().c_str(),
+              [&] {
+                std::string s;
+                for (const auto& t : totals) s += (s.empty() ? "" : " / ") + std::to_string(t.items_out);
                 return s;
               }().c_str());
   std::printf("failure causes (executed plans that failed our criterion; one may have several):\n");

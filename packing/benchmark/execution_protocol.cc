@@ -64,10 +64,14 @@ OrderOutcome RunOrder(const OrderStages& stages) {
     out.causes = ClassifyFailures(report);
     out.failures = report.failures;
     for (const auto& r : report.items) {
+      if (!r.contained_after_placement) {
+        ++out.items_out;
+        continue;
+      }
       out.drop_sum_m += r.drop_from_release_m;
       out.shift_sum_m += r.horizontal_shift_m;
+      ++out.num_items;
     }
-    out.num_items = static_cast<int>(report.items.size());
   } catch (const std::exception& e) {
     out.error = std::string(name(stage)) + ": " + e.what();
     out.error_stage = stage;
@@ -100,6 +104,7 @@ ExecutionTally TallyOutcomes(const std::vector<OrderOutcome>& outcomes) {
       t.not_contained += o.causes.not_contained;
     }
     t.items += o.num_items;
+    t.items_out += o.items_out;
     t.drop_sum_m += o.drop_sum_m;
     t.shift_sum_m += o.shift_sum_m;
     t.plan_s += o.plan_s;

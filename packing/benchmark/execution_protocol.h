@@ -45,9 +45,13 @@ struct OrderOutcome {
   FailureCauses causes;
   std::string container;
   double plan_s = 0.0, check_s = 0.0, sim_s = 0.0;
-  /// Sums over the executed items (metres), and their count.
+  /// Sums over the executed items that were inside the box after their own placement
+  /// (metres), and their count; the others are counted apart (`items_out`): an item thrown
+  /// out of the box falls freely for the rest of its settling time, so its "drop" measures
+  /// the simulator, not the placement.
   double drop_sum_m = 0.0, shift_sum_m = 0.0;
   int num_items = 0;
+  int items_out = 0;
   /// Physics-in-the-loop figures of the plan (0 without a verifier).
   int physics_calls = 0;
   int unverified_items = 0;
@@ -86,7 +90,7 @@ struct ExecutionTally {
   int planning_errors = 0, check_errors = 0, execution_errors = 0;
   /// Causes among the planned orders that did not succeed (an order may have several).
   int loading_collision = 0, item_shifted = 0, pile_shifted = 0, not_contained = 0;
-  int items = 0;
+  int items = 0, items_out = 0;
   double drop_sum_m = 0.0, shift_sum_m = 0.0;
   double plan_s = 0.0, check_s = 0.0, sim_s = 0.0, physics_s = 0.0;
   int physics_calls = 0, unverified_items = 0;

@@ -138,6 +138,22 @@ TEST(ExecutionProtocol, TallyKeepsEveryOrderInTheDenominators) {
   EXPECT_EQ(t.items, 3);
   EXPECT_NEAR(t.MeanDropCm(), 1.2, 1e-9);
   EXPECT_NEAR(t.MeanShiftCm(), 0.4, 1e-9);
+  // An item thrown out of the box (it falls freely in the simulator) is counted apart, not
+  // averaged into the drop.
+  OrderStages thrown = Stages(true, true, false, false);
+  thrown.execute = [](const Plan&) {
+    sim::ExecutionReport r = Executed(false, false);
+    sim::ItemExecutionResult out = r.items[0];
+    out.name = "ball";
+    out.contained_after_placement = out.contained_at_end = false;
+    out.drop_from_release_m = 1900.0;
+    r.items.push_back(out);
+    return r;
+  };
+  const ExecutionTally with_thrown = TallyOutcomes({RunOrder(thrown)});
+  EXPECT_EQ(with_thrown.items, 1);
+  EXPECT_EQ(with_thrown.items_out, 1);
+  EXPECT_NEAR(with_thrown.MeanDropCm(), 1.2, 1e-9);
   EXPECT_EQ(t.item_shifted, 1) << "only the seed-only order failed in the simulator";
   EXPECT_EQ(t.physics_calls, 4 * 5);
   const ExecutionTally empty = TallyOutcomes({});
