@@ -29,17 +29,24 @@ void ValidateHeightmapSupportOptions(const HeightmapSupportOptions& o) {
   }
 }
 
-bool HeightmapSupported(const geometry::Heightmap& container, const ItemOrientation& orientation,
-                        const Candidate& c, const Eigen::Vector3d& com, const HeightmapSupportOptions& options) {
-  const geometry::Heightmap& bottom = orientation.maps.bottom;
-  const double r = container.resolution_m();
+HeightmapSupportTest::HeightmapSupportTest(const HeightmapSupportOptions& options) : options_(options) {
+  ValidateHeightmapSupportOptions(options);
   const int n = options.directions;
-  std::vector<double> dx(n), dy(n), reach(n, -std::numeric_limits<double>::infinity());
+  dx_.resize(n);
+  dy_.resize(n);
   for (int k = 0; k < n; ++k) {
     const double a = 2.0 * std::numbers::pi * k / n;
-    dx[k] = std::cos(a);
-    dy[k] = std::sin(a);
+    dx_[k] = std::cos(a);
+    dy_[k] = std::sin(a);
   }
+}
+
+bool HeightmapSupportTest::operator()(const geometry::Heightmap& container, const ItemOrientation& orientation,
+                                      const Candidate& c, const Eigen::Vector3d& com) const {
+  const geometry::Heightmap& bottom = orientation.maps.bottom;
+  const double r = container.resolution_m();
+  const int n = options_.directions;
+  reach_.assign(n, -std::numeric_limits<double>::infinity());
   bool any = false;
   for (int i = 0; i < bottom.nx(); ++i) {
     const int ci = c.x_cell + i;
@@ -52,22 +59,28 @@ bool HeightmapSupported(const geometry::Heightmap& container, const ItemOrientat
       const double z_item = c.z_m + b;
       const double z_below = std::max(0.0f, container(ci, cj));
       const double px = (ci + 0.5) * r - com.x(), py = (cj + 0.5) * r - com.y();
-      double tolerance = options.contact_tolerance_m;
-      if (options.contact_scale > 1.0) {
-        tolerance += (options.contact_scale - 1.0) * std::sqrt(px * px + py * py + (z_item - com.z()) * (z_item - com.z()));
+      double tolerance = options_.contact_tolerance_m;
+      if (options_.contact_scale > 1.0) {
+        tolerance +=
+            (options_.contact_scale - 1.0) * std::sqrt(px * px + py * py + (z_item - com.z()) * (z_item - com.z()));
       }
       if (z_item - z_below > tolerance) continue;
       any = true;
       // The cell's corner farthest along each direction (the cell is a contact patch).
-      const double lever = options.push_fraction * std::max(0.0, com.z() - z_item);
+      const double lever = options_.push_fraction * std::max(0.0, com.z() - z_item);
       for (int k = 0; k < n; ++k) {
-        const double along = px * dx[k] + py * dy[k] + 0.5 * r * (std::abs(dx[k]) + std::abs(dy[k]));
-        reach[k] = std::max(reach[k], along - lever);
+        const double along = px * dx_[k] + py * dy_[k] + 0.5 * r * (std::abs(dx_[k]) + std::abs(dy_[k]));
+        reach_[k] = std::max(reach_[k], along - lever);
       }
     }
   }
   if (!any) return false;
-  return std::all_of(reach.begin(), reach.end(), [](double v) { return v >= 0.0; });
+  return std::all_of(reach_.begin(), reach_.end(), [](double v) { return v >= 0.0; });
+}
+
+bool HeightmapSupported(const geometry::Heightmap& container, const ItemOrientation& orientation,
+                        const Candidate& c, const Eigen::Vector3d& com, const HeightmapSupportOptions& options) {
+  return HeightmapSupportTest(options)(container, orientation, c, com);
 }
 
 }  // namespace packbot::packing

@@ -14,6 +14,7 @@
 // planner uses it to decide which candidates the LP sees first (PlannerOptions::
 // prefer_supported), never to accept or reject one.
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/heightmap.h"
 #include "packing/candidates.h"
@@ -38,10 +39,26 @@ struct HeightmapSupportOptions {
 /// Throws std::invalid_argument naming the field when `options` is not usable.
 void ValidateHeightmapSupportOptions(const HeightmapSupportOptions& options);
 
+/// The test with its options validated and its directions computed once, for testing many
+/// candidates (the planner's scan); not thread-safe (it keeps a scratch buffer).
+class HeightmapSupportTest {
+ public:
+  /// Throws std::invalid_argument for bad options (ValidateHeightmapSupportOptions).
+  explicit HeightmapSupportTest(const HeightmapSupportOptions& options);
+  /// HeightmapSupported with these options.
+  bool operator()(const geometry::Heightmap& container, const ItemOrientation& orientation, const Candidate& candidate,
+                  const Eigen::Vector3d& com_container_m) const;
+
+ private:
+  HeightmapSupportOptions options_;
+  std::vector<double> dx_, dy_;
+  mutable std::vector<double> reach_;
+};
+
 /// Whether `candidate` (of `orientation`, on the container map `container` of the same
 /// resolution) is supported in the sense of the file comment. `com_container_m` is the
 /// item's centre of mass at the candidate pose, container frame. A candidate without any
-/// contact cell is unsupported.
+/// contact cell is unsupported. Throws std::invalid_argument for bad options.
 bool HeightmapSupported(const geometry::Heightmap& container, const ItemOrientation& orientation,
                         const Candidate& candidate, const Eigen::Vector3d& com_container_m,
                         const HeightmapSupportOptions& options);

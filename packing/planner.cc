@@ -445,14 +445,15 @@ struct Planner::Impl {
       std::sort(order.begin(), order.end(), by_score);
       std::optional<ClearanceMeter> clearance;
       if (clearance_on) clearance.emplace(pile->map, orientations, options.min_item_clearance_m, false);
-      HeightmapSupportOptions support;
-      support.push_fraction = options.stability.disturbance_fraction;
+      HeightmapSupportOptions support_options;
+      support_options.push_fraction = options.stability.disturbance_fraction;
       if (options.stability.contact_gap_m > 0.0) {
-        support.contact_tolerance_m = options.stability.contact_gap_m;
+        support_options.contact_tolerance_m = options.stability.contact_gap_m;
       } else {
-        support.contact_tolerance_m = 1e-4;
-        support.contact_scale = options.stability.contact_scale;
+        support_options.contact_tolerance_m = 1e-4;
+        support_options.contact_scale = options.stability.contact_scale;
       }
+      const HeightmapSupportTest supported(support_options);
       const long scan_limit = static_cast<long>(options.supported_scan_factor) * n;
       long scanned = 0;
       std::vector<int> kept, waiting;
@@ -468,8 +469,7 @@ struct Planner::Impl {
         if (support_on) {
           if (scanned >= scan_limit) break;
           ++scanned;
-          if (!HeightmapSupported(pile->map, orientations[c.orientation], c, c.T_container_item * item.com_mesh_m,
-                                  support)) {
+          if (!supported(pile->map, orientations[c.orientation], c, c.T_container_item * item.com_mesh_m)) {
             if (static_cast<int>(waiting.size()) < n) waiting.push_back(order[k]);
             continue;
           }

@@ -132,8 +132,6 @@ pb_cc_binary(
         ":execution_cli",
         "//packing/cell:cell_strategy",
         "//packing/cell:sim_cell",
-        "//packing:pack_item",
-        "//robot/kinematics:staubli_tx90",
         "//packing/execution:plan_execution",
         "//geometry:image_io",
         "//packing:plan",
@@ -314,7 +312,6 @@ pb_cc_binary(
         "//packing/items:container_catalog",
         "//packing/items:item_library",
         "//packing/items:itemset_sampler",
-        "//robot/kinematics:staubli_tx90",
         "//third_party/cli11",
     ],
 )

@@ -24,7 +24,6 @@
 #include "packing/items/itemset_sampler.h"
 #include "packing/pack_item.h"
 #include "packing/planner.h"
-#include "robot/kinematics/staubli_tx90.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
 
@@ -133,9 +132,7 @@ int Run(int argc, char** argv) {
     io.fit_width_m = container.inner_size_m.y();
     io.fit_height_m = container.inner_size_m.z();
     sampled = SampleItemsets(library, io, orders, seed);
-    base.planner.constraints = ConstraintLevel::kAll;
-    base.planner.grasp_mode = GraspMode::kTopCentre;
-    base.planner.arm = std::make_shared<robot::StaubliTx90>();
+    base.planner = CellPlannerOptions();
     base.planner.stability.disturbance_fraction = disturbance;
     base.planner.stability.contact_scale = contact_scale;
     base.planner.min_item_clearance_m = min_clearance;
@@ -144,7 +141,6 @@ int Run(int argc, char** argv) {
     base.replan_fallback = replan_fallback;
     base.keep_partial_replans = keep_partial;
     base.robust_margin_m = 0.01;
-    base.planner.robust_margin_weight = 1.0;
     base.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(cache_dir);
     ValidatePlannerOptions(base.planner);
   } catch (const std::exception& e) {

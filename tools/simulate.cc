@@ -13,9 +13,7 @@
 #include "geometry/image_io.h"
 #include "packing/cell/cell_strategy.h"
 #include "packing/cell/sim_cell.h"
-#include "packing/pack_item.h"
 #include "packing/plan.h"
-#include "robot/kinematics/staubli_tx90.h"
 #include "robot/sim/execution.h"
 #include "robot/sim/execution_report_json.h"
 #include "tools/cli_util.h"
@@ -186,22 +184,11 @@ int Run(int argc, char** argv) {
       o.seed = seed;
       o.execution = options.execution;
       o.shape_mode = options.shape_mode;
-      o.planner.constraints = packing::ConstraintLevel::kAll;
+      o.planner = packing::CellPlannerOptions();
       o.planner.grasp_mode = packing::GraspModeByName(grasp);
-      o.planner.arm = std::make_shared<robot::StaubliTx90>();
-      o.planner.stability.contact_scale = 1.005;
-      o.planner.stability.disturbance_fraction = 0.1;
-      o.planner.min_item_clearance_m = 0.004;
-      o.planner.prefer_supported = true;
-      o.planner.robust_margin_weight = 1.0;
       packing::ValidatePlaceError(o.error);
-      const packing::ItemMeshes meshes = packing::LoadPlanMeshes(plan, plan_path);
-      std::vector<packing::PackItem> items;
-      for (const auto& it : plan.items) {
-        packing::PackItem item = packing::MakePackItem(it.id, *meshes.at(it.id), it.mass_kg);
-        item.mesh_path = it.mesh;
-        items.push_back(std::move(item));
-      }
+      const std::vector<packing::PackItem> items =
+          packing::PackItemsFromPlan(plan, packing::LoadPlanMeshes(plan, plan_path));
       packing::PlannerResult given;
       given.success = plan.unplaced.empty();
       given.plan = plan;

@@ -90,6 +90,7 @@ pb_cc_library(
         "//packing:sensed_obstacle",
         "//packing/execution:plan_execution",
         "//packing/items:container_catalog",
+        "//robot/kinematics:staubli_tx90",
         "//robot/sim:execution",
         "//third_party/eigen",
     ],

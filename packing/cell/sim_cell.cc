@@ -1,5 +1,7 @@
 #include "packing/cell/sim_cell.h"
 
+#include "robot/kinematics/staubli_tx90.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -88,6 +90,20 @@ SensedPileModel ModelSensedPile(const geometry::Heightmap& sensed, const std::ve
 }
 
 }  // namespace
+
+PlannerOptions CellPlannerOptions() {
+  PlannerOptions o;
+  o.constraints = ConstraintLevel::kAll;
+  o.grasp_mode = GraspMode::kTopCentre;
+  o.arm = std::make_shared<robot::StaubliTx90>();
+  o.stability.contact_scale = 1.005;
+  o.stability.disturbance_fraction = 0.1;
+  o.min_item_clearance_m = 0.004;
+  o.prefer_supported = true;
+  o.failed_first_restarts = 2;
+  o.robust_margin_weight = 1.0;
+  return o;
+}
 
 PlannerOptions StrategyPlannerOptions(const SimCellOptions& options) {
   PlannerOptions plan_options = options.planner;

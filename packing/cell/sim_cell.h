@@ -88,6 +88,12 @@ struct SimCellOutcome {
   std::vector<CellEvent> events;
 };
 
+/// The planner the cell's benches and `simulate --variant` use: all constraints, top-centre
+/// grasps, the Staubli TX90, contacts at scale 1.005, a 0.1 push, 4 mm clearance to taller
+/// neighbours, supported candidates first, 2 failed-first restarts, robust margin weight
+/// C = 1 (the margin itself is the strategy's).
+PlannerOptions CellPlannerOptions();
+
 /// The planner options the strategy plans with (the robust margin set or cleared).
 PlannerOptions StrategyPlannerOptions(const SimCellOptions& options);
 

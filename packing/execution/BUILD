@@ -23,6 +23,7 @@ pb_cc_library(
         "//geometry:mesh",
         "//geometry:mesh_io",
         "//geometry:raycast",
+        "//packing:pack_item",
         "//packing:plan",
         "//robot/sim:execution",
         "//third_party/eigen",

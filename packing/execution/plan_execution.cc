@@ -219,4 +219,19 @@ std::filesystem::path DefaultDecompositionCacheDir() {
   return dir;
 }
 
+std::vector<PackItem> PackItemsFromPlan(const packing::Plan& plan, const ItemMeshes& meshes) {
+  std::vector<PackItem> items;
+  items.reserve(plan.items.size());
+  for (const auto& it : plan.items) {
+    const auto mesh = meshes.find(it.id);
+    if (mesh == meshes.end() || !mesh->second) {
+      throw std::invalid_argument("plan item '" + it.id + "' has no loaded mesh");
+    }
+    PackItem item = MakePackItem(it.id, *mesh->second, it.mass_kg);
+    item.mesh_path = it.mesh;
+    items.push_back(std::move(item));
+  }
+  return items;
+}
+
 }  // namespace packbot::packing

@@ -17,6 +17,7 @@
 
 #include "geometry/heightmap.h"
 #include "geometry/mesh.h"
+#include "packing/pack_item.h"
 #include "packing/plan.h"
 #include "robot/sim/execution.h"
 
@@ -60,6 +61,11 @@ Eigen::Isometry3d SimGraspFromPlanGrasp(const Eigen::Isometry3d& T_item_gripper_
 /// (each message names the placement index and item), and for negative pose errors.
 std::vector<robot::sim::PlacementToExecute> PlacementsFromPlan(
     const packing::Plan& plan, const ItemMeshes& meshes, const PlanExecutionOptions& options = {});
+
+/// The plan's items as the planner's PackItems (mass properties from the mesh and the plan's
+/// mass_kg, uniform density), for replanning a plan read from a file. Throws
+/// std::invalid_argument naming an item `meshes` lacks or whose mesh is not a closed solid.
+std::vector<PackItem> PackItemsFromPlan(const packing::Plan& plan, const ItemMeshes& meshes);
 
 /// Runs the plan's placements in a container of the plan's inner size. Throws as
 /// PlacementsFromPlan and robot::sim::ExecutePlacements do.

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -33,26 +34,21 @@ struct TipResidual {
   double height;
 };
 
-// The rotation and translation that best map points `a` onto `b` (Kabsch).
+// The rotation and translation that best map points `a` onto `b` (Eigen::umeyama, without
+// scaling). Throws when the points lie on a line, where the rotation about it is undefined.
 Eigen::Isometry3d Align(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
+  Eigen::Matrix3Xd src(3, a.size()), dst(3, b.size());
   for (size_t k = 0; k < a.size(); ++k) {
-    ca += a[k];
-    cb += b[k];
+    src.col(static_cast<Eigen::Index>(k)) = a[k];
+    dst.col(static_cast<Eigen::Index>(k)) = b[k];
   }
-  ca /= static_cast<double>(a.size());
-  cb /= static_cast<double>(b.size());
-  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-  for (size_t k = 0; k < a.size(); ++k) h += (a[k] - ca) * (b[k] - cb).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3Xd centred = src.colwise() - src.rowwise().mean();
+  const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
   if (svd.singularValues()(1) < 1e-9) {
     throw std::invalid_argument("tip calibration: the observations lie on a line; move the tip over the workspace");
   }
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = svd.matrixV() * d * svd.matrixU().transpose();
-  T.translation() = cb - T.linear() * ca;
+  Eigen::Isometry3d T;
+  T.matrix() = Eigen::umeyama(src, dst, false);
   return T;
 }
 

@@ -50,7 +50,7 @@ struct TipCalibrationResult {
 
 /// Calibrates from `observations` (at least 6; spread them over the workspace), starting
 /// from the nominal `geometry`. The camera pose needs no initial guess: it starts from the
-/// rigid alignment (Kabsch) of the nominal model's tips onto the observed ones. Throws
+/// rigid alignment (Eigen::umeyama) of the nominal model's tips onto the observed ones. Throws
 /// std::invalid_argument for too few or degenerate (collinear) observations.
 TipCalibrationResult CalibrateTipToCamera(const std::vector<TipObservation>& observations,
                                           const PanTiltExtendGeometry& geometry,

@@ -32,10 +32,12 @@ PrimitiveRun ExecutePath(const std::vector<Waypoint>& path, const CalibratedArm&
     run.completed = true;
     return run;
   }
+  int current = 0;  // the waypoint being worked towards, for the report of a fault
   try {
     Eigen::Vector3d from = tip_panel(device->Measured());
     run.min_tip_z_m = std::numeric_limits<double>::infinity();
     for (int w = 0; w < static_cast<int>(path.size()); ++w) {
+      current = w;
       const Waypoint& wp = path[w];
       const int steps = std::max(1, static_cast<int>(std::ceil((wp.tip_panel_m - from).norm() / o.step_m)));
       robot::linear_actuator::StallDetector stall(o.stall_time_s, o.stall_tolerance_m);
@@ -91,7 +93,7 @@ PrimitiveRun ExecutePath(const std::vector<Waypoint>& path, const CalibratedArm&
     run.tip_panel_m = tip_panel(device->Measured());
     return run;
   } catch (const std::exception& e) {
-    return fail(run.stopped_at, std::string("device fault, arm halted: ") + e.what());
+    return fail(current, std::string("device fault, arm halted: ") + e.what());
   }
 }
 

@@ -85,6 +85,23 @@ TEST(PlanExecutionTest, TwoBoxesSideBySideSucceed) {
   EXPECT_EQ(map(50, 50), 0.0f);
 }
 
+TEST(PlanExecutionTest, PlanItemsBecomePackItemsWithTheirMasses) {
+  const fs::path dir = TestDir("pack_items");
+  const std::string path = WritePlan(dir, PlacementJson("big", 0, 0.08, 0.08, 0.04) + ", " +
+                                              PlacementJson("small", 1, 0.20, 0.08, 0.025));
+  const packing::Plan plan = packing::LoadPlan(path);
+  ItemMeshes meshes = LoadPlanMeshes(plan, path);
+  const std::vector<PackItem> items = PackItemsFromPlan(plan, meshes);
+  ASSERT_EQ(items.size(), plan.items.size());
+  for (size_t k = 0; k < items.size(); ++k) {
+    EXPECT_EQ(items[k].instance_id, plan.items[k].id);
+    EXPECT_DOUBLE_EQ(items[k].mass_kg, plan.items[k].mass_kg);
+    EXPECT_EQ(items[k].mesh_path, plan.items[k].mesh);
+  }
+  meshes.erase("small");
+  EXPECT_THROW(PackItemsFromPlan(plan, meshes), std::invalid_argument);
+}
+
 TEST(PlanExecutionTest, ItemPlannedInsideAnotherIsALoadingCollision) {
   const fs::path dir = TestDir("inside");
   const std::string path = WritePlan(dir, PlacementJson("big", 0, 0.15, 0.15, 0.04) + ", " +

@@ -155,14 +155,18 @@ void FakeDynamixelBus::Handle(const Packet& p) {
   auto it = servos_.find(p.id);
   if (it == servos_.end()) return;  // nobody at this id
   Servo& s = it->second;
+  // An answer with an extra error bit for this packet only (a bad range or instruction).
+  auto refuse = [&](std::uint8_t bit) {
+    const std::uint8_t bits = s.error_bits;
+    s.error_bits |= bit;
+    Respond(p.id, {});
+    s.error_bits = bits;
+  };
   switch (instruction) {
     case Instruction::kPing: Respond(p.id, {}); break;
     case Instruction::kRead: {
       if (p.params.size() != 2 || p.params[0] + p.params[1] > mx64::kTableSize) {
-        const std::uint8_t bits = s.error_bits;
-        s.error_bits |= kRangeError;
-        Respond(p.id, {});
-        s.error_bits = bits;
+        refuse(kRangeError);
         break;
       }
       Respond(p.id, std::vector<std::uint8_t>(s.table.begin() + p.params[0], s.table.begin() + p.params[0] + p.params[1]));
@@ -170,10 +174,7 @@ void FakeDynamixelBus::Handle(const Packet& p) {
     }
     case Instruction::kWrite: {
       if (p.params.empty() || p.params[0] + p.params.size() - 1 > mx64::kTableSize) {
-        const std::uint8_t bits = s.error_bits;
-        s.error_bits |= kRangeError;
-        Respond(p.id, {});
-        s.error_bits = bits;
+        refuse(kRangeError);
         break;
       }
       // An overloaded servo refuses torque until the error is cleared.
@@ -187,13 +188,7 @@ void FakeDynamixelBus::Handle(const Packet& p) {
       Respond(p.id, {});
       break;
     }
-    default: {
-      const std::uint8_t bits = s.error_bits;
-      s.error_bits |= kInstructionError;
-      Respond(p.id, {});
-      s.error_bits = bits;
-      break;
-    }
+    default: refuse(kInstructionError); break;
   }
 }
 
