@@ -52,6 +52,9 @@ pb_cc_binary(
         "//geometry:mesh_io",
         "//geometry:pose",
         "//geometry:stable_poses",
+        "//packing/execution:plan_execution",
+        "//robot/sim:convex_decomposition",
+        "//robot/sim:decomposition_fidelity",
         "//third_party/cli11",
     ],
 )

@@ -20,6 +20,9 @@
 #include "geometry/mesh_io.h"
 #include "geometry/pose.h"
 #include "geometry/stable_poses.h"
+#include "packing/execution/plan_execution.h"
+#include "robot/sim/convex_decomposition.h"
+#include "robot/sim/decomposition_fidelity.h"
 #include "tools/cli_util.h"
 
 namespace {
@@ -38,7 +41,11 @@ Inspects a triangle mesh the way the packing planner sees it:
   4. planar-stable resting poses (Goldberg et al. 1999) sorted by quasi-static
      probability, as roll/pitch with R = Ry(pitch) Rx(roll) (yaw free);
   5. PNG images of the top-down map H_t and bottom-up map H_b of the most probable pose
-     (dissertation Sec. 2.3.2), written to --png-dir as <name>_top.png / <name>_bottom.png.
+     (dissertation Sec. 2.3.2), written to --png-dir as <name>_top.png / <name>_bottom.png;
+  6. with --sim-shapes, the physics simulator's convex decomposition (HACD, cached like
+     simulate's) and how faithful it is: rays on a 2 mm grid from the six axis directions,
+     the fraction where the hulls stand more than 4 mm proud of the mesh (a filled dish or
+     hollow) and the largest excess.
 
 Formats read (through assimp): .obj .stl (ASCII or binary) .ply .off .gltf .glb.
 Coordinates are taken as metres; use --scale 0.001 for files in millimetres.
@@ -56,6 +63,9 @@ int Run(int argc, char** argv) {
   int max_poses = 10;
   std::string png_dir = ".";
   bool no_png = false;
+  bool sim_shapes = false;
+  std::string cache_dir;
+  packbot::robot::sim::ConvexDecompositionOptions dopt;
   app.add_option("file", file, "mesh file to inspect")->required();
   app.add_option("--scale", scale, "multiply file coordinates by this to get metres")
       ->capture_default_str();
@@ -68,11 +78,28 @@ int Run(int argc, char** argv) {
   app.add_option("--png-dir", png_dir, "directory for the heightmap PNGs")
       ->capture_default_str();
   app.add_flag("--no-png", no_png, "do not write heightmap images");
+  app.add_flag("--sim-shapes", sim_shapes, "also the simulator's convex decomposition and its fidelity");
+  app.add_option("--cache-dir", cache_dir, "cache of convex decompositions (default ~/.cache/packbot/hulls)");
+  app.add_option("--concavity", dopt.concavity, "decomposition: HACD concavity (fraction of the diagonal)")
+      ->capture_default_str();
+  app.add_option("--max-hulls", dopt.max_hulls, "decomposition: most convex pieces")->capture_default_str();
+  app.add_option("--max-input-faces", dopt.max_input_faces, "decomposition: faces kept before HACD")
+      ->capture_default_str();
+  std::string method = "auto";
+  app.add_option("--method", method, "decomposition: hacd (once, as configured) or auto (finer HACD where the pieces fill a hollow)")->capture_default_str();
+  app.add_flag("--extra-distance-points", dopt.add_extra_distance_points,
+               "decomposition: HACD's extra distance points (thin walls)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  try {
+    dopt.method = packbot::robot::sim::ParseDecompositionMethod(method);
+  } catch (const std::exception& e) {
+    std::cerr << "meshinfo: --method: " << e.what() << "\n";
+    return 2;
   }
   if (!(resolution > 0.0) || max_poses < 0) {
     std::cerr << "meshinfo: --resolution-m must be > 0 and --max-poses >= 0\n";
@@ -157,6 +184,28 @@ int Run(int argc, char** argv) {
       std::printf("\n== heightmaps of pose 0 (%d x %d cells at %.4f m, height %.4f m) ==\n",
                   maps.top.nx(), maps.top.ny(), resolution, height);
       std::printf("H_t: %s\nH_b: %s\n", top_png.c_str(), bottom_png.c_str());
+    }
+
+    if (sim_shapes) {
+      namespace sim = packbot::robot::sim;
+      const sim::ConvexDecomposition d = sim::DecomposeConvex(
+          mesh, dopt, cache_dir.empty() ? packbot::packing::DefaultDecompositionCacheDir()
+                                        : std::filesystem::path(packbot::tools::ResolveUserPath(cache_dir)));
+      sim::DecompositionFidelityOptions fopt;
+      fopt.excess_tolerance_m = dopt.proud_tolerance_m;
+      const sim::DecompositionFidelity f = sim::MeasureDecompositionFidelity(mesh, d.hulls, fopt);
+      size_t vertices = 0;
+      for (const auto& h : d.hulls) vertices += h.vertices_m.size();
+      std::printf("\n== simulator shapes (%s) ==\nconvex pieces: %zu, %zu vertices%s\n", method.c_str(),
+                  d.hulls.size(), vertices, d.from_cache ? " (cached)" : "");
+      std::printf("proud of the mesh by more than %.1f mm: %.1f %% of rays (worst direction %.1f %%), "
+                  "largest excess %.1f mm\n",
+                  fopt.excess_tolerance_m * 1e3, 100.0 * f.proud_fraction, 100.0 * f.worst_proud_fraction,
+                  f.max_excess_m * 1e3);
+      const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+      std::printf("  rays along");
+      for (int k = 0; k < 6; ++k) std::printf("  %s %5.1f %%", names[k], 100.0 * f.directions[k].proud_fraction());
+      std::printf("\n");
     }
   } catch (const std::exception& e) {
     std::cerr << "meshinfo: " << e.what() << "\n";

@@ -20,11 +20,39 @@ pb_cc_library(
     hdrs = ["convex_decomposition.h"],
     visibility = SIM_USERS,
     deps = [
+        ":convex_piece",
+        ":decomposition_fidelity",
         "//geometry:check",
         "//geometry:mass_properties",
         "//geometry:mesh",
         "//third_party/bullet",
         "//third_party/bullet:hacd",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
+    name = "convex_piece",
+    srcs = ["convex_piece.cc"],
+    hdrs = ["convex_piece.h"],
+    visibility = SIM_USERS,
+    deps = [
+        "//geometry:convex_hull",
+        "//geometry:mesh",
+        "//third_party/bullet",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
+    name = "decomposition_fidelity",
+    srcs = ["decomposition_fidelity.cc"],
+    hdrs = ["decomposition_fidelity.h"],
+    visibility = SIM_USERS,
+    deps = [
+        ":convex_piece",
+        "//geometry:mesh",
+        "//geometry:raycast",
         "//third_party/eigen",
     ],
 )

@@ -1,7 +1,6 @@
 #include "robot/sim/convex_decomposition.h"
 
 #include <HACD/hacdHACD.h>
-#include <LinearMath/btConvexHullComputer.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,14 +18,16 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include "geometry/check.h"
 #include "geometry/mass_properties.h"
+#include "robot/sim/decomposition_fidelity.h"
 
 namespace packbot::robot::sim {
 namespace {
 
-constexpr char kCacheFormat[] = "packbot-convex-decomposition/1";
+constexpr char kCacheFormat[] = "packbot-convex-decomposition/2";
 
 // HACD keeps process-wide state (gCancelRequest): one decomposition at a time.
 std::mutex& HacdMutex() {
@@ -81,58 +82,11 @@ void ValidateOptions(const ConvexDecompositionOptions& o) {
   if (!std::isfinite(o.cover_tolerance) || o.cover_tolerance <= 0.0) {
     fail("cover_tolerance must be finite and > 0 (a fraction of the bounding-box diagonal)");
   }
+  if (!(o.max_proud_fraction >= 0.0 && o.max_proud_fraction <= 1.0)) fail("max_proud_fraction must be in [0, 1]");
+  if (!(o.proud_tolerance_m >= 0.0) || !std::isfinite(o.proud_tolerance_m)) fail("proud_tolerance_m must be finite and >= 0");
   if (!std::isfinite(o.convex_volume_tolerance) || o.convex_volume_tolerance < 0.0) {
     fail("convex_volume_tolerance must be finite and >= 0");
   }
-}
-
-struct HullGeometry {
-  std::vector<Eigen::Vector3d> vertices;
-  // Faces as vertex-index polygons, counter-clockwise seen from outside.
-  std::vector<std::vector<int>> faces;
-};
-
-HullGeometry ComputeHull(const std::vector<Eigen::Vector3d>& points) {
-  HullGeometry hull;
-  if (points.size() < 4) return hull;
-  std::vector<double> coords;
-  coords.reserve(points.size() * 3);
-  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
-  btConvexHullComputer computer;
-  computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), 0, 0);
-  if (computer.faces.size() < 4) return hull;  // flat or degenerate input
-  for (int i = 0; i < computer.vertices.size(); ++i) {
-    // Report the input coordinates (double) rather than Bullet's float copy.
-    hull.vertices.push_back(points[computer.original_vertex_index[i]]);
-  }
-  for (int f = 0; f < computer.faces.size(); ++f) {
-    std::vector<int> face;
-    const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];
-    const btConvexHullComputer::Edge* edge = first;
-    do {
-      face.push_back(edge->getSourceVertex());
-      edge = edge->getNextEdgeOfFace();
-    } while (edge != first && face.size() <= static_cast<size_t>(computer.vertices.size()));
-    hull.faces.push_back(std::move(face));
-  }
-  return hull;
-}
-
-double HullVolume(const HullGeometry& hull) {
-  if (hull.faces.empty()) return 0.0;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& v : hull.vertices) centre += v;
-  centre /= static_cast<double>(hull.vertices.size());
-  double volume = 0.0;
-  for (const auto& face : hull.faces) {
-    for (size_t k = 1; k + 1 < face.size(); ++k) {
-      const Eigen::Vector3d a = hull.vertices[face[0]] - centre;
-      const Eigen::Vector3d b = hull.vertices[face[k]] - centre;
-      const Eigen::Vector3d c = hull.vertices[face[k + 1]] - centre;
-      volume += a.dot(b.cross(c)) / 6.0;
-    }
-  }
-  return std::abs(volume);
 }
 
 std::vector<ConvexHull> RunHacd(const geometry::TriangleMesh& mesh,
@@ -175,9 +129,9 @@ std::vector<ConvexHull> RunHacd(const geometry::TriangleMesh& mesh,
     cluster.reserve(n_points);
     for (const auto& p : ch_points) cluster.emplace_back(p.X(), p.Y(), p.Z());
     // Keep only true hull vertices, in Bullet's deterministic order.
-    HullGeometry hull = ComputeHull(cluster);
-    if (hull.vertices.empty()) continue;  // a flat cluster adds no volume
-    hulls.push_back(ConvexHull{std::move(hull.vertices)});
+    ConvexHull hull = HullOfPoints(cluster);
+    if (hull.vertices_m.empty()) continue;  // a flat cluster adds no volume
+    hulls.push_back(std::move(hull));
   }
   return hulls;
 }
@@ -228,22 +182,38 @@ std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& full_mesh,
   const geometry::TriangleMesh simplified = SimplifyByClustering(full_mesh, options.max_input_faces);
   const geometry::TriangleMesh& mesh = full_mesh;
   const double mesh_volume = geometry::ComputeVolume_m3(mesh);
-  const HullGeometry whole = ComputeHull(mesh.vertices_m);
-  PB_CHECK_MSG(!whole.vertices.empty(), "a closed mesh with positive volume has a 3D hull");
-  if (HullVolume(whole) <= mesh_volume * (1.0 + options.convex_volume_tolerance)) {
-    return {ConvexHull{whole.vertices}};
+  ConvexHull whole = HullOfPoints(mesh.vertices_m);
+  PB_CHECK_MSG(!whole.vertices_m.empty(), "a closed mesh with positive volume has a 3D hull");
+  if (ConvexHullVolume_m3(whole.vertices_m) <= mesh_volume * (1.0 + options.convex_volume_tolerance)) {
+    return {std::move(whole)};
   }
-  double concavity = options.concavity;
-  std::vector<ConvexHull> hulls;
-  for (int attempt = 0; attempt < 9; ++attempt) {
-    hulls = RunHacd(simplified, options, concavity);
-    if (static_cast<int>(hulls.size()) <= options.max_hulls) break;
-    concavity *= 2.0;
+  auto hacd = [&](const ConvexDecompositionOptions& o) {
+    double concavity = o.concavity;
+    std::vector<ConvexHull> hulls;
+    for (int attempt = 0; attempt < 9; ++attempt) {
+      hulls = RunHacd(simplified, o, concavity);
+      if (static_cast<int>(hulls.size()) <= o.max_hulls) break;
+      concavity *= 2.0;
+    }
+    if (hulls.empty()) throw std::runtime_error("DecomposeConvex: HACD returned no 3D hull");
+    return hulls;
+  };
+  std::vector<ConvexHull> best = hacd(options);
+  if (options.method != DecompositionMethod::kAuto) return best;
+  DecompositionFidelityOptions fidelity;
+  fidelity.excess_tolerance_m = options.proud_tolerance_m;
+  double best_proud = MeasureDecompositionFidelity(mesh, best, fidelity).worst_proud_fraction;
+  for (auto [concavity, max_hulls] : {std::pair{0.004, 48}, std::pair{0.002, 64}}) {
+    if (best_proud <= options.max_proud_fraction) break;
+    ConvexDecompositionOptions finer = options;
+    finer.add_extra_distance_points = true;
+    finer.concavity = std::min(options.concavity, concavity);
+    finer.max_hulls = std::max(options.max_hulls, max_hulls);
+    std::vector<ConvexHull> hulls = hacd(finer);
+    const double proud = MeasureDecompositionFidelity(mesh, hulls, fidelity).worst_proud_fraction;
+    if (proud < best_proud) best = std::move(hulls), best_proud = proud;
   }
-  if (hulls.empty()) {
-    throw std::runtime_error("DecomposeConvex: HACD returned no 3D hull");
-  }
-  return hulls;
+  return best;
 }
 
 void WriteCacheFile(const std::filesystem::path& path, const std::string& key,
@@ -331,12 +301,29 @@ void CoverVertices(const geometry::TriangleMesh& mesh, double tolerance_m,
     if (extra[h].empty()) continue;
     std::vector<Eigen::Vector3d> points = (*hulls)[h].vertices_m;
     points.insert(points.end(), extra[h].begin(), extra[h].end());
-    HullGeometry hull = ComputeHull(points);
-    if (!hull.vertices.empty()) (*hulls)[h].vertices_m = std::move(hull.vertices);
+    ConvexHull hull = HullOfPoints(points);
+    if (!hull.vertices_m.empty()) (*hulls)[h] = std::move(hull);
   }
 }
 
 }  // namespace
+
+const char* DecompositionMethodName(DecompositionMethod method) {
+  switch (method) {
+    case DecompositionMethod::kHacd:
+      return "hacd";
+    case DecompositionMethod::kAuto:
+      return "auto";
+  }
+  return "?";
+}
+
+DecompositionMethod ParseDecompositionMethod(const std::string& name) {
+  for (DecompositionMethod m : {DecompositionMethod::kHacd, DecompositionMethod::kAuto}) {
+    if (name == DecompositionMethodName(m)) return m;
+  }
+  throw std::invalid_argument("unknown decomposition method '" + name + "' (choose hacd or auto)");
+}
 
 std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
                                         const ConvexDecompositionOptions& options) {
@@ -359,6 +346,11 @@ std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
   hasher.AddValue(options.convex_volume_tolerance);
   hasher.AddValue(static_cast<uint8_t>(options.add_extra_distance_points));
   hasher.AddValue(static_cast<int32_t>(options.max_input_faces));
+  hasher.AddValue(static_cast<int32_t>(options.method));
+  if (options.method == DecompositionMethod::kAuto) {
+    hasher.AddValue(options.max_proud_fraction);
+    hasher.AddValue(options.proud_tolerance_m);
+  }
   return hasher.Hex();
 }
 
@@ -398,31 +390,6 @@ ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
   WriteCacheFile(path, key, result.hulls);
   CoverVertices(mesh, cover_m, &result.hulls);
   return result;
-}
-
-double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m) {
-  return HullVolume(ComputeHull(points_m));
-}
-
-std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m) {
-  const HullGeometry hull = ComputeHull(points_m);
-  std::vector<Eigen::Vector4d> planes;
-  for (const auto& face : hull.faces) {
-    // Newell's method: robust normal of a planar polygon.
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (size_t k = 0; k < face.size(); ++k) {
-      const Eigen::Vector3d& a = hull.vertices[face[k]];
-      const Eigen::Vector3d& b = hull.vertices[face[(k + 1) % face.size()]];
-      normal += a.cross(b);
-      centre += a;
-    }
-    if (normal.norm() == 0.0) continue;
-    normal.normalize();
-    centre /= static_cast<double>(face.size());
-    planes.emplace_back(normal.x(), normal.y(), normal.z(), normal.dot(centre));
-  }
-  return planes;
 }
 
 }  // namespace packbot::robot::sim

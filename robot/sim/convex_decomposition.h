@@ -9,17 +9,37 @@
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "robot/sim/convex_piece.h"
 
 namespace packbot::robot::sim {
 
-/// One convex piece: the vertices of its convex hull, metres, in the mesh frame.
-struct ConvexHull {
-  std::vector<Eigen::Vector3d> vertices_m;
+
+/// How the pieces are chosen.
+enum class DecompositionMethod {
+  /// HACD once, with the options as given.
+  kHacd,
+  /// HACD with the options as given, and where its pieces stand proud of the mesh (a filled
+  /// hollow: more than `max_proud_fraction` of the rays from some axis direction meet a
+  /// piece more than `proud_tolerance_m` before the mesh, decomposition_fidelity.h), HACD
+  /// again with its extra distance points (rays through the solid that see thin walls) at
+  /// concavity 0.004 with up to 48 pieces, then at 0.002 with up to 64, until one is
+  /// faithful; the most faithful is kept (fewest proud rays in the worst direction). With
+  /// the defaults, HACD alone fills the hollow of every cup, bowl, mug and plate of the
+  /// item library (70 to 92 % of the rays from above proud, up to 7.6 cm); `meshinfo
+  /// --sim-shapes` shows an item's figures.
+  kAuto,
 };
 
 /// Parameters of the decomposition. Lengths are relative to the diagonal of the mesh's
 /// axis-aligned bounding box, so one set of options fits items of every size.
 struct ConvexDecompositionOptions {
+  DecompositionMethod method = DecompositionMethod::kAuto;
+  /// kAuto: HACD's pieces are kept when at most this fraction of the rays from every axis
+  /// direction finds them more than `proud_tolerance_m` proud of the mesh. 4 mm: a can's
+  /// 3 mm lid recess filled changes nothing an execution judges (its loading collisions
+  /// start at 5 mm of depth); a plate's 1.6 cm dish or a cup's hollow filled does.
+  double max_proud_fraction = 0.05;
+  double proud_tolerance_m = 0.004;
   /// Largest allowed concavity of a piece (the depth of a dent, as a fraction of the
   /// bounding-box diagonal). Smaller gives more, tighter hulls. HACD's own scale puts the
   /// diagonal at 2000 units: 0.01 here is HACD concavity 20.
@@ -59,6 +79,10 @@ struct ConvexDecomposition {
   bool from_cache = false;
 };
 
+/// "hacd", "auto" (and back: std::invalid_argument naming the choices).
+const char* DecompositionMethodName(DecompositionMethod method);
+DecompositionMethod ParseDecompositionMethod(const std::string& name);
+
 /// Decomposes `mesh` (a closed, outward-oriented 2-manifold in its own frame) into convex
 /// hulls whose union approximates the solid and contains every mesh vertex (to within
 /// `cover_tolerance`). The result is deterministic for identical
@@ -77,13 +101,5 @@ ConvexDecomposition DecomposeConvex(const geometry::TriangleMesh& mesh,
 /// The cache key of (mesh, options): 32 lower-case hex digits. Exposed for tests and tools.
 std::string ConvexDecompositionCacheKey(const geometry::TriangleMesh& mesh,
                                         const ConvexDecompositionOptions& options);
-
-/// Volume (m^3) of the convex hull of `points_m` (0 for fewer than 4 non-coplanar points).
-double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m);
-
-/// The facets of the convex hull of `points_m` as half-spaces: a point p is inside when
-/// n . p <= d for every row (n_x, n_y, n_z, d), with |n| = 1 (outward). Empty for fewer than
-/// 4 non-coplanar points.
-std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m);
 
 }  // namespace packbot::robot::sim

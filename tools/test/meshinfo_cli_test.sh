@@ -21,6 +21,25 @@ for png in "$out/bowl_top.png" "$out/bowl_bottom.png"; do
   head -c 4 "$png" | grep -q PNG || fail "$png is not a PNG"
 done
 
+# The simulator's shapes of the bowl: HACD alone fills its hollow (most rays from above
+# meet a piece far above the bowl's floor); auto keeps fewer of them proud.
+proud_from_above() { sed -n 's/.*-z *\([0-9.]*\) %.*/\1/p' "$1"; }
+"$meshinfo" "$sample" --no-png --sim-shapes --cache-dir "$out/hulls" --method hacd > "$out/hacd.txt" ||
+  fail "--sim-shapes --method hacd exited $?"
+"$meshinfo" "$sample" --no-png --sim-shapes --cache-dir "$out/hulls" > "$out/auto.txt" || fail "--sim-shapes exited $?"
+grep -qF "== simulator shapes (auto) ==" "$out/auto.txt" || fail "missing the simulator shapes section"
+hacd_proud=$(proud_from_above "$out/hacd.txt")
+auto_proud=$(proud_from_above "$out/auto.txt")
+[ -n "$hacd_proud" ] && [ -n "$auto_proud" ] || fail "no proud fractions printed"
+awk -v h="$hacd_proud" -v a="$auto_proud" 'BEGIN { exit !(h > 50 && a < h / 2) }' ||
+  fail "bowl from above: hacd $hacd_proud %, auto $auto_proud % (expected hacd > 50, auto < half)"
+ls "$out/hulls"/*.hulls > /dev/null 2>&1 || fail "no decomposition cached in --cache-dir"
+set +e
+"$meshinfo" "$sample" --no-png --sim-shapes --method vhacd > "$out/method.txt" 2>&1; code=$?
+set -e
+[ "$code" -eq 2 ] || fail "unknown --method: expected exit 2, got $code"
+grep -q "choose hacd or auto" "$out/method.txt" || fail "unknown --method: choices not named"
+
 # An open mesh: exit 1 with the problem named.
 set +e
 "$meshinfo" "$bad_dir/open_box.obj" --no-png > "$out/open.txt" 2>&1

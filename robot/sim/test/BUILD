@@ -10,7 +10,9 @@ pb_cc_test(
         "//geometry:mesh",
         "//geometry:primitives",
         "//geometry/shapes:extrusion",
+        "//geometry/shapes:lathe_profiles",
         "//robot/sim:convex_decomposition",
+        "//robot/sim:decomposition_fidelity",
         "//third_party/eigen",
     ],
 )
@@ -61,5 +63,17 @@ pb_cc_test(
         "//robot/sim:execution",
         "//robot/sim:execution_report_json",
         "//third_party/nlohmann_json",
+    ],
+)
+
+pb_cc_test(
+    name = "decomposition_fidelity_test",
+    srcs = ["decomposition_fidelity_test.cc"],
+    deps = [
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//geometry/shapes:lathe_profiles",
+        "//robot/sim:decomposition_fidelity",
+        "//third_party/eigen",
     ],
 )

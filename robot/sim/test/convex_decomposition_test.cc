@@ -10,6 +10,8 @@
 #include "geometry/mass_properties.h"
 #include "geometry/primitives.h"
 #include "geometry/shapes/extrusion.h"
+#include "geometry/shapes/lathe_profiles.h"
+#include "robot/sim/decomposition_fidelity.h"
 
 namespace packbot::robot::sim {
 namespace {
@@ -137,6 +139,49 @@ TEST(ConvexDecompositionTest, RejectsOpenMeshAndBadOptions) {
   bad = {};
   bad.max_hulls = 0;
   EXPECT_THROW(DecomposeConvex(LBracket(), bad), std::invalid_argument);
+}
+
+TEST(ConvexDecompositionTest, AutoKeepsTheHollowOfACupThatHacdFills) {
+  // A 7 cm paper cup, 2 mm walls: HACD at its defaults fills the hollow.
+  const TriangleMesh cup = geometry::MakeLathe(geometry::shapes::CupProfile(0.04, 0.03, 0.07, 0.002), 48);
+  ConvexDecompositionOptions hacd;
+  hacd.method = DecompositionMethod::kHacd;
+  ConvexDecompositionOptions automatic;  // the default
+  ASSERT_EQ(automatic.method, DecompositionMethod::kAuto);
+  DecompositionFidelityOptions fidelity;
+  fidelity.excess_tolerance_m = automatic.proud_tolerance_m;
+  const DecompositionFidelity before = MeasureDecompositionFidelity(cup, DecomposeConvex(cup, hacd).hulls, fidelity);
+  const ConvexDecomposition after_d = DecomposeConvex(cup, automatic);
+  const DecompositionFidelity after = MeasureDecompositionFidelity(cup, after_d.hulls, fidelity);
+  EXPECT_GT(before.directions[5].proud_fraction(), 0.3);
+  EXPECT_LT(after.worst_proud_fraction, 0.5 * before.worst_proud_fraction);
+  EXPECT_LE(static_cast<int>(after_d.hulls.size()), 64);
+  // A convex item stays one piece.
+  EXPECT_EQ(DecomposeConvex(geometry::MakeBox({0.1, 0.2, 0.3}), automatic).hulls.size(), 1u);
+}
+
+TEST(ConvexDecompositionTest, MethodNames) {
+  EXPECT_EQ(ParseDecompositionMethod("auto"), DecompositionMethod::kAuto);
+  EXPECT_EQ(ParseDecompositionMethod(DecompositionMethodName(DecompositionMethod::kHacd)), DecompositionMethod::kHacd);
+  EXPECT_THROW(ParseDecompositionMethod("vhacd"), std::invalid_argument);
+}
+
+TEST(ConvexHullHalfspacesTest, EveryVertexOfABigHullIsInside) {
+  // Bullet's hull computer merges nearly coplanar facets of dense point sets into faces that
+  // are not planar; planes through those faces used to cut hull vertices off by millimetres.
+  const TriangleMesh cylinder = geometry::MakeCylinder(0.04, 0.07, 256);
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& v : cylinder.vertices_m) {
+    for (int k = 0; k < 20; ++k) points.push_back(v + Eigen::Vector3d(0, 0, 0.001 * k * (v.z() > 0 ? -1 : 1)));
+  }
+  const std::vector<Eigen::Vector4d> planes = ConvexHullHalfspaces(points);
+  ASSERT_FALSE(planes.empty());
+  const ConvexHull hull = HullOfPoints(points);
+  ASSERT_FALSE(hull.vertices_m.empty());
+  for (const Eigen::Vector3d& v : hull.vertices_m) {
+    for (const Eigen::Vector4d& p : planes) ASSERT_LE(p.head<3>().dot(v) - p.w(), 1e-9);
+  }
+  EXPECT_NEAR(ConvexHullVolume_m3(points), ConvexHullVolume_m3(cylinder.vertices_m), 1e-9);
 }
 
 }  // namespace

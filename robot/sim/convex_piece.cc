@@ -1,0 +1,114 @@
+#include "robot/sim/convex_piece.h"
+
+#include "geometry/convex_hull.h"
+
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <stdexcept>
+
+#include <cmath>
+#include <limits>
+
+namespace packbot::robot::sim {
+namespace {
+
+struct HullGeometry {
+  std::vector<Eigen::Vector3d> vertices;
+  // Faces as vertex-index polygons, counter-clockwise seen from outside.
+  std::vector<std::vector<int>> faces;
+};
+
+HullGeometry ComputeHull(const std::vector<Eigen::Vector3d>& points) {
+  HullGeometry hull;
+  if (points.size() < 4) return hull;
+  std::vector<double> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  btConvexHullComputer computer;
+  computer.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), 0, 0);
+  if (computer.faces.size() < 4) return hull;  // flat or degenerate input
+  for (int i = 0; i < computer.vertices.size(); ++i) {
+    // Report the input coordinates (double) rather than Bullet's float copy.
+    hull.vertices.push_back(points[computer.original_vertex_index[i]]);
+  }
+  for (int f = 0; f < computer.faces.size(); ++f) {
+    std::vector<int> face;
+    const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];
+    const btConvexHullComputer::Edge* edge = first;
+    do {
+      face.push_back(edge->getSourceVertex());
+      edge = edge->getNextEdgeOfFace();
+    } while (edge != first && face.size() <= static_cast<size_t>(computer.vertices.size()));
+    hull.faces.push_back(std::move(face));
+  }
+  return hull;
+}
+
+double HullVolume(const HullGeometry& hull) {
+  if (hull.faces.empty()) return 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& v : hull.vertices) centre += v;
+  centre /= static_cast<double>(hull.vertices.size());
+  double volume = 0.0;
+  for (const auto& face : hull.faces) {
+    for (size_t k = 1; k + 1 < face.size(); ++k) {
+      const Eigen::Vector3d a = hull.vertices[face[0]] - centre;
+      const Eigen::Vector3d b = hull.vertices[face[k]] - centre;
+      const Eigen::Vector3d c = hull.vertices[face[k + 1]] - centre;
+      volume += a.dot(b.cross(c)) / 6.0;
+    }
+  }
+  return std::abs(volume);
+}
+
+
+}  // namespace
+
+ConvexHull HullOfPoints(const std::vector<Eigen::Vector3d>& points_m) {
+  return ConvexHull{ComputeHull(points_m).vertices};
+}
+
+double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m) {
+  return HullVolume(ComputeHull(points_m));
+}
+
+HullSize ConvexHullSize(const std::vector<Eigen::Vector3d>& points_m) {
+  const HullGeometry hull = ComputeHull(points_m);
+  HullSize size;
+  size.volume_m3 = HullVolume(hull);
+  for (const auto& face : hull.faces) {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (size_t k = 0; k < face.size(); ++k) {
+      normal += hull.vertices[face[k]].cross(hull.vertices[face[(k + 1) % face.size()]]);
+    }
+    size.area_m2 += 0.5 * normal.norm();
+  }
+  return size;
+}
+
+std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m) {
+  // CGAL's hull (exact predicates): Bullet's hull computer merges nearly coplanar facets of
+  // big point sets into faces that are not planar, whose planes would cut off hull vertices.
+  geometry::TriangleMesh hull;
+  try {
+    hull = geometry::ConvexHull(points_m);
+  } catch (const std::invalid_argument&) {
+    return {};  // fewer than 4 points, or flat
+  }
+  std::vector<Eigen::Vector4d> planes;
+  for (const auto& f : hull.faces) {
+    const Eigen::Vector3d& a = hull.vertices_m[f[0]];
+    Eigen::Vector3d normal = (hull.vertices_m[f[1]] - a).cross(hull.vertices_m[f[2]] - a);
+    if (normal.norm() == 0.0) continue;
+    normal.normalize();
+    const Eigen::Vector4d plane(normal.x(), normal.y(), normal.z(), normal.dot(a));
+    // The triangles of one planar facet give one plane.
+    const bool seen = std::any_of(planes.begin(), planes.end(), [&](const Eigen::Vector4d& p) {
+      return (p - plane).cwiseAbs().maxCoeff() < 1e-12;
+    });
+    if (!seen) planes.push_back(plane);
+  }
+  return planes;
+}
+
+}  // namespace packbot::robot::sim

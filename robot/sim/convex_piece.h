@@ -1,0 +1,36 @@
+#pragma once
+// A convex piece of a collision shape (the simulator's convex decompositions are lists of
+// them) and the hull computations on point sets that make and measure one (Bullet's
+// btConvexHullComputer).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace packbot::robot::sim {
+
+/// One convex piece: the vertices of its convex hull, metres, in the mesh frame.
+struct ConvexHull {
+  std::vector<Eigen::Vector3d> vertices_m;
+};
+
+/// The convex hull of `points_m` (only its vertices, in Bullet's deterministic order);
+/// empty for fewer than 4 points or a flat set.
+ConvexHull HullOfPoints(const std::vector<Eigen::Vector3d>& points_m);
+
+/// Volume (m^3) of the convex hull of `points_m` (0 for fewer than 4 non-coplanar points).
+double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m);
+
+/// Volume (m^3) and surface area (m^2) of the convex hull of `points_m` (0 for a flat set).
+struct HullSize {
+  double volume_m3 = 0.0;
+  double area_m2 = 0.0;
+};
+HullSize ConvexHullSize(const std::vector<Eigen::Vector3d>& points_m);
+
+/// The facets of the convex hull of `points_m` as half-spaces: a point p is inside when
+/// n . p <= d for every row (n_x, n_y, n_z, d), with |n| = 1 (outward). Empty for fewer than
+/// 4 non-coplanar points.
+std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m);
+
+}  // namespace packbot::robot::sim
