@@ -46,12 +46,20 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "length_unit",
+    srcs = ["length_unit.cc"],
+    hdrs = ["length_unit.h"],
+    visibility = GEOMETRY_USERS,
+)
+
+pb_cc_library(
     name = "mesh_io",
     srcs = ["mesh_io.cc"],
     hdrs = ["mesh_io.h"],
     visibility = GEOMETRY_USERS,
     deps = [
         ":check",
+        ":length_unit",
         ":mesh",
         "//third_party/assimp",
     ],

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -101,6 +102,7 @@ struct ItemHeightmapper::Impl {
 ItemHeightmapper::ItemHeightmapper(const TriangleMesh& mesh, const HeightmapOptions& options)
     : impl_(std::make_unique<Impl>()) {
   RequireResolution(options.resolution_m);
+  if (options.max_cells < 1) throw std::invalid_argument("HeightmapOptions.max_cells must be >= 1");
   impl_->scene.AddMesh(mesh);  // validates the mesh
   impl_->mesh = mesh;
   impl_->options = options;
@@ -122,8 +124,19 @@ ItemHeightmaps ItemHeightmapper::Compute(const Eigen::Matrix3d& R) const {
   for (const auto& v : impl_->mesh.vertices_m) box.extend(R * v);
   out.bbox_min_m = box.min();
   out.bbox_size_m = box.sizes();
-  const int w = std::max(1, static_cast<int>(std::ceil(out.bbox_size_m.x() / res - 1e-9)));
-  const int h = std::max(1, static_cast<int>(std::ceil(out.bbox_size_m.y() / res - 1e-9)));
+  const double wd = std::max(1.0, std::ceil(out.bbox_size_m.x() / res - 1e-9));
+  const double hd = std::max(1.0, std::ceil(out.bbox_size_m.y() / res - 1e-9));
+  if (wd * hd > static_cast<double>(impl_->options.max_cells)) {
+    std::ostringstream message;
+    message.precision(4);
+    message << "a heightmap of " << static_cast<long long>(wd) << " x " << static_cast<long long>(hd) << " cells at " << res << " m (the item is "
+            << out.bbox_size_m.x() << " x " << out.bbox_size_m.y() << " m in this orientation) exceeds "
+            << "HeightmapOptions.max_cells = " << impl_->options.max_cells << " (about "
+            << impl_->options.max_cells / 10000 << " MB); is the mesh in millimetres read as metres "
+            << "(--unit mm)? Otherwise choose a coarser resolution or raise max_cells";
+    throw std::invalid_argument(message.str());
+  }
+  const int w = static_cast<int>(wd), h = static_cast<int>(hd);
   out.top = Heightmap(w, h, res, 0.0f);
   out.bottom = Heightmap(w, h, res, kInf);
 

@@ -58,6 +58,11 @@ struct HeightmapOptions {
   /// the highest hit, H_b the lowest), so thin features between cell centres are not
   /// missed and Z from eq. 2.8 never underestimates. When false, one ray per cell centre.
   bool conservative = true;
+  /// Memory bound: a map of more cells than this (about 100 bytes per cell while it is
+  /// computed: both maps, the sample points and the rays) is refused before anything is
+  /// allocated, naming its size; 4 million cells is a 4 m x 4 m item at 2 mm, or a few
+  /// hundred MB.
+  long max_cells = 4'000'000;
 };
 
 /// The two maps of one item orientation.
@@ -86,7 +91,10 @@ class ItemHeightmapper {
   ItemHeightmapper(ItemHeightmapper&&) noexcept;
   ItemHeightmapper& operator=(ItemHeightmapper&&) noexcept;
 
-  /// H_t and H_b of the mesh rotated by R_oriented_mesh (a rotation matrix).
+  /// H_t and H_b of the mesh rotated by R_oriented_mesh (a rotation matrix). Throws
+  /// std::invalid_argument, before allocating, when the maps would exceed
+  /// options.max_cells (the message gives the size and the likely fix: a mesh in
+  /// millimetres read as metres, or a coarser resolution).
   ItemHeightmaps Compute(const Eigen::Matrix3d& R_oriented_mesh) const;
 
   const HeightmapOptions& options() const;

@@ -29,6 +29,7 @@
 #include <assimp/Importer.hpp>
 
 #include "geometry/check.h"
+#include "geometry/length_unit.h"
 
 // How the Debian build of assimp 5.2.5 treats bad input, and what this file does about it:
 //  - PLY: a header without "end_header" (any truncation inside the header) makes the reader
@@ -101,6 +102,40 @@ void CheckScale(const MeshLoadOptions& options, const std::string& source) {
             << "for millimetres), got " << options.scale;
     Fail(source, problem.str());
   }
+  if (!(options.max_extent_m > 0.0)) {
+    Fail(source, "MeshLoadOptions.max_extent_m must be > 0 (infinity turns the size check off)");
+  }
+}
+
+// Refuses a mesh bigger than any item: most likely a file in millimetres (or inches) read
+// as metres. The message names the size and the unit that makes it item-sized.
+void CheckExtent(const TriangleMesh& mesh, const MeshLoadOptions& options, const std::string& source) {
+  if (!std::isfinite(options.max_extent_m)) return;
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : mesh.vertices_m) {
+    if (v.allFinite()) box.extend(v);
+  }
+  if (box.isEmpty()) return;  // ValidateMesh reports non-finite vertices
+  const double extent_m = box.sizes().maxCoeff();
+  if (extent_m <= options.max_extent_m) return;
+  const double file_units = extent_m / options.scale;
+  std::ostringstream problem;
+  problem.precision(4);
+  problem << "it is " << extent_m << " m across (" << file_units << " file units at scale " << options.scale
+          << "), more than the " << options.max_extent_m << " m an item can plausibly be";
+  for (LengthUnit unit : {LengthUnit::kMillimetre, LengthUnit::kCentimetre, LengthUnit::kInch}) {
+    const double as_unit_m = file_units * MetresPerUnit(unit);
+    if (as_unit_m >= 0.005 && as_unit_m <= options.max_extent_m) {
+      problem << "; is it in " << (unit == LengthUnit::kMillimetre  ? "millimetres"
+                                   : unit == LengthUnit::kCentimetre ? "centimetres"
+                                                                     : "inches")
+              << "? then it is " << as_unit_m << " m across: use --unit " << LengthUnitName(unit)
+              << " (items.json: \"unit\": \"" << LengthUnitName(unit) << "\")";
+      break;
+    }
+  }
+  problem << ". To load it as it is, raise the limit (--max-extent-m, MeshLoadOptions.max_extent_m).";
+  Fail(source, problem.str());
 }
 
 // ----- text scanning for the structure checks -----
@@ -971,7 +1006,9 @@ TriangleMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
   ConfigureImporter(importer);
   const aiScene* scene = importer.ReadFile(path, kReadSteps);
   const std::string hint = (scene == nullptr && format == "stl") ? StlDiagnosis(head, size) : "";
-  return ConvertScene(importer, scene, format, source, hint, options.scale);
+  TriangleMesh mesh = ConvertScene(importer, scene, format, source, hint, options.scale);
+  CheckExtent(mesh, options, source);
+  return mesh;
 }
 
 TriangleMesh LoadMeshFromMemory(const std::string& bytes, const std::string& format_hint,
@@ -993,7 +1030,9 @@ TriangleMesh LoadMeshFromMemory(const std::string& bytes, const std::string& for
   const std::string hint = (scene == nullptr && format == "stl")
                                ? StlDiagnosis(std::string_view(bytes).substr(0, 84), bytes.size())
                                : "";
-  return ConvertScene(importer, scene, format, source, hint, options.scale);
+  TriangleMesh mesh = ConvertScene(importer, scene, format, source, hint, options.scale);
+  CheckExtent(mesh, options, source);
+  return mesh;
 }
 
 void SaveObj(const TriangleMesh& mesh, const std::string& path) {

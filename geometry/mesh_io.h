@@ -21,8 +21,13 @@ class MeshIoError : public std::runtime_error {
 /// How LoadMesh interprets a file.
 struct MeshLoadOptions {
   /// Multiplies every file coordinate to give metres: 1.0 for files in metres, 0.001 for
-  /// files in millimetres. Must be finite and > 0.
+  /// files in millimetres (MetresPerUnit of length_unit.h). Must be finite and > 0.
   double scale = 1.0;
+  /// The largest side of the loaded mesh's bounding box (metres, after `scale`) that is
+  /// plausible for an item: a bigger mesh is refused with a message that suggests the unit
+  /// that would make it item-sized (a 108 mm bunny read as metres is 108 m wide, and its
+  /// 2 mm heightmaps would need tens of GB). Infinity turns the check off; must be > 0.
+  double max_extent_m = 3.0;
 };
 
 /// Loads every triangle of the mesh file at `path` (relative paths are resolved against the
@@ -43,8 +48,9 @@ struct MeshLoadOptions {
 /// carry about 7 significant digits (relative error <= 6e-8) whatever the file holds.
 ///
 /// Throws MeshIoError if the file is missing, unreadable or empty, has an unsupported
-/// extension, cannot be parsed, or contains no triangle; or if `options.scale` is not
-/// finite and > 0.
+/// extension, cannot be parsed, or contains no triangle; if `options.scale` is not finite
+/// and > 0; or if the mesh is larger than `options.max_extent_m` (the message gives its
+/// size and the unit to try).
 TriangleMesh LoadMesh(const std::string& path, const MeshLoadOptions& options = {});
 
 /// Like LoadMesh, but reads the file contents from `bytes`. `format_hint` is the format's

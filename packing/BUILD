@@ -32,6 +32,7 @@ pb_cc_library(
     hdrs = ["pack_item.h"],
     visibility = PACKING_USERS,
     deps = [
+        "//geometry:length_unit",
         "//geometry:mass_properties",
         "//geometry:mesh",
         "//geometry:mesh_io",

@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "geometry/length_unit.h"
 #include "geometry/mass_properties.h"
 #include "geometry/mesh_io.h"
 
@@ -45,7 +46,9 @@ std::vector<PackItem> LoadOrder(const ItemLibrary& library,
       const std::string path = library.MeshPath(record);
       geometry::TriangleMesh mesh;
       try {
-        mesh = geometry::LoadMesh(path);
+        geometry::MeshLoadOptions load;
+        load.scale = geometry::MetresPerUnit(record.mesh_unit);
+        mesh = geometry::LoadMesh(path, load);
       } catch (const std::exception& e) {
         throw std::runtime_error("item '" + id + "': " + e.what());
       }

@@ -46,6 +46,7 @@ pb_cc_binary(
         ":cli_util",
         "//geometry:convex_hull",
         "//geometry:heightmap",
+        "//geometry:length_unit",
         "//geometry:image_io",
         "//geometry:mass_properties",
         "//geometry:mesh",

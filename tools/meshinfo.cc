@@ -15,6 +15,7 @@
 #include "geometry/convex_hull.h"
 #include "geometry/heightmap.h"
 #include "geometry/image_io.h"
+#include "geometry/length_unit.h"
 #include "geometry/mass_properties.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_io.h"
@@ -48,7 +49,10 @@ Inspects a triangle mesh the way the packing planner sees it:
      hollow) and the largest excess.
 
 Formats read (through assimp): .obj .stl (ASCII or binary) .ply .off .gltf .glb.
-Coordinates are taken as metres; use --scale 0.001 for files in millimetres.
+Coordinates are taken as metres; use --unit mm (cm, in) for files in millimetres
+(centimetres, inches), or --scale F for any other factor. A mesh more than 3 m across is
+refused as implausible for an item, with the unit that would make it item-sized;
+--max-extent-m raises the limit.
 
 Exit status: 0 ok, 1 the mesh is not a closed oriented solid (mass properties and poses
 need one), 2 bad arguments or a file that cannot be read.)";
@@ -67,7 +71,12 @@ int Run(int argc, char** argv) {
   std::string cache_dir;
   packbot::robot::sim::ConvexDecompositionOptions dopt;
   app.add_option("file", file, "mesh file to inspect")->required();
-  app.add_option("--scale", scale, "multiply file coordinates by this to get metres")
+  std::string unit;
+  double max_extent_m = packbot::geometry::MeshLoadOptions{}.max_extent_m;
+  auto* scale_option = app.add_option("--scale", scale, "multiply file coordinates by this to get metres")
+                           ->capture_default_str();
+  app.add_option("--unit", unit, "unit of the file's coordinates: m, cm, mm or in")->excludes(scale_option);
+  app.add_option("--max-extent-m", max_extent_m, "refuse meshes larger than this (metres)")
       ->capture_default_str();
   app.add_option("--density-kg-m3", density, "uniform density for mass properties")
       ->capture_default_str();
@@ -96,6 +105,12 @@ int Run(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    if (!unit.empty()) scale = MetresPerUnit(ParseLengthUnit(unit));
+  } catch (const std::exception& e) {
+    std::cerr << "meshinfo: --unit: " << e.what() << "\n";
+    return 2;
+  }
+  try {
     dopt.method = packbot::robot::sim::ParseDecompositionMethod(method);
   } catch (const std::exception& e) {
     std::cerr << "meshinfo: --method: " << e.what() << "\n";
@@ -111,6 +126,7 @@ int Run(int argc, char** argv) {
   try {
     MeshLoadOptions options;
     options.scale = scale;
+    options.max_extent_m = max_extent_m;
     mesh = LoadMesh(path, options);
   } catch (const std::exception& e) {
     std::cerr << "meshinfo: " << e.what() << "\n";

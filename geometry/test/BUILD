@@ -16,6 +16,7 @@ pb_cc_test(
     srcs = ["mesh_io_test.cc"],
     data = glob(["data/**"]),
     deps = [
+        "//geometry:length_unit",
         "//geometry:mesh",
         "//geometry:mesh_io",
         "//geometry:primitives",

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/pose.h"
 #include "geometry/primitives.h"
@@ -32,6 +34,27 @@ TEST(Heightmap, BoxMapsAreFlat) {
   EXPECT_EQ(rotated.top.ny(), 20);
   EXPECT_NEAR(rotated.top(10, 10), 0.06f, 1e-6f);
   EXPECT_NEAR(rotated.bbox_size_m.z(), 0.06, 1e-12);
+}
+
+TEST(Heightmap, RefusesAMapOverTheCellBudgetBeforeAllocating) {
+  // A 108 mm part read as metres: 108 m at 2 mm would be 2.9 billion cells (tens of GB).
+  const TriangleMesh huge = MakeBox({108.0, 108.0, 108.0});
+  try {
+    ComputeItemHeightmaps(huge, Eigen::Matrix3d::Identity());
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("54000 x 54000 cells"), std::string::npos) << what;
+    EXPECT_NE(what.find("--unit mm"), std::string::npos) << what;
+  }
+  // The same item in millimetres is an ordinary map; a budget of its own is honoured.
+  HeightmapOptions tight;
+  tight.max_cells = 100;
+  EXPECT_THROW(ComputeItemHeightmaps(MakeBox({0.1, 0.06, 0.04}), Eigen::Matrix3d::Identity(), tight),
+               std::invalid_argument);
+  tight.max_cells = 0;
+  EXPECT_THROW(ItemHeightmapper(MakeBox({0.1, 0.06, 0.04}), tight), std::invalid_argument);
+  EXPECT_EQ(ComputeItemHeightmaps(MakeBox({0.108, 0.108, 0.108}), Eigen::Matrix3d::Identity()).top.nx(), 54);
 }
 
 TEST(Heightmap, BowlTopAndBottomMatchItsProfile) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/length_unit.h"
 #include "geometry/mesh.h"
 #include "geometry/primitives.h"
 
@@ -99,10 +100,44 @@ INSTANTIATE_TEST_SUITE_P(AllFormats, GoodSampleTest,
                          [](const auto& info) { return TestName(info.param.file); });
 
 TEST(LoadMeshTest, ScaleMultipliesFileCoordinates) {
-  const TriangleMesh mm = LoadMesh(Data("good/cube_mm.stl"));
+  const TriangleMesh mm = LoadMesh(Data("good/cube_mm.stl"),
+                                   {.max_extent_m = std::numeric_limits<double>::infinity()});
   EXPECT_TRUE(mm.Bounds().max().isApprox(Eigen::Vector3d::Constant(1000.0), 1e-12));
+  const TriangleMesh metres = LoadMesh(Data("good/cube_mm.stl"), {.scale = MetresPerUnit(LengthUnit::kMillimetre)});
+  EXPECT_TRUE(metres.Bounds().max().isApprox(Eigen::Vector3d::Constant(1.0), 1e-12));
   const TriangleMesh half = LoadMesh(Data("good/cube.obj"), {.scale = 0.5});
   EXPECT_TRUE(half.Bounds().max().isApprox(Eigen::Vector3d::Constant(0.5), 1e-12));
+}
+
+TEST(LoadMeshTest, RefusesAMeshTooBigForAnItemAndSuggestsTheUnit) {
+  // A 1000-unit cube read as metres: 1 km. As millimetres it is 1 m, so the message says so.
+  const std::string message = MeshIoErrorOf([&] { LoadMesh(Data("good/cube_mm.stl")); });
+  EXPECT_NE(message.find("cube_mm.stl"), std::string::npos) << message;
+  EXPECT_NE(message.find("1000 m across"), std::string::npos) << message;
+  EXPECT_NE(message.find("--unit mm"), std::string::npos) << message;
+  EXPECT_NE(message.find("--max-extent-m"), std::string::npos) << message;
+  // The same from memory, and a limit of its own.
+  std::ifstream file(Data("good/cube_mm.stl"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(MeshIoErrorOf([&] { LoadMeshFromMemory(bytes, "stl"); }).find("--unit mm"), std::string::npos);
+  EXPECT_NO_THROW(LoadMeshFromMemory(bytes, "stl", {.max_extent_m = 1000.5}));
+  EXPECT_NE(MeshIoErrorOf([&] { LoadMesh(Data("good/cube.obj"), {.max_extent_m = 0.0}); }).find("max_extent_m"),
+            std::string::npos);
+}
+
+TEST(LengthUnitTest, NamesAndFactors) {
+  EXPECT_EQ(ParseLengthUnit("mm"), LengthUnit::kMillimetre);
+  EXPECT_EQ(ParseLengthUnit("Inch"), LengthUnit::kInch);
+  EXPECT_EQ(ParseLengthUnit("metres"), LengthUnit::kMetre);
+  EXPECT_EQ(ParseLengthUnit(LengthUnitName(LengthUnit::kCentimetre)), LengthUnit::kCentimetre);
+  EXPECT_DOUBLE_EQ(MetresPerUnit(LengthUnit::kInch), 0.0254);
+  EXPECT_DOUBLE_EQ(MetresPerUnit(LengthUnit::kMillimetre), 0.001);
+  try {
+    ParseLengthUnit("feet");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("use m, cm, mm or in"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LoadMeshTest, RejectsScaleThatIsNotFiniteAndPositive) {
@@ -292,7 +327,8 @@ TEST(LoadMeshTest, ManyNanVerticesDoNotRewireFaces) {
     }
   }
   for (int i = 1; i + 2 <= n; ++i) obj << "f " << i << " " << i + 1 << " " << i + 2 << "\n";
-  const TriangleMesh mesh = LoadMeshFromMemory(obj.str(), "obj");
+  const TriangleMesh mesh =
+      LoadMeshFromMemory(obj.str(), "obj", {.max_extent_m = std::numeric_limits<double>::infinity()});
   ASSERT_EQ(mesh.faces.size(), static_cast<size_t>(n - 2));
   EXPECT_EQ(mesh.vertices_m.size(), static_cast<size_t>(n));
   EXPECT_EQ(ValidateMesh(mesh).non_finite_vertices, n / 5);

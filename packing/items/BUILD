@@ -28,6 +28,7 @@ pb_cc_library(
     visibility = ITEMS_USERS,
     deps = [
         ":json_io",
+        "//geometry:length_unit",
         "//third_party/eigen",
         "//third_party/nlohmann_json",
     ],

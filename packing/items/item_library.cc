@@ -143,6 +143,13 @@ ItemLibrary ParseItemLibrary(const std::string& json_text, const std::string& so
     }
     r.mesh = str("mesh", true);
     if (r.mesh.empty()) fail(where + ".mesh", "must not be empty");
+    if (it.contains("unit")) {
+      try {
+        r.mesh_unit = geometry::ParseLengthUnit(str("unit", false));
+      } catch (const std::invalid_argument& e) {
+        fail(where + ".unit", std::string(e.what()) + ": the unit of the mesh file's coordinates");
+      }
+    }
     r.mass_kg = num("mass_kg", true, 0.0);
     if (!std::isfinite(r.mass_kg) || !(r.mass_kg > 0.0)) {
       fail(where + ".mass_kg", "must be a positive number of kilograms");
@@ -199,7 +206,11 @@ std::string ItemLibraryToJson(const ItemLibrary& library) {
     const ItemRecord& r = library.items[k];
     out << (k == 0 ? "\n" : ",\n") << "    {\"id\": " << quote(r.id) << ", \"name\": "
         << quote(r.name) << ", \"category\": " << quote(r.category) << ",\n     \"mesh\": "
-        << quote(r.mesh) << ", \"mass_kg\": " << number(r.mass_kg)
+        << quote(r.mesh)
+        << (r.mesh_unit == geometry::LengthUnit::kMetre
+                ? std::string()
+                : std::string(", \"unit\": ") + quote(geometry::LengthUnitName(r.mesh_unit)))
+        << ", \"mass_kg\": " << number(r.mass_kg)
         << ", \"friction\": " << number(r.friction) << ", \"class\": " << quote(r.class_tag)
         << ",\n     \"dims_source\": " << quote(r.dims_source) << ", \"size_m\": ["
         << number(r.size_m.x()) << ", " << number(r.size_m.y()) << ", " << number(r.size_m.z())

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/length_unit.h"
+
 namespace packbot::packing {
 
 /// One packable item of the library.
@@ -26,6 +28,9 @@ struct ItemRecord {
   std::string category;
   /// Mesh file, relative to the directory of items.json (or absolute).
   std::string mesh;
+  /// The unit of the mesh file's coordinates (items.json "unit": "m", "cm", "mm" or "in";
+  /// metres when absent).
+  geometry::LengthUnit mesh_unit = geometry::LengthUnit::kMetre;
   double mass_kg = 0.0;
   /// Coulomb friction coefficient against other items and the container.
   double friction = 0.7;

@@ -40,6 +40,43 @@ set -e
 [ "$code" -eq 2 ] || fail "unknown --method: expected exit 2, got $code"
 grep -q "choose hacd or auto" "$out/method.txt" || fail "unknown --method: choices not named"
 
+# A 108-unit cube (a CAD export in millimetres) read as metres: refused at once with the
+# unit to use, and item-sized with --unit mm.
+cat > "$out/cube108.obj" <<'OBJ'
+v 0 0 0
+v 108 0 0
+v 108 108 0
+v 0 108 0
+v 0 0 108
+v 108 0 108
+v 108 108 108
+v 0 108 108
+f 1 3 2
+f 1 4 3
+f 5 6 7
+f 5 7 8
+f 1 2 6
+f 1 6 5
+f 2 3 7
+f 2 7 6
+f 3 4 8
+f 3 8 7
+f 4 1 5
+f 4 5 8
+OBJ
+set +e
+"$meshinfo" "$out/cube108.obj" --no-png > "$out/big.txt" 2>&1; code=$?
+set -e
+[ "$code" -eq 2 ] || fail "108 m cube: expected exit 2, got $code"
+grep -q "use --unit mm" "$out/big.txt" || fail "108 m cube: the message does not suggest --unit mm"
+"$meshinfo" "$out/cube108.obj" --no-png --unit mm > "$out/mm.txt" || fail "--unit mm exited $?"
+grep -qF "size [0.108000, 0.108000, 0.108000] m" "$out/mm.txt" || fail "--unit mm: not 0.108 m across"
+"$meshinfo" "$out/cube108.obj" --no-png --max-extent-m 200 > /dev/null || fail "--max-extent-m 200 exited $?"
+set +e
+"$meshinfo" "$out/cube108.obj" --no-png --unit furlong > /dev/null 2>&1; [ $? -eq 2 ] || fail "bad --unit"
+"$meshinfo" "$out/cube108.obj" --no-png --unit mm --scale 0.001 > /dev/null 2>&1; [ $? -eq 2 ] || fail "--unit with --scale"
+set -e
+
 # An open mesh: exit 1 with the problem named.
 set +e
 "$meshinfo" "$bad_dir/open_box.obj" --no-png > "$out/open.txt" 2>&1

@@ -11,7 +11,8 @@ const char* kGood = R"({"format": "packbot-items/1", "detail": "coarse", "items"
   {"id": "box_a", "name": "Box A", "category": "food_box", "mesh": "meshes/box_a.ply",
    "mass_kg": 0.4, "friction": 0.6, "class": "box", "dims_source": "plausible",
    "size_m": [0.1, 0.2, 0.3], "subsets": ["ycb_video_15"]},
-  {"id": "box_b", "category": "food_box", "mesh": "/abs/box_b.ply", "mass_kg": 0.5}]})";
+  {"id": "box_b", "category": "food_box", "mesh": "/abs/box_b.ply", "mass_kg": 0.5},
+  {"id": "part_c", "category": "tool", "mesh": "cad/part_c.stl", "unit": "mm", "mass_kg": 0.2}]})";
 
 std::string Error(const std::string& json) {
   try {
@@ -24,7 +25,7 @@ std::string Error(const std::string& json) {
 
 TEST(ItemLibrary, ParsesAndRoundTrips) {
   const ItemLibrary lib = ParseItemLibrary(kGood, "lib.json", "/data/items");
-  ASSERT_EQ(lib.items.size(), 2u);
+  ASSERT_EQ(lib.items.size(), 3u);
   EXPECT_EQ(lib.detail, "coarse");
   const ItemRecord& a = lib.Find("box_a");
   EXPECT_DOUBLE_EQ(a.friction, 0.6);
@@ -33,7 +34,11 @@ TEST(ItemLibrary, ParsesAndRoundTrips) {
   EXPECT_EQ(lib.Find("box_b").class_tag, "box_b");   // default: its own class
   EXPECT_DOUBLE_EQ(lib.Find("box_b").friction, 0.7);  // default friction
   EXPECT_EQ(lib.Subset("ycb_video_15").size(), 1u);
+  EXPECT_EQ(a.mesh_unit, geometry::LengthUnit::kMetre);  // default: metres
+  EXPECT_EQ(lib.Find("part_c").mesh_unit, geometry::LengthUnit::kMillimetre);
   const std::string json = ItemLibraryToJson(lib);
+  EXPECT_NE(json.find(R"("unit": "mm")"), std::string::npos);
+  EXPECT_EQ(json.find(R"("unit": "m")"), std::string::npos);  // metres are not written
   const ItemLibrary back = ParseItemLibrary(json, "again.json", "/data/items");
   EXPECT_EQ(ItemLibraryToJson(back), json);
 }
@@ -70,6 +75,9 @@ TEST(ItemLibrary, RejectsMalformedFilesNamingTheField) {
   EXPECT_NE(Error(head + R"({"id": "a", "category": "toy", "mesh": "a", "mass_kg": 1,
                              "friction": 5}]})")
                 .find("friction"),
+            std::string::npos);
+  EXPECT_NE(Error(head + R"({"id": "a", "category": "toy", "mesh": "a", "unit": "furlong", "mass_kg": 1}]})")
+                .find("items[0] (a).unit: unknown length unit 'furlong'"),
             std::string::npos);
   EXPECT_NE(Error(head + R"({"id": "a", "category": "toy", "mesh": "a", "mass_kg": "1"}]})")
                 .find("must be a number"),
