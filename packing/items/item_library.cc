@@ -19,6 +19,14 @@ const char* const kDimsSources[] = {"ycb_object_list", "arc2017_item_data",
 
 namespace {
 
+bool IsKnownItemField(const std::string& key) {
+  for (const char* known : {"id", "name", "category", "mesh", "unit", "mass_kg", "friction", "class",
+                            "dims_source", "size_m", "subsets"}) {
+    if (key == known) return true;
+  }
+  return false;
+}
+
 bool InList(const char* const* list, const std::string& value) {
   for (; *list != nullptr; ++list) {
     if (value == *list) return true;
@@ -137,9 +145,9 @@ ItemLibrary ParseItemLibrary(const std::string& json_text, const std::string& so
     if (!ids.insert(r.id).second) fail(where + ".id", "duplicate id");
     r.name = str("name", false);
     r.category = str("category", true);
-    if (!InList(kItemCategories, r.category)) {
-      fail(where + ".category", "unknown category '" + r.category + "'; use one of " +
-                                    ListText(kItemCategories));
+    if (r.category.empty()) {
+      fail(where + ".category", "must not be empty (free text; the shipped library uses " +
+                                    ListText(kItemCategories) + ")");
     }
     r.mesh = str("mesh", true);
     if (r.mesh.empty()) fail(where + ".mesh", "must not be empty");
@@ -181,6 +189,11 @@ ItemLibrary ParseItemLibrary(const std::string& json_text, const std::string& so
         r.subsets.push_back(s.get<std::string>());
       }
     }
+    // Fields of the user's own (an SKU, a barcode, a supplier): kept as they are, written
+    // back by ItemLibraryToJson.
+    for (auto field = it.begin(); field != it.end(); ++field) {
+      if (!IsKnownItemField(field.key())) r.extra_fields.emplace_back(field.key(), field.value().dump());
+    }
     lib.items.push_back(std::move(r));
   }
   if (lib.items.empty()) fail("items", "is empty");
@@ -216,7 +229,9 @@ std::string ItemLibraryToJson(const ItemLibrary& library) {
         << number(r.size_m.x()) << ", " << number(r.size_m.y()) << ", " << number(r.size_m.z())
         << "], \"subsets\": [";
     for (size_t s = 0; s < r.subsets.size(); ++s) out << (s ? ", " : "") << quote(r.subsets[s]);
-    out << "]}";
+    out << "]";
+    for (const auto& [key, value] : r.extra_fields) out << ",\n     " << quote(key) << ": " << value;
+    out << "}";
   }
   out << "\n  ]\n}\n";
   return out.str();

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/length_unit.h"
@@ -24,7 +25,8 @@ namespace packbot::packing {
 struct ItemRecord {
   std::string id;
   std::string name;
-  /// One of kItemCategories.
+  /// Free text (a user catalog's own); the shipped library uses the names of
+  /// kItemCategories, which reports group by.
   std::string category;
   /// Mesh file, relative to the directory of items.json (or absolute).
   std::string mesh;
@@ -42,11 +44,14 @@ struct ItemRecord {
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
   /// Named subsets this item belongs to, e.g. "ycb_video_15" (the dissertation's Ch. 5 set).
   std::vector<std::string> subsets;
+  /// Fields items.json has that are not ours, in key order: name and JSON text of the
+  /// value, written back unchanged.
+  std::vector<std::pair<std::string, std::string>> extra_fields;
 
   bool InSubset(const std::string& subset) const;
 };
 
-/// The categories an item may have.
+/// The categories of the shipped library (a user catalog may name its own).
 extern const char* const kItemCategories[];
 /// The accepted values of ItemRecord::dims_source.
 extern const char* const kDimsSources[];

@@ -12,7 +12,8 @@ const char* kGood = R"({"format": "packbot-items/1", "detail": "coarse", "items"
    "mass_kg": 0.4, "friction": 0.6, "class": "box", "dims_source": "plausible",
    "size_m": [0.1, 0.2, 0.3], "subsets": ["ycb_video_15"]},
   {"id": "box_b", "category": "food_box", "mesh": "/abs/box_b.ply", "mass_kg": 0.5},
-  {"id": "part_c", "category": "tool", "mesh": "cad/part_c.stl", "unit": "mm", "mass_kg": 0.2}]})";
+  {"id": "part_c", "category": "spare part", "mesh": "cad/part_c.stl", "unit": "mm", "mass_kg": 0.2,
+   "sku": "PC-0042", "barcodes": [4006381333931, "x"]}]})";
 
 std::string Error(const std::string& json) {
   try {
@@ -39,6 +40,12 @@ TEST(ItemLibrary, ParsesAndRoundTrips) {
   const std::string json = ItemLibraryToJson(lib);
   EXPECT_NE(json.find(R"("unit": "mm")"), std::string::npos);
   EXPECT_EQ(json.find(R"("unit": "m")"), std::string::npos);  // metres are not written
+  // A user's own category and fields survive the round trip.
+  EXPECT_EQ(lib.Find("part_c").category, "spare part");
+  ASSERT_EQ(lib.Find("part_c").extra_fields.size(), 2u);
+  EXPECT_EQ(lib.Find("part_c").extra_fields[0].first, "barcodes");
+  EXPECT_NE(json.find(R"("sku": "PC-0042")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("barcodes": [4006381333931,"x"])"), std::string::npos) << json;
   const ItemLibrary back = ParseItemLibrary(json, "again.json", "/data/items");
   EXPECT_EQ(ItemLibraryToJson(back), json);
 }
@@ -65,8 +72,8 @@ TEST(ItemLibrary, RejectsMalformedFilesNamingTheField) {
   EXPECT_NE(Error(head + R"({"id": "a", "category": "food_box", "mesh": "a.ply", "mass_kg": -1}]})")
                 .find("positive"),
             std::string::npos);
-  EXPECT_NE(Error(head + R"({"id": "a", "category": "spaceship", "mesh": "a", "mass_kg": 1}]})")
-                .find("unknown category"),
+  EXPECT_NE(Error(head + R"({"id": "a", "category": "", "mesh": "a", "mass_kg": 1}]})")
+                .find("items[0] (a).category: must not be empty"),
             std::string::npos);
   EXPECT_NE(Error(head + R"({"id": "a", "category": "toy", "mesh": "a", "mass_kg": 1},
                             {"id": "a", "category": "toy", "mesh": "b", "mass_kg": 1}]})")
