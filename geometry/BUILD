@@ -79,11 +79,19 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "printable_text",
+    srcs = ["printable_text.cc"],
+    hdrs = ["printable_text.h"],
+    visibility = GEOMETRY_USERS,
+)
+
+pb_cc_library(
     name = "pose",
     srcs = ["pose.cc"],
     hdrs = ["pose.h"],
     visibility = GEOMETRY_USERS,
     deps = [
+        ":printable_text",
         "//third_party/eigen",
         "//third_party/nlohmann_json",
     ],

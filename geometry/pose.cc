@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/printable_text.h"
+
 namespace packbot::geometry {
 
 Eigen::Matrix3d RotationFromRollPitchYaw(double roll_rad, double pitch_rad, double yaw_rad) {
@@ -101,7 +103,7 @@ Eigen::Isometry3d PoseFromJson(std::string_view json_text, std::string_view wher
   try {
     j = nlohmann::json::parse(json_text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument(std::string(where) + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(std::string(where) + ": not valid JSON: " + PrintableText(e.what()));
   }
   auto read = [&](const char* field, auto& out) {
     const std::string name = std::string(where) + "." + field;

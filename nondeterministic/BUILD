@@ -153,6 +153,7 @@ pb_cc_library(
     hdrs = ["solver_settings.h"],
     visibility = NONDETERMINISTIC_USERS,
     deps = [
+        "//geometry:printable_text",
         "//packing:pack_item",
         "//packing:planner",
         "//robot/kinematics:staubli_tx90",
@@ -169,6 +170,7 @@ pb_cc_library(
     deps = [
         ":cdg",
         "//geometry:pose",
+        "//geometry:printable_text",
         "//packing:plan",
         "//packing/items:container_catalog",
         "//third_party/eigen",

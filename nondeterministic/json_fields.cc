@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "geometry/pose.h"
+#include "geometry/printable_text.h"
 
 namespace packbot::nondeterministic::internal {
 
@@ -33,7 +34,7 @@ Json ParseText(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(source + ": not valid JSON: " + geometry::PrintableText(e.what()));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/printable_text.h"
 #include "robot/kinematics/staubli_tx90.h"
 #include "robot/kinematics/ur5e.h"
 
@@ -63,7 +64,7 @@ SolverSettings ParseSolverSettings(const std::string& text, const std::string& w
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(where + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(where + ": not valid JSON: " + geometry::PrintableText(e.what()));
   }
   if (!j.is_object()) throw std::invalid_argument(where + ": must be an object");
   auto field = [&](const char* key) -> const nlohmann::json& {

@@ -91,3 +91,9 @@ filegroup(
     srcs = glob(["data/bad/**"]),
     visibility = ["//tools/test:__pkg__"],
 )
+
+pb_cc_test(
+    name = "printable_text_test",
+    srcs = ["printable_text_test.cc"],
+    deps = ["//geometry:printable_text"],
+)

@@ -18,7 +18,10 @@ pb_cc_library(
     srcs = ["json_io.cc"],
     hdrs = ["json_io.h"],
     visibility = ["//packing:__subpackages__"],
-    deps = ["//third_party/nlohmann_json"],
+    deps = [
+        "//geometry:printable_text",
+        "//third_party/nlohmann_json",
+    ],
 )
 
 pb_cc_library(

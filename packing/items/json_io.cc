@@ -5,13 +5,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/printable_text.h"
+
 namespace packbot::packing::internal {
 
 nlohmann::json ParseJsonText(const std::string& text, const std::string& source_name) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument(source_name + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(source_name + ": not valid JSON: " + geometry::PrintableText(e.what()));
   }
 }
 
