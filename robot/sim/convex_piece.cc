@@ -1,13 +1,16 @@
 #include "robot/sim/convex_piece.h"
 
-#include "geometry/convex_hull.h"
-
 #include <LinearMath/btConvexHullComputer.h>
 
-#include <stdexcept>
-
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "geometry/convex_hull.h"
 
 namespace packbot::robot::sim {
 namespace {
@@ -70,20 +73,6 @@ ConvexHull HullOfPoints(const std::vector<Eigen::Vector3d>& points_m) {
 
 double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m) {
   return HullVolume(ComputeHull(points_m));
-}
-
-HullSize ConvexHullSize(const std::vector<Eigen::Vector3d>& points_m) {
-  const HullGeometry hull = ComputeHull(points_m);
-  HullSize size;
-  size.volume_m3 = HullVolume(hull);
-  for (const auto& face : hull.faces) {
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (size_t k = 0; k < face.size(); ++k) {
-      normal += hull.vertices[face[k]].cross(hull.vertices[face[(k + 1) % face.size()]]);
-    }
-    size.area_m2 += 0.5 * normal.norm();
-  }
-  return size;
 }
 
 std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m) {

@@ -1,10 +1,9 @@
 #pragma once
 // A convex piece of a collision shape (the simulator's convex decompositions are lists of
 // them) and the hull computations on point sets that make and measure one (Bullet's
-// btConvexHullComputer).
+// btConvexHullComputer; CGAL for the half-spaces).
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <vector>
 
 namespace packbot::robot::sim {
@@ -20,13 +19,6 @@ ConvexHull HullOfPoints(const std::vector<Eigen::Vector3d>& points_m);
 
 /// Volume (m^3) of the convex hull of `points_m` (0 for fewer than 4 non-coplanar points).
 double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m);
-
-/// Volume (m^3) and surface area (m^2) of the convex hull of `points_m` (0 for a flat set).
-struct HullSize {
-  double volume_m3 = 0.0;
-  double area_m2 = 0.0;
-};
-HullSize ConvexHullSize(const std::vector<Eigen::Vector3d>& points_m);
 
 /// The facets of the convex hull of `points_m` as half-spaces: a point p is inside when
 /// n . p <= d for every row (n_x, n_y, n_z, d), with |n| = 1 (outward). Empty for fewer than
