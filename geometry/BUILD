@@ -121,6 +121,31 @@ pb_cc_library(
     ],
 )
 
+# Mesh repair and self-intersections: CGAL PMP, each alone in its translation unit.
+pb_cc_library(
+    name = "mesh_repair",
+    srcs = ["mesh_repair.cc"],
+    hdrs = ["mesh_repair.h"],
+    visibility = GEOMETRY_USERS,
+    deps = [
+        ":mesh",
+        "//third_party/cgal",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
+    name = "self_intersections",
+    srcs = ["self_intersections.cc"],
+    hdrs = ["self_intersections.h"],
+    visibility = GEOMETRY_USERS,
+    deps = [
+        ":mesh",
+        "//third_party/cgal",
+        "//third_party/eigen",
+    ],
+)
+
 pb_cc_library(
     name = "stable_poses",
     srcs = ["stable_poses.cc"],

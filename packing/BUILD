@@ -18,6 +18,7 @@ pb_cc_library(
     hdrs = ["plan.h"],
     visibility = PACKING_USERS,
     deps = [
+        "//geometry:length_unit",
         "//geometry:pose",
         "//packing/items:json_io",
         "//third_party/eigen",
@@ -36,6 +37,7 @@ pb_cc_library(
         "//geometry:mass_properties",
         "//geometry:mesh",
         "//geometry:mesh_io",
+        "//geometry:mesh_repair",
         "//packing/items:item_library",
         "//third_party/eigen",
     ],

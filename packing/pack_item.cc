@@ -33,8 +33,8 @@ PackItem MakePackItem(const std::string& id, geometry::TriangleMesh mesh, double
   return item;
 }
 
-std::vector<PackItem> LoadOrder(const ItemLibrary& library,
-                                const std::vector<std::string>& order) {
+std::vector<PackItem> LoadOrder(const ItemLibrary& library, const std::vector<std::string>& order,
+                                const LoadOrderOptions& options) {
   if (order.empty()) throw std::invalid_argument("the order is empty: name at least one item");
   std::map<std::string, PackItem> products;  // one loaded prototype per product
   std::map<std::string, int> copies;
@@ -52,14 +52,27 @@ std::vector<PackItem> LoadOrder(const ItemLibrary& library,
       } catch (const std::exception& e) {
         throw std::runtime_error("item '" + id + "': " + e.what());
       }
+      geometry::MeshRepairReport repair;
+      if (options.repair) {
+        repair = geometry::RepairMesh(mesh, *options.repair);
+        if (repair.Changed() && options.on_repair) options.on_repair(id, path, repair);
+      }
       PackItem item;
       try {
         item = MakePackItem(record.id, std::move(mesh), record.mass_kg, record.friction);
       } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(std::string(e.what()) + " (" + path + ")");
+        std::string msg = std::string(e.what()) + " (" + path + ")";
+        if (!options.repair) {
+          msg += "; meshes are refused as loaded with --strict-meshes: without it, orientation, "
+                 "duplicate vertices and small holes are repaired";
+        } else if (!repair.Actions().empty()) {
+          msg += "; repair on load: " + repair.Summary();
+        }
+        throw std::runtime_error(msg);
       }
       item.class_tag = record.class_tag;
       item.mesh_path = path;
+      item.mesh_unit = record.mesh_unit;
       it = products.emplace(id, std::move(item)).first;
     }
     PackItem instance = it->second;

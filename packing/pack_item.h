@@ -4,11 +4,15 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/length_unit.h"
 #include "geometry/mesh.h"
+#include "geometry/mesh_repair.h"
 #include "packing/items/item_library.h"
 
 namespace packbot::packing {
@@ -23,6 +27,8 @@ struct PackItem {
   /// Mesh in its file frame (metres); shared by all copies of the product.
   std::shared_ptr<const geometry::TriangleMesh> mesh;
   std::string mesh_path;
+  /// Unit of the mesh file's coordinates (the library's "unit"): how to reload it.
+  geometry::LengthUnit mesh_unit = geometry::LengthUnit::kMetre;
   double mass_kg = 0.0;
   double friction = 0.7;
   double volume_m3 = 0.0;
@@ -43,11 +49,26 @@ struct PackItem {
 PackItem MakePackItem(const std::string& id, geometry::TriangleMesh mesh, double mass_kg,
                       double friction = 0.7);
 
+/// How LoadOrder treats a mesh that is not a closed, outward-oriented solid as loaded.
+struct LoadOrderOptions {
+  /// Each product's mesh is repaired on load with these options (geometry::RepairMesh:
+  /// orientation, duplicate vertices and faces, zero-area faces, small holes); std::nullopt
+  /// refuses a mesh that would need repair (the tools' --strict-meshes).
+  std::optional<geometry::MeshRepairOptions> repair = geometry::MeshRepairOptions{};
+  /// Called once per product whose mesh the repair changed: the item id, the mesh file and
+  /// what was done. Repairs are never silent: tools print this on stderr.
+  std::function<void(const std::string& item_id, const std::string& mesh_path,
+                     const geometry::MeshRepairReport& report)>
+      on_repair;
+};
+
 /// Builds the PackItems of an order (item ids, repeats allowed) from a library: loads each
-/// product's mesh once, checks it is a closed solid and computes its mass properties from
-/// the recorded mass. Throws std::invalid_argument for an empty order or an unknown id (with
-/// suggestions), std::runtime_error naming the item and file when a mesh cannot be loaded or
-/// is not a closed solid.
-std::vector<PackItem> LoadOrder(const ItemLibrary& library, const std::vector<std::string>& order);
+/// product's mesh once, repairs it as `options` allow, checks it is a closed solid and
+/// computes its mass properties from the recorded mass. Throws std::invalid_argument for an
+/// empty order or an unknown id (with suggestions), std::runtime_error naming the item and
+/// file when a mesh cannot be loaded or is not a closed solid (after repair, with what the
+/// repair did and left).
+std::vector<PackItem> LoadOrder(const ItemLibrary& library, const std::vector<std::string>& order,
+                                const LoadOrderOptions& options = {});
 
 }  // namespace packbot::packing

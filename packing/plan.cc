@@ -114,7 +114,11 @@ std::string PlanToJson(const Plan& plan) {
     const PlanItem& it = plan.items[k];
     out << (k ? ",\n" : "\n") << "    {\"id\": " << quote(it.id) << ", \"mesh\": "
         << quote(it.mesh) << ", \"mass_kg\": " << Num(it.mass_kg) << ", \"class\": "
-        << quote(it.class_tag) << "}";
+        << quote(it.class_tag);
+    if (it.mesh_unit != geometry::LengthUnit::kMetre) {
+      out << ", \"mesh_unit\": " << quote(geometry::LengthUnitName(it.mesh_unit));
+    }
+    out << "}";
   }
   out << "\n  ],\n  \"placements\": [";
   for (size_t k = 0; k < placements.size(); ++k) {
@@ -170,6 +174,14 @@ Plan ParsePlan(const std::string& json_text, const std::string& source_name) {
     it.mass_kg = r.Number(items[k], at, "mass_kg");
     if (!(it.mass_kg > 0.0)) r.Fail(at + ".mass_kg", "must be > 0");
     it.class_tag = r.String(items[k], at, "class", /*required=*/false);
+    const std::string unit = r.String(items[k], at, "mesh_unit", /*required=*/false);
+    if (!unit.empty()) {
+      try {
+        it.mesh_unit = geometry::ParseLengthUnit(unit);
+      } catch (const std::invalid_argument& e) {
+        r.Fail(at + ".mesh_unit", e.what());
+      }
+    }
     if (it.class_tag.empty()) it.class_tag = it.id;
     plan.items.push_back(std::move(it));
   }

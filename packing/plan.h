@@ -5,7 +5,7 @@
 // { "format": "packing-plan/1",
 //   "container": {"id": "...", "inner_size_m": [x, y, z]},
 //   "items": [{"id": "...", "mesh": "<path, relative to the plan file or absolute>",
-//              "mass_kg": m, "class": "..."}],
+//              "mass_kg": m, "class": "...", "mesh_unit": "mm"}],  (mesh_unit optional, m)
 //   "placements": [{"item": "...", "step": k,
 //                   "T_container_item": {"translation_m": [x,y,z], "quaternion_wxyz": [w,x,y,z]},
 //                   "grasp": {"T_item_gripper": {...}} }],        (grasp optional)
@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/length_unit.h"
+
 namespace packbot::packing {
 
 /// An item as a plan refers to it.
@@ -30,6 +32,8 @@ struct PlanItem {
   std::string mesh;
   double mass_kg = 0.0;
   std::string class_tag;
+  /// Unit of the mesh file's coordinates (items.json "unit"); written only when not metres.
+  geometry::LengthUnit mesh_unit = geometry::LengthUnit::kMetre;
 };
 
 /// One placed item: where it goes, in which order, and how the gripper holds it.

@@ -743,7 +743,8 @@ struct Planner::Impl {
     plan.container_id = container.id;
     plan.container_inner_size_m = container.inner_size_m;
     for (const auto& item : items) {
-      plan.items.push_back({item.instance_id, item.mesh_path, item.mass_kg, item.class_tag});
+      plan.items.push_back(
+          {item.instance_id, item.mesh_path, item.mass_kg, item.class_tag, item.mesh_unit});
     }
     plan.placements = pile.placements;
     std::set<std::string> placed_ids;

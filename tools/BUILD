@@ -26,6 +26,7 @@ pb_cc_library(
     hdrs = ["nondeterministic_cli.h"],
     deps = [
         ":cli_util",
+        ":mesh_repair_cli",
         "//geometry:pose",
         "//nondeterministic:replay",
         "//nondeterministic:solver_settings",
@@ -51,7 +52,9 @@ pb_cc_binary(
         "//geometry:mass_properties",
         "//geometry:mesh",
         "//geometry:mesh_io",
+        "//geometry:mesh_repair",
         "//geometry:pose",
+        "//geometry:self_intersections",
         "//geometry:stable_poses",
         "//packing/execution:plan_execution",
         "//robot/sim:convex_decomposition",
@@ -87,6 +90,7 @@ pb_cc_binary(
         ":physics_cli",
         ":execution_cli",
         ":cli_util",
+        ":mesh_repair_cli",
         "//geometry:image_io",
         "//packing/execution:physics_verifier",
         "//packing:pack_item",
@@ -127,6 +131,18 @@ pb_cc_library(
     ],
 )
 
+# --strict-meshes / --max-hole-m of the tools that load item meshes.
+pb_cc_library(
+    name = "mesh_repair_cli",
+    srcs = ["mesh_repair_cli.cc"],
+    hdrs = ["mesh_repair_cli.h"],
+    deps = [
+        "//geometry:mesh_repair",
+        "//packing:pack_item",
+        "//third_party/cli11",
+    ],
+)
+
 pb_cc_binary(
     name = "simulate",
     srcs = ["simulate.cc"],
@@ -134,6 +150,7 @@ pb_cc_binary(
     deps = [
         ":cli_util",
         ":execution_cli",
+        ":mesh_repair_cli",
         "//packing/cell:cell_strategy",
         "//packing/cell:sim_cell",
         "//packing/execution:plan_execution",

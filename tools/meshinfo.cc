@@ -19,7 +19,9 @@
 #include "geometry/mass_properties.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_io.h"
+#include "geometry/mesh_repair.h"
 #include "geometry/pose.h"
+#include "geometry/self_intersections.h"
 #include "geometry/stable_poses.h"
 #include "packing/execution/plan_execution.h"
 #include "robot/sim/convex_decomposition.h"
@@ -35,7 +37,10 @@ constexpr char kDescription[] = R"(meshinfo FILE [options]
 Inspects a triangle mesh the way the packing planner sees it:
   1. validation: non-finite vertices, out-of-range indices, degenerate faces, open
      (boundary) and non-manifold edges, bow-tie vertices, inconsistent or inward
-     orientation;
+     orientation; then the repair the planner's tools make on load (merged vertices,
+     dropped duplicate faces, collapsed zero-area faces, reversed faces, holes up to
+     --max-hole-m filled), each change listed (--strict: none, the mesh as loaded), and
+     self-intersecting face pairs (CGAL);
   2. mass properties of the solid (divergence theorem): volume, mass, centre of mass and
      inertia about it, in the mesh file's frame, SI units;
   3. the convex hull (CGAL);
@@ -54,8 +59,8 @@ Coordinates are taken as metres; use --unit mm (cm, in) for files in millimetres
 refused as implausible for an item, with the unit that would make it item-sized;
 --max-extent-m raises the limit.
 
-Exit status: 0 ok, 1 the mesh is not a closed oriented solid (mass properties and poses
-need one), 2 bad arguments or a file that cannot be read.)";
+Exit status: 0 ok, 1 the mesh is not a closed oriented solid after repair (mass properties
+and poses need one), 2 bad arguments or a file that cannot be read.)";
 
 int Run(int argc, char** argv) {
   CLI::App app{kDescription, "meshinfo"};
@@ -87,6 +92,12 @@ int Run(int argc, char** argv) {
   app.add_option("--png-dir", png_dir, "directory for the heightmap PNGs")
       ->capture_default_str();
   app.add_flag("--no-png", no_png, "do not write heightmap images");
+  bool strict = false;
+  MeshRepairOptions repair_options;
+  app.add_flag("--strict", strict, "no repair: inspect the mesh as loaded");
+  app.add_option("--max-hole-m", repair_options.max_hole_diameter_m,
+                 "repair: fill holes up to this many metres across")
+      ->capture_default_str();
   app.add_flag("--sim-shapes", sim_shapes, "also the simulator's convex decomposition and its fidelity");
   app.add_option("--cache-dir", cache_dir, "cache of convex decompositions (default ~/.cache/packbot/hulls)");
   app.add_option("--concavity", dopt.concavity, "decomposition: HACD concavity (fraction of the diagonal)")
@@ -134,8 +145,42 @@ int Run(int argc, char** argv) {
   }
 
   std::printf("file: %s\n\n== validation ==\n", path.c_str());
-  const MeshValidationReport report = ValidateMesh(mesh);
+  MeshValidationReport report = ValidateMesh(mesh);
   std::printf("%s", report.ToString().c_str());
+  if (!strict) {
+    std::printf("\n== repair ==\n");
+    MeshRepairReport repair;
+    try {
+      repair = RepairMesh(mesh, repair_options);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "meshinfo: --max-hole-m: " << e.what() << "\n";
+      return 2;
+    }
+    const std::vector<std::string> actions = repair.Actions();
+    if (actions.empty()) std::printf("nothing to repair\n");
+    for (const std::string& a : actions) std::printf("  - %s\n", a.c_str());
+    if (repair.Changed()) {
+      report = ValidateMesh(mesh);
+      std::printf("after repair:\n%s", report.ToString().c_str());
+    }
+  }
+  {
+    const SelfIntersectionReport si = FindSelfIntersections(mesh, 20);
+    std::printf("\n== self-intersections ==\n");
+    if (!si.checked) {
+      std::printf("not checked (the faces do not form a polygon mesh)\n");
+    } else if (si.face_pairs.empty()) {
+      std::printf("none\n");
+    } else {
+      std::printf("%zu%s intersecting face pairs (the solid is ill-defined there: volume and "
+                  "heightmaps are approximate); first:",
+                  si.face_pairs.size(), si.truncated ? "+" : "");
+      for (size_t k = 0; k < si.face_pairs.size() && k < 5; ++k) {
+        std::printf(" (%d, %d)", si.face_pairs[k].first, si.face_pairs[k].second);
+      }
+      std::printf("\n");
+    }
+  }
   const Eigen::AlignedBox3d bounds = mesh.Bounds();
   if (report.non_finite_vertices == 0 && !mesh.vertices_m.empty()) {
     const Eigen::Vector3d size = bounds.sizes();

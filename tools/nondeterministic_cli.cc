@@ -67,6 +67,7 @@ void AddSolverOptions(CLI::App& app, NondeterministicCli* cli) {
   app.add_option("--dc-weight", s.dependency_weight, "weight of the dependency-count heuristic (Sec. 3.4.1)")
       ->capture_default_str();
   app.add_flag("--no-fallback", cli->no_fallback, "disable the planner's 5D fallback");
+  AddMeshRepairFlags(app, &cli->mesh_repair);
 }
 
 void AddFileOptions(CLI::App& app, NondeterministicCli* cli) {
@@ -100,7 +101,8 @@ std::optional<NondeterministicInputs> LoadNondeterministicInputs(Nondeterministi
     const std::string lib_path =
         cli->items_path.empty() ? "tests/data/items/items.json" : ResolveUserPath(cli->items_path);
     const packing::ItemLibrary library = packing::LoadItemLibrary(lib_path);
-    in.items = packing::LoadOrder(library, SplitIds(cli->order_text));
+    in.items = packing::LoadOrder(library, SplitIds(cli->order_text),
+                                  LoadOrderOptionsFromFlags(cli->mesh_repair, cli->tool));
     if (!cli->verify_path.empty() && in.items.size() > 8) {
       throw std::invalid_argument("--verify replays all n! arrival orders and takes at most 8 items (" +
                                   std::to_string(in.items.size()) + " given: " + std::to_string(in.items.size()) +

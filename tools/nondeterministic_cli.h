@@ -17,6 +17,8 @@
 #include "packing/pack_item.h"
 #include "packing/planner.h"
 
+#include "tools/mesh_repair_cli.h"
+
 namespace packbot::tools {
 
 /// The options of ndop / qop as given on the command line.
@@ -35,6 +37,7 @@ struct NondeterministicCli {
       out_path;
   bool optimize = false;
   bool no_fallback = false;
+  MeshRepairFlags mesh_repair;
   /// From the options, or from the loaded file once LoadNondeterministicInputs has run.
   nondeterministic::SolverSettings settings;
 

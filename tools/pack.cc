@@ -19,6 +19,7 @@
 #include "robot/kinematics/ur5e.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
+#include "tools/mesh_repair_cli.h"
 #include "tools/physics_cli.h"
 
 namespace {
@@ -125,6 +126,8 @@ int Run(int argc, char** argv) {
                "plans meant for a robot: contacts at scale 1.005, push 0.1, robust margin 5 mm "
                "with C = 1 (what bench_execution uses), unless given explicitly; --demo "
                "implies it");
+  tools::MeshRepairFlags repair_flags;
+  tools::AddMeshRepairFlags(app, &repair_flags);
   app.add_flag("--check", check, "re-check the plan step by step with the independent checker");
   app.add_option("--out", out_path, "write the plan JSON here");
   app.add_option("--png-dir", png_dir, "write a heightmap PNG per step here");
@@ -196,7 +199,8 @@ int Run(int argc, char** argv) {
     catalog = LoadContainerCatalog(containers_path.empty() ? "tests/data/containers.json"
                                                            : tools::ResolveUserPath(containers_path));
     if (!container_id.empty()) catalog = {FindContainer(catalog, container_id)};
-    items = LoadOrder(library, tools::SplitIds(order_text));
+    items = LoadOrder(library, tools::SplitIds(order_text),
+                      tools::LoadOrderOptionsFromFlags(repair_flags, "pack"));
   } catch (const std::exception& e) {
     std::cerr << "pack: " << e.what() << "\n";
     return 2;

@@ -18,6 +18,7 @@
 #include "robot/sim/execution_report_json.h"
 #include "tools/cli_util.h"
 #include "tools/execution_cli.h"
+#include "tools/mesh_repair_cli.h"
 #include "packing/execution/plan_execution.h"
 
 namespace {
@@ -123,6 +124,8 @@ int Run(int argc, char** argv) {
   app.add_option("--png-dir", png_arg, "write a top-down frame per item here");
   tools::ExecutionFlags execution_flags;
   tools::AddExecutionFlags(app, &execution_flags);
+  tools::MeshRepairFlags repair_flags;
+  tools::AddMeshRepairFlags(app, &repair_flags);
   app.add_flag("--no-cache", no_cache, "do not read or write the decomposition cache");
   app.add_option("--pose-error-m", pose_error_m, "grasp translation error, std dev per axis (m)")
       ->capture_default_str();
@@ -146,6 +149,7 @@ int Run(int argc, char** argv) {
   packing::PlanExecutionOptions options;
   packing::Plan plan;
   std::vector<sim::PlacementToExecute> placements;
+  packing::ItemMeshes meshes;
   try {
     tools::ApplyExecutionFlags(execution_flags, &options);
     options.pose_error_m = pose_error_m;
@@ -163,7 +167,9 @@ int Run(int argc, char** argv) {
     if (plan.placements.empty()) {
       throw std::invalid_argument(plan_path + ": the plan has no placements; nothing to simulate");
     }
-    placements = packing::PlacementsFromPlan(plan, packing::LoadPlanMeshes(plan, plan_path), options);
+    meshes = packing::LoadPlanMeshes(plan, plan_path,
+                                     tools::LoadOrderOptionsFromFlags(repair_flags, "simulate"));
+    placements = packing::PlacementsFromPlan(plan, meshes, options);
   } catch (const std::exception& e) {
     std::cerr << "simulate: " << e.what() << "\n";
     return 2;
@@ -188,7 +194,7 @@ int Run(int argc, char** argv) {
       o.planner.grasp_mode = packing::GraspModeByName(grasp);
       packing::ValidatePlaceError(o.error);
       const std::vector<packing::PackItem> items =
-          packing::PackItemsFromPlan(plan, packing::LoadPlanMeshes(plan, plan_path));
+          packing::PackItemsFromPlan(plan, meshes);
       packing::PlannerResult given;
       given.success = plan.unplaced.empty();
       given.plan = plan;

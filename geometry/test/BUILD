@@ -12,6 +12,27 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "mesh_repair_test",
+    srcs = ["mesh_repair_test.cc"],
+    deps = [
+        "//geometry:mass_properties",
+        "//geometry:mesh",
+        "//geometry:mesh_repair",
+        "//geometry:primitives",
+    ],
+)
+
+pb_cc_test(
+    name = "self_intersections_test",
+    srcs = ["self_intersections_test.cc"],
+    deps = [
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//geometry:self_intersections",
+    ],
+)
+
+pb_cc_test(
     name = "mesh_io_test",
     srcs = ["mesh_io_test.cc"],
     data = glob(["data/**"]),

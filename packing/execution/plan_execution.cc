@@ -41,12 +41,15 @@ Eigen::Isometry3d SampleOffset(std::mt19937_64& rng, double sigma_m, double sigm
 
 }  // namespace
 
-ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_path) {
+ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_path,
+                          const LoadOrderOptions& options) {
   ItemMeshes out;
   std::map<std::string, std::shared_ptr<const geometry::TriangleMesh>> by_file;
   for (const packing::PlanItem& item : plan.items) {
     const std::string path = packing::ResolvePlanMeshPath(plan_path, item);
-    auto it = by_file.find(path);
+    // One load per file and unit (a file named twice with different units is two meshes).
+    const std::string key = path + "\n" + geometry::LengthUnitName(item.mesh_unit);
+    auto it = by_file.find(key);
     if (it == by_file.end()) {
       const std::string where = plan_path + ": item '" + item.id + "': mesh file '" + path + "'";
       std::error_code ec;
@@ -55,14 +58,20 @@ ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_pat
                                     " does not exist; fix the item's \"mesh\" field (relative "
                                     "paths are resolved against the plan file's directory)");
       }
+      geometry::TriangleMesh mesh;
       try {
-        it = by_file
-                 .emplace(path,
-                          std::make_shared<const geometry::TriangleMesh>(geometry::LoadMesh(path)))
-                 .first;
+        geometry::MeshLoadOptions load;
+        load.scale = geometry::MetresPerUnit(item.mesh_unit);
+        mesh = geometry::LoadMesh(path, load);
       } catch (const std::exception& e) {
         throw std::invalid_argument(where + " cannot be loaded: " + e.what());
       }
+      if (options.repair) {
+        const geometry::MeshRepairReport repair = geometry::RepairMesh(mesh, *options.repair);
+        if (repair.Changed() && options.on_repair) options.on_repair(item.id, path, repair);
+      }
+      it = by_file.emplace(key, std::make_shared<const geometry::TriangleMesh>(std::move(mesh)))
+               .first;
     }
     out[item.id] = it->second;
   }
@@ -229,6 +238,7 @@ std::vector<PackItem> PackItemsFromPlan(const packing::Plan& plan, const ItemMes
     }
     PackItem item = MakePackItem(it.id, *mesh->second, it.mass_kg);
     item.mesh_path = it.mesh;
+    item.mesh_unit = it.mesh_unit;
     items.push_back(std::move(item));
   }
   return items;

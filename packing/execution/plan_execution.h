@@ -27,10 +27,12 @@ namespace packbot::packing {
 using ItemMeshes = std::map<std::string, std::shared_ptr<const geometry::TriangleMesh>>;
 
 /// Loads the mesh of every item of `plan`, resolving relative paths against the directory of
-/// `plan_path` (packing::ResolvePlanMeshPath); each distinct file is read once. Throws
-/// std::invalid_argument naming `plan_path`, the item and the resolved file when the file is
-/// missing or cannot be loaded.
-ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_path);
+/// `plan_path` (packing::ResolvePlanMeshPath); each distinct file is read once and repaired
+/// as `options` say (the same repair the planner's LoadOrder made, so the simulated item is
+/// the planned one; `on_repair` hears of every change). Throws std::invalid_argument naming
+/// `plan_path`, the item and the resolved file when the file is missing or cannot be loaded.
+ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_path,
+                          const LoadOrderOptions& options = {});
 
 /// "decomposition", "gimpact" or "hull"; throws std::invalid_argument listing them.
 robot::sim::CollisionShapeMode CollisionShapeModeByName(const std::string& name);

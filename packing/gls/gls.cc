@@ -399,7 +399,8 @@ GlsResult PackWithGls(const std::vector<PackItem>& items, const ContainerSpec& c
   plan.container_id = container.id;
   plan.container_inner_size_m = container.inner_size_m;
   for (const PackItem& item : items) {
-    plan.items.push_back({item.instance_id, item.mesh_path, item.mass_kg, item.class_tag});
+    plan.items.push_back(
+        {item.instance_id, item.mesh_path, item.mass_kg, item.class_tag, item.mesh_unit});
   }
   auto fail_all = [&](const std::string& reason) {
     result.success = false;

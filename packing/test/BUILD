@@ -16,6 +16,8 @@ pb_cc_test(
     srcs = ["pack_item_test.cc"],
     data = ["//tests/data:item_library"],
     deps = [
+        "//geometry:mesh_io",
+        "//geometry:primitives",
         "//packing:pack_item",
         "//packing/items:item_library",
     ],

@@ -15,7 +15,7 @@ Plan ExamplePlan() {
   plan.container_id = "A1";
   plan.container_inner_size_m = Eigen::Vector3d(0.254, 0.178, 0.083);
   plan.items = {{"mug", "meshes/mug.ply", 0.118, "mug"}, {"can", "/abs/can.ply", 0.349, "can"},
-                {"ball", "ball.ply", 0.058, "ball"}};
+                {"ball", "ball.ply", 0.058, "ball", geometry::LengthUnit::kMillimetre}};
   Placement first;
   first.item = "can";
   first.step = 0;
@@ -42,6 +42,7 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
     EXPECT_EQ(a.items[k].mesh, b.items[k].mesh);
     EXPECT_EQ(a.items[k].mass_kg, b.items[k].mass_kg);
     EXPECT_EQ(a.items[k].class_tag, b.items[k].class_tag);
+    EXPECT_EQ(a.items[k].mesh_unit, b.items[k].mesh_unit);
   }
   ASSERT_EQ(a.placements.size(), b.placements.size());
   for (size_t k = 0; k < a.placements.size(); ++k) {
@@ -67,6 +68,11 @@ TEST(Plan, JsonRoundTripIsExactAndOrdered) {
   EXPECT_FALSE(back.placements[1].T_item_gripper.has_value());
   EXPECT_EQ(back.unplaced[0].reason, "unstable: 92 candidates, collision: 8");
   EXPECT_DOUBLE_EQ(back.stats.at("planning_time_s"), 0.25);
+  EXPECT_EQ(back.FindItem("ball")->mesh_unit, geometry::LengthUnit::kMillimetre);
+  EXPECT_EQ(back.FindItem("mug")->mesh_unit, geometry::LengthUnit::kMetre);
+  // The unit is written only where it is not metres: older readers see the plans they know.
+  EXPECT_EQ(json.find("\"mesh_unit\": \"mm\""), json.rfind("\"mesh_unit\""));
+  EXPECT_NE(json.find("\"mesh_unit\": \"mm\""), std::string::npos);
   EXPECT_NE(back.FindItem("mug"), nullptr);
   EXPECT_EQ(back.FindItem("nope"), nullptr);
   EXPECT_EQ(ResolvePlanMeshPath("/data/plans/p.json", *back.FindItem("mug")),
@@ -130,6 +136,8 @@ TEST(Plan, RejectsMalformedPlansNamingTheField) {
             std::string::npos);
   EXPECT_NE(Error(Mutated("\"planning_time_s\": 0.25", "\"planning_time_s\": \"fast\""))
                 .find("stats.planning_time_s"),
+            std::string::npos);
+  EXPECT_NE(Error(Mutated("\"mesh_unit\": \"mm\"", "\"mesh_unit\": \"furlong\"")).find("items[2].mesh_unit"),
             std::string::npos);
   EXPECT_NE(Error(R"({"format": "packing-plan/1"})").find("container"), std::string::npos);
 }

@@ -85,6 +85,26 @@ set -e
 [ "$code" -eq 1 ] || fail "open mesh: expected exit 1, got $code"
 grep -q "surface is open" "$out/open.txt" || fail "open mesh: problem not named"
 
+grep -qF "left a hole of 4 edges, 1.41e+03 mm across, open" "$out/open.txt" ||
+  fail "open mesh: the hole left open is not described"
+
+# Repair on load: an inside-out mesh is turned outwards and inspected (exit 0); --strict
+# inspects it as loaded and refuses it (exit 1); a larger --max-hole-m closes the open box.
+"$meshinfo" "$bad_dir/flipped.obj" --no-png > "$out/flipped.txt" || fail "flipped mesh: repair did not make it usable"
+grep -qF "reversed the vertex order of" "$out/flipped.txt" || fail "flipped mesh: the repair is not listed"
+grep -qF "== mass properties" "$out/flipped.txt" || fail "flipped mesh: no mass properties after repair"
+set +e
+"$meshinfo" "$bad_dir/flipped.obj" --no-png --strict > "$out/strict.txt" 2>&1; code=$?
+set -e
+[ "$code" -eq 1 ] || fail "flipped mesh with --strict: expected exit 1, got $code"
+grep -q "== repair ==" "$out/strict.txt" && fail "--strict still repaired"
+"$meshinfo" "$bad_dir/open_box.obj" --no-png --max-hole-m 2 > "$out/filled.txt" || fail "--max-hole-m 2: open box not closed"
+grep -qF "filled 1 hole" "$out/filled.txt" || fail "--max-hole-m 2: the filled hole is not listed"
+grep -qF "== self-intersections ==" "$out/filled.txt" || fail "no self-intersection section"
+set +e
+"$meshinfo" "$sample" --no-png --max-hole-m -1 > /dev/null 2>&1; [ $? -eq 2 ] || fail "negative --max-hole-m"
+set -e
+
 # Unreadable files and bad flags: exit 2 with a message naming the file.
 for f in empty.obj garbage.stl truncated.stl text_not_mesh.ply does_not_exist.obj; do
   set +e

@@ -32,6 +32,7 @@ pb_cc_test(
         "//geometry:mass_properties",
         "//geometry:mesh",
         "//geometry:mesh_io",
+        "//geometry:self_intersections",
         "//packing/items:catalog",
         "//packing/items:item_library",
     ],

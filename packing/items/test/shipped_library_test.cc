@@ -9,6 +9,7 @@
 #include "geometry/mass_properties.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_io.h"
+#include "geometry/self_intersections.h"
 #include "packing/items/catalog.h"
 #include "packing/items/item_library.h"
 
@@ -28,6 +29,10 @@ TEST(ShippedLibrary, EveryMeshIsAValidSolidWithPlausibleDensity) {
     const geometry::TriangleMesh mesh = geometry::LoadMesh(lib.MeshPath(item));
     const geometry::MeshValidationReport report = geometry::ValidateMesh(mesh);
     ASSERT_TRUE(report.IsClosedManifold()) << report.ToString();
+    // As loaded (assimp rounds to 32-bit floats), no two faces cross.
+    const geometry::SelfIntersectionReport si = geometry::FindSelfIntersections(mesh);
+    EXPECT_TRUE(si.checked);
+    EXPECT_TRUE(si.face_pairs.empty()) << si.face_pairs.size() << " intersecting face pairs";
     const double volume = geometry::ComputeVolume_m3(mesh);
     EXPECT_GT(volume, 0.0);
     const double density = item.mass_kg / volume;
