@@ -58,6 +58,7 @@ pb_cc_library(
     hdrs = ["mesh_io.h"],
     visibility = GEOMETRY_USERS,
     deps = [
+        ":atomic_file",
         ":check",
         ":length_unit",
         ":mesh",
@@ -76,6 +77,13 @@ pb_cc_library(
         "//third_party/eigen",
         "//third_party/fcl",
     ],
+)
+
+pb_cc_library(
+    name = "atomic_file",
+    srcs = ["atomic_file.cc"],
+    hdrs = ["atomic_file.h"],
+    visibility = GEOMETRY_USERS,
 )
 
 pb_cc_library(
@@ -192,6 +200,7 @@ pb_cc_library(
     hdrs = ["image_io.h"],
     visibility = GEOMETRY_USERS,
     deps = [
+        ":atomic_file",
         ":heightmap",
         "//third_party/png",
     ],

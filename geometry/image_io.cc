@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+
+#include "geometry/atomic_file.h"
 
 namespace packbot::geometry {
 namespace {
@@ -37,24 +40,24 @@ void WritePng(const Image8& image, const std::string& path) {
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
     throw std::invalid_argument("WritePng(" + path + "): inconsistent or empty image");
   }
-  FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::runtime_error("cannot write PNG '" + path + "': " + std::strerror(errno) +
-                             " (does the directory exist?)");
-  }
+  // Encoded in memory, then written atomically: an interrupted run leaves no half PNG.
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     if (png != nullptr) png_destroy_write_struct(&png, nullptr);
-    std::fclose(file);
     throw std::runtime_error("libpng: out of memory writing '" + path + "'");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(file);
-    throw std::runtime_error("libpng failed while writing '" + path + "'");
+    throw std::runtime_error("libpng failed while encoding '" + path + "'");
   }
-  png_init_io(png, file);
+  png_set_write_fn(
+      png, &bytes,
+      [](png_structp p, png_bytep data, png_size_t length) {
+        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), length);
+      },
+      [](png_structp) {});
   png_set_IHDR(png, info, image.width, image.height, 8,
                image.channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -64,9 +67,7 @@ void WritePng(const Image8& image, const std::string& path) {
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) {
-    throw std::runtime_error("cannot finish writing PNG '" + path + "'");
-  }
+  WriteFileAtomically(path, bytes, "PNG");
 }
 
 Image8 RenderHeightmap(const Heightmap& map, double max_height_m, int pixels_per_cell,

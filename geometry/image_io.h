@@ -25,8 +25,9 @@ struct Image8 {
   }
 };
 
-/// Writes `image` to `path` as PNG. Throws std::runtime_error naming the path on failure
-/// (e.g. missing directory) and std::invalid_argument for an inconsistent image.
+/// Writes `image` to `path` as PNG, atomically (WriteFileAtomically: an interrupted run
+/// leaves the old file or none). Throws std::runtime_error (FileWriteError) naming the path
+/// on failure (e.g. missing directory) and std::invalid_argument for an inconsistent image.
 void WritePng(const Image8& image, const std::string& path);
 
 /// Grey level (R = G = B) RenderHeightmap uses for empty cells.

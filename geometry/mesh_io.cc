@@ -28,6 +28,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "geometry/atomic_file.h"
 #include "geometry/check.h"
 #include "geometry/length_unit.h"
 
@@ -951,16 +952,10 @@ void AppendLittleEndian(std::string& out, std::uint64_t bits, int num_bytes) {
 }
 
 void WriteFile(const std::string& path, const std::string& contents) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) {
-    throw MeshIoError("cannot open '" + path + "' for writing: " + std::strerror(errno) +
-                      " (check that the directory exists and is writable)");
-  }
-  file.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-  file.close();
-  if (!file) {
-    throw MeshIoError("writing '" + path + "' failed after opening it: " + std::strerror(errno) +
-                      " (is the disk full?)");
+  try {
+    WriteFileAtomically(path, contents, "mesh");
+  } catch (const FileWriteError& e) {
+    throw MeshIoError(e.what());
   }
 }
 

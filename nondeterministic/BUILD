@@ -169,6 +169,7 @@ pb_cc_library(
     hdrs = ["json_fields.h"],
     deps = [
         ":cdg",
+        "//geometry:atomic_file",
         "//geometry:pose",
         "//geometry:printable_text",
         "//packing:plan",

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/atomic_file.h"
 #include "geometry/pose.h"
 #include "geometry/printable_text.h"
 
@@ -21,9 +22,7 @@ std::string ReadFile(const std::string& path, const std::string& what) {
 }
 
 void WriteFile(const std::string& path, const std::string& text, const std::string& what) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + what + " '" + path + "'");
+  geometry::WriteFileAtomically(path, text, what);
 }
 
 void Bad(const std::string& source, const std::string& where, const std::string& what) {

@@ -18,6 +18,7 @@ pb_cc_library(
     hdrs = ["plan.h"],
     visibility = PACKING_USERS,
     deps = [
+        "//geometry:atomic_file",
         "//geometry:length_unit",
         "//geometry:pose",
         "//packing/items:json_io",

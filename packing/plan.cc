@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/atomic_file.h"
 #include "geometry/pose.h"
 #include "packing/items/json_io.h"
 
@@ -244,9 +245,7 @@ Plan LoadPlan(const std::string& path) {
 }
 
 void SavePlan(const Plan& plan, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  out << PlanToJson(plan);
-  if (!out) throw std::runtime_error("cannot write plan '" + path + "'");
+  geometry::WriteFileAtomically(path, PlanToJson(plan), "plan");
 }
 
 std::string ResolvePlanMeshPath(const std::string& plan_path, const PlanItem& item) {

@@ -154,6 +154,7 @@ pb_cc_binary(
         "//packing/cell:cell_strategy",
         "//packing/cell:sim_cell",
         "//packing/execution:plan_execution",
+        "//geometry:atomic_file",
         "//geometry:image_io",
         "//packing:plan",
         "//robot/sim:execution",

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/atomic_file.h"
 #include "geometry/image_io.h"
 #include "packing/cell/cell_strategy.h"
 #include "packing/cell/sim_cell.h"
@@ -245,14 +246,12 @@ int Run(int argc, char** argv) {
   int status = 0;
   if (!report_arg.empty()) {
     const std::string path = tools::ResolveUserPath(report_arg);
-    std::ofstream out(path);
-    out << sim::ExecutionReportToJson(report);
-    out.close();
-    if (!out) {
-      std::cerr << "simulate: cannot write the report to '" << path << "'\n";
-      status = 2;
-    } else {
+    try {
+      geometry::WriteFileAtomically(path, sim::ExecutionReportToJson(report), "execution report");
       std::printf("wrote %s\n", path.c_str());
+    } catch (const geometry::FileWriteError& e) {
+      std::cerr << "simulate: " << e.what() << "\n";
+      status = 2;
     }
   }
   if (!png_arg.empty()) {

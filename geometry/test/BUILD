@@ -12,6 +12,12 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "atomic_file_test",
+    srcs = ["atomic_file_test.cc"],
+    deps = ["//geometry:atomic_file"],
+)
+
+pb_cc_test(
     name = "mesh_repair_test",
     srcs = ["mesh_repair_test.cc"],
     deps = [

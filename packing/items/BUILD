@@ -83,6 +83,7 @@ pb_cc_library(
     deps = [
         ":catalog",
         ":item_library",
+        "//geometry:atomic_file",
         "//geometry:heightmap",
         "//geometry:image_io",
         "//geometry:mass_properties",

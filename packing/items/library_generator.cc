@@ -9,6 +9,7 @@
 #include <tuple>
 #include <stdexcept>
 
+#include "geometry/atomic_file.h"
 #include "geometry/heightmap.h"
 #include "geometry/image_io.h"
 #include "geometry/mass_properties.h"
@@ -128,9 +129,7 @@ ItemLibrary GenerateItemLibrary(
     throw std::runtime_error("every item failed:" + failures);
   }
   const std::string json = ItemLibraryToJson(library);
-  std::ofstream out(root / "items.json", std::ios::binary);
-  out << json;
-  if (!out) throw std::runtime_error("cannot write " + (root / "items.json").string());
+  geometry::WriteFileAtomically((root / "items.json").string(), json, "item library");
   if (!failures.empty()) throw std::runtime_error("some items failed:" + failures);
   return library;
 }

@@ -22,6 +22,7 @@ pb_cc_library(
     deps = [
         ":convex_piece",
         ":decomposition_fidelity",
+        "//geometry:atomic_file",
         "//geometry:check",
         "//geometry:mass_properties",
         "//geometry:mesh",

@@ -20,6 +20,7 @@
 #include <system_error>
 #include <utility>
 
+#include "geometry/atomic_file.h"
 #include "geometry/check.h"
 #include "geometry/mass_properties.h"
 #include "robot/sim/decomposition_fidelity.h"
@@ -218,35 +219,19 @@ std::vector<ConvexHull> Decompose(const geometry::TriangleMesh& full_mesh,
 
 void WriteCacheFile(const std::filesystem::path& path, const std::string& key,
                     const std::vector<ConvexHull>& hulls) {
-  static std::atomic<uint64_t> counter{0};
-  std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error("DecomposeConvex: cannot write cache file " + temp.string() +
-                               " (check that the cache directory is writable)");
-    }
-    out << kCacheFormat << "\nkey " << key << "\nhulls " << hulls.size() << "\n";
-    out << std::setprecision(17);
-    for (const auto& hull : hulls) {
-      out << "hull " << hull.vertices_m.size() << "\n";
-      for (const auto& v : hull.vertices_m) out << v.x() << " " << v.y() << " " << v.z() << "\n";
-    }
-    out << "end\n";
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temp);
-      throw std::runtime_error("DecomposeConvex: writing cache file " + temp.string() +
-                               " failed (disk full?)");
-    }
+  // Atomic: processes filling one cache at once each rename a complete file into place.
+  std::ostringstream out;
+  out << kCacheFormat << "\nkey " << key << "\nhulls " << hulls.size() << "\n";
+  out << std::setprecision(17);
+  for (const auto& hull : hulls) {
+    out << "hull " << hull.vertices_m.size() << "\n";
+    for (const auto& v : hull.vertices_m) out << v.x() << " " << v.y() << " " << v.z() << "\n";
   }
-  std::error_code error;
-  std::filesystem::rename(temp, path, error);
-  if (error) {
-    std::filesystem::remove(temp);
-    throw std::runtime_error("DecomposeConvex: cannot rename " + temp.string() + " to " +
-                             path.string() + ": " + error.message());
+  out << "end\n";
+  try {
+    geometry::WriteFileAtomically(path.string(), out.str(), "decomposition cache file");
+  } catch (const geometry::FileWriteError& e) {
+    throw std::runtime_error(std::string("DecomposeConvex: ") + e.what());
   }
 }
 

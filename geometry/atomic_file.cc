@@ -1,0 +1,84 @@
+#include "geometry/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace packbot::geometry {
+namespace {
+
+std::string Reason(int error) {
+  std::string reason = std::strerror(error);
+  if (error == ENOENT) reason += " (does the directory exist?)";
+  if (error == EACCES || error == EPERM || error == EROFS) reason += " (is the directory writable?)";
+  if (error == ENOSPC || error == EDQUOT) reason += " (is the disk full?)";
+  if (error == EISDIR) reason += " (the path is a directory; name a file)";
+  return reason;
+}
+
+[[noreturn]] void Fail(const std::string& what, const std::string& path, const std::string& doing,
+                       int error) {
+  throw FileWriteError("cannot write " + what + " '" + path + "': " + doing + ": " + Reason(error));
+}
+
+}  // namespace
+
+namespace internal {
+
+void WriteFileAtomicallyInChunks(const std::string& path, std::string_view contents,
+                                 const std::string& what, std::size_t chunk_bytes,
+                                 const std::function<void(std::size_t)>& after_chunk) {
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path target(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
+  const std::filesystem::path temp =
+      target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
+                              "." + std::to_string(counter++));
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) Fail(what, path, "creating a temporary file next to it", errno);
+  auto abandon = [&](const std::string& doing, int error) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    Fail(what, path, doing, error);
+  };
+  std::size_t written = 0;
+  if (chunk_bytes == 0) chunk_bytes = contents.size();
+  while (written < contents.size()) {
+    const std::size_t end = std::min(contents.size(), written + chunk_bytes);
+    while (written < end) {
+      const ssize_t n = ::write(fd, contents.data() + written, end - written);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        abandon("writing", errno);
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (after_chunk) after_chunk(written);
+  }
+  if (::fsync(fd) != 0) abandon("flushing to disk", errno);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    Fail(what, path, "closing", error);
+  }
+  if (::rename(temp.c_str(), target.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    Fail(what, path, "renaming the temporary file over it", error);
+  }
+}
+
+}  // namespace internal
+
+void WriteFileAtomically(const std::string& path, std::string_view contents, const std::string& what) {
+  internal::WriteFileAtomicallyInChunks(path, contents, what, 0, nullptr);
+}
+
+}  // namespace packbot::geometry
