@@ -81,4 +81,31 @@ void WriteFileAtomically(const std::string& path, std::string_view contents, con
   internal::WriteFileAtomicallyInChunks(path, contents, what, 0, nullptr);
 }
 
+void CheckFileWritable(const std::string& path, const std::string& what) {
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path target(path);
+  std::error_code ec;
+  if (path.empty()) throw FileWriteError("cannot write " + what + ": the path is empty");
+  if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
+  const std::filesystem::path probe =
+      target.parent_path() / ("." + target.filename().string() + ".probe." + std::to_string(::getpid()) +
+                              "." + std::to_string(counter++));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) Fail(what, path, "creating a file next to it", errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void PrepareOutputDirectory(const std::string& dir, const std::string& what) {
+  if (dir.empty()) throw FileWriteError("cannot write " + what + ": the path is empty");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw FileWriteError("cannot write " + what + " '" + dir + "': " +
+                         (ec ? ec.message() : std::string("a file of that name is in the way")) +
+                         " (name a directory, or a path where one can be created)");
+  }
+  CheckFileWritable((std::filesystem::path(dir) / "probe").string(), what);
+}
+
 }  // namespace packbot::geometry

@@ -25,6 +25,14 @@ class FileWriteError : public std::runtime_error {
 void WriteFileAtomically(const std::string& path, std::string_view contents,
                          const std::string& what = "file");
 
+/// Checks, before any work is done, that WriteFileAtomically(path, ...) could write `path`:
+/// creates and removes a temporary file next to it. Throws FileWriteError as it would.
+void CheckFileWritable(const std::string& path, const std::string& what = "file");
+
+/// Creates directory `dir` (and its parents) if needed and checks files can be written in
+/// it. Throws FileWriteError naming `what` and the reason (a file in the way, no permission).
+void PrepareOutputDirectory(const std::string& dir, const std::string& what = "output directory");
+
 namespace internal {
 /// WriteFileAtomically that calls `after_chunk(bytes_written)` after each chunk of
 /// `chunk_bytes` reaches the temporary file: lets a test kill the writer mid-write.

@@ -67,13 +67,26 @@ const char* GraspModeName(GraspMode mode) {
 void ValidatePlannerOptions(const PlannerOptions& o) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("planner options: " + what); };
   if (o.max_checked_candidates < 1) fail("max_checked_candidates must be >= 1");
-  if (o.fallback && !(o.fallback_step_rad > 0.0)) fail("fallback_step_rad must be > 0");
-  if (!(o.candidates.xy_step_m > 0.0)) fail("candidates.xy_step_m must be > 0");
+  // Upper bounds catch unit mistakes (millimetres given as metres) and overflowing numbers.
+  if (o.fallback && !(o.fallback_step_rad > 0.0 && o.fallback_step_rad <= 2 * std::numbers::pi)) {
+    fail("fallback_step_rad must be in (0, 2 pi]");
+  }
+  if (!(o.candidates.xy_step_m > 0.0 && o.candidates.xy_step_m <= 1.0)) {
+    fail("candidates.xy_step_m must be in (0, 1] m (the grid step, e.g. 0.01)");
+  }
   if (o.orientations.top_stable_poses < 1) fail("orientations.top_stable_poses must be >= 1");
-  if (!(o.orientations.yaw_step_rad > 0.0)) fail("orientations.yaw_step_rad must be > 0");
-  if (!(o.orientations.resolution_m > 0.0)) fail("orientations.resolution_m must be > 0");
-  if (!(o.dependency_weight >= 0.0)) fail("dependency_weight must be >= 0");
-  if (!(o.robust_margin_m >= 0.0)) fail("robust_margin_m must be >= 0");
+  if (!(o.orientations.yaw_step_rad > 0.0 && o.orientations.yaw_step_rad <= 2 * std::numbers::pi)) {
+    fail("orientations.yaw_step_rad must be in (0, 2 pi]");
+  }
+  if (!(o.orientations.resolution_m > 0.0 && o.orientations.resolution_m <= 0.1)) {
+    fail("orientations.resolution_m must be in (0, 0.1] m (the heightmap cell, e.g. 0.002)");
+  }
+  if (!(o.dependency_weight >= 0.0) || !std::isfinite(o.dependency_weight)) {
+    fail("dependency_weight must be finite and >= 0");
+  }
+  if (!(o.robust_margin_m >= 0.0) || !std::isfinite(o.robust_margin_m)) {
+    fail("robust_margin_m must be finite and >= 0");
+  }
   if (!(o.min_item_clearance_m >= 0.0) || !std::isfinite(o.min_item_clearance_m)) {
     fail("min_item_clearance_m must be finite and >= 0");
   }

@@ -25,6 +25,7 @@ pb_cc_library(
     srcs = ["nondeterministic_cli.cc"],
     hdrs = ["nondeterministic_cli.h"],
     deps = [
+        "//geometry:atomic_file",
         ":cli_util",
         ":mesh_repair_cli",
         "//geometry:pose",
@@ -68,6 +69,7 @@ pb_cc_binary(
     srcs = ["itemgen.cc"],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//geometry:atomic_file",
         ":cli_util",
         "//packing/items:catalog",
         "//packing/items:item_library",
@@ -87,6 +89,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//geometry:atomic_file",
         ":physics_cli",
         ":execution_cli",
         ":cli_util",
@@ -222,6 +225,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//geometry:atomic_file",
         ":physics_cli",
         ":cli_util",
         ":execution_cli",
@@ -320,6 +324,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//geometry:atomic_file",
         "//packing/benchmark:parallel_for",
         "//packing/benchmark:robustness_study",
         ":cli_util",

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "geometry/atomic_file.h"
 #include "geometry/mesh_io.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
@@ -289,7 +290,7 @@ int Run(int argc, char** argv) {
     tools::ApplyExecutionFlags(execution_flags, &exec);
     if (!save_dir.empty()) {
       save_dir = std::filesystem::absolute(tools::ResolveUserPath(save_dir)).string();
-      std::filesystem::create_directories(save_dir);
+      geometry::PrepareOutputDirectory(save_dir, "--save-plans directory");
     }
     exec.execution.world.decomposition_cache_dir = tools::DecompositionCacheDirFromFlag(execution_flags.cache_dir);
     if (physics) {

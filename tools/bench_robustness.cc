@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/atomic_file.h"
 #include "geometry/image_io.h"
 #include "packing/benchmark/parallel_for.h"
 #include "packing/benchmark/line_plot.h"
@@ -122,6 +123,7 @@ int Run(int argc, char** argv) {
     }
     for (const std::string& v : tools::SplitIds(variants_text)) variants.push_back(CellStrategyByName(v));
     if (scales.empty() || variants.empty()) throw std::invalid_argument("--scales and --variants must not be empty");
+    if (!png.empty()) geometry::CheckFileWritable(tools::ResolveUserPath(png), "plot (--png)");
     library = LoadItemLibrary(items_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(items_path));
     container = FindContainer(LoadContainerCatalog(containers_path.empty() ? "tests/data/containers.json"
                                                                              : tools::ResolveUserPath(containers_path)),

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "geometry/atomic_file.h"
 #include "packing/items/catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
@@ -138,6 +139,10 @@ int Run(int argc, char** argv) {
   const std::string dir = packbot::tools::ResolveUserPath(out_dir);
   try {
     (void)MeshDetailByName(detail);
+    packbot::geometry::PrepareOutputDirectory(dir, "library directory (--out)");
+    if (!montage.empty()) {
+      packbot::geometry::CheckFileWritable(packbot::tools::ResolveUserPath(montage), "montage (--montage)");
+    }
   } catch (const std::exception& e) {
     std::cerr << "itemgen: " << e.what() << "\n";
     return 2;

@@ -1,3 +1,4 @@
+#include "geometry/atomic_file.h"
 #include "tools/nondeterministic_cli.h"
 
 #include <cstdio>
@@ -123,6 +124,9 @@ std::optional<NondeterministicInputs> LoadNondeterministicInputs(Nondeterministi
       }
     }
     in.options = nondeterministic::PlannerOptionsFromSettings(cli->settings);
+    if (!cli->out_path.empty()) {
+      geometry::CheckFileWritable(ResolveUserPath(cli->out_path), cli->solution + " (--out)");
+    }
     if (!cli->arrivals_text.empty()) {
       // Unknown ids are bad input, before any planning.
       for (const auto& id : SplitIds(cli->arrivals_text)) {

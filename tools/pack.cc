@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/atomic_file.h"
 #include "geometry/image_io.h"
 #include "packing/execution/physics_verifier.h"
 #include "packing/items/container_catalog.h"
@@ -201,6 +202,9 @@ int Run(int argc, char** argv) {
     if (!container_id.empty()) catalog = {FindContainer(catalog, container_id)};
     items = LoadOrder(library, tools::SplitIds(order_text),
                       tools::LoadOrderOptionsFromFlags(repair_flags, "pack"));
+    // Outputs checked before planning: a bad --out costs a message, not a plan.
+    if (!out_path.empty()) geometry::CheckFileWritable(tools::ResolveUserPath(out_path), "plan (--out)");
+    if (!png_dir.empty()) geometry::PrepareOutputDirectory(tools::ResolveUserPath(png_dir), "--png-dir");
   } catch (const std::exception& e) {
     std::cerr << "pack: " << e.what() << "\n";
     return 2;

@@ -165,6 +165,10 @@ int Run(int argc, char** argv) {
       options.execution.world.decomposition_cache_dir = packing::DefaultDecompositionCacheDir();
     }
     plan = packing::LoadPlan(plan_path);
+    if (!report_arg.empty()) {
+      geometry::CheckFileWritable(tools::ResolveUserPath(report_arg), "execution report (--report)");
+    }
+    if (!png_arg.empty()) geometry::PrepareOutputDirectory(tools::ResolveUserPath(png_arg), "--png-dir");
     if (plan.placements.empty()) {
       throw std::invalid_argument(plan_path + ": the plan has no placements; nothing to simulate");
     }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstdlib>
 #include <numbers>
 #include <set>
@@ -391,6 +393,15 @@ TEST(Planner, RejectsBadInput) {
   PlannerOptions bad;
   bad.max_checked_candidates = 0;
   EXPECT_THROW(Planner(Box("b", {0.2, 0.2, 0.2}), bad), std::invalid_argument);
+  // Steps a unit mistake away from sense, and overflowing numbers, are refused.
+  for (const double step : {10.0, 1e308, std::numeric_limits<double>::quiet_NaN()}) {
+    PlannerOptions coarse;
+    coarse.candidates.xy_step_m = step;
+    EXPECT_THROW(Planner(Box("b", {0.2, 0.2, 0.2}), coarse), std::invalid_argument) << step;
+  }
+  PlannerOptions cells;
+  cells.orientations.resolution_m = 2.0;
+  EXPECT_THROW(Planner(Box("b", {0.2, 0.2, 0.2}), cells), std::invalid_argument);
   const auto item = MakePackItem("a", geometry::MakeBox({0.05, 0.05, 0.05}), 0.1);
   const Planner planner(Box("b", {0.2, 0.2, 0.2}), Fast());
   EXPECT_THROW(planner.Pack({item, item}), std::invalid_argument);

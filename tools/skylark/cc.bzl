@@ -16,7 +16,11 @@ PB_COPTS = [
     "-Woverloaded-virtual",
     # GCC 12 reports false positives inside Eigen and CGAL templates at -O2.
     "-Wno-maybe-uninitialized",
-]
+] + select({
+    # clang's warnings differ from GCC's, which is what -Werror is kept clean for.
+    "//tools/fuzz:fuzzing": ["-Wno-error"],
+    "//conditions:default": [],
+})
 
 _GTEST_MAIN = "//third_party/gtest:gtest_main"
 

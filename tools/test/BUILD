@@ -102,3 +102,31 @@ sh_test(
         "//tools:qop",
     ],
 )
+
+sh_test(
+    name = "bad_input_cli_test",
+    size = "medium",
+    srcs = ["bad_input_cli_test.sh"],
+    args = [
+        "$(location //tools:pack)",
+        "$(location //tools:simulate)",
+        "$(location //tools:meshinfo)",
+        "$(location //tools:ndop)",
+        "$(location //tools:qop)",
+        "$(location //tools:itemgen)",
+        "$(location //tools:bench_execution)",
+        "$(location //tools:bench_offline)",
+    ],
+    data = [
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+        "//tools:bench_execution",
+        "//tools:bench_offline",
+        "//tools:itemgen",
+        "//tools:meshinfo",
+        "//tools:ndop",
+        "//tools:pack",
+        "//tools:qop",
+        "//tools:simulate",
+    ],
+)
