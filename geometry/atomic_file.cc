@@ -35,14 +35,24 @@ void WriteFileAtomicallyInChunks(const std::string& path, std::string_view conte
                                  const std::string& what, std::size_t chunk_bytes,
                                  const std::function<void(std::size_t)>& after_chunk) {
   static std::atomic<unsigned long> counter{0};
-  const std::filesystem::path target(path);
+  if (path.empty()) throw FileWriteError("cannot write " + what + ": no path given");
+  std::filesystem::path target(path);
   std::error_code ec;
   if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
+  // A symbolic link is written through: its target is replaced, the link kept.
+  if (std::filesystem::is_symlink(target, ec)) {
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(target, ec);
+    if (!ec) target = resolved;
+  }
+  // The replaced file keeps its permissions.
+  struct stat old_stat {};
+  const bool replacing = ::stat(target.c_str(), &old_stat) == 0;
   const std::filesystem::path temp =
       target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
                               "." + std::to_string(counter++));
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) Fail(what, path, "creating a temporary file next to it", errno);
+  if (replacing) (void)::fchmod(fd, old_stat.st_mode & 07777);
   auto abandon = [&](const std::string& doing, int error) {
     ::close(fd);
     ::unlink(temp.c_str());
@@ -73,6 +83,13 @@ void WriteFileAtomicallyInChunks(const std::string& path, std::string_view conte
     ::unlink(temp.c_str());
     Fail(what, path, "renaming the temporary file over it", error);
   }
+  // The rename itself reaches the disk with the directory.
+  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    (void)::fsync(dir_fd);
+    ::close(dir_fd);
+  }
 }
 
 }  // namespace internal
@@ -85,7 +102,7 @@ void CheckFileWritable(const std::string& path, const std::string& what) {
   static std::atomic<unsigned long> counter{0};
   const std::filesystem::path target(path);
   std::error_code ec;
-  if (path.empty()) throw FileWriteError("cannot write " + what + ": the path is empty");
+  if (path.empty()) throw FileWriteError("cannot write " + what + ": no path given");
   if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
   const std::filesystem::path probe =
       target.parent_path() / ("." + target.filename().string() + ".probe." + std::to_string(::getpid()) +
@@ -97,10 +114,11 @@ void CheckFileWritable(const std::string& path, const std::string& what) {
 }
 
 void PrepareOutputDirectory(const std::string& dir, const std::string& what) {
-  if (dir.empty()) throw FileWriteError("cannot write " + what + ": the path is empty");
+  if (dir.empty()) throw FileWriteError("cannot write " + what + ": no path given");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) {
+  std::error_code is_dir_error;
+  if (!std::filesystem::is_directory(dir, is_dir_error)) {
     throw FileWriteError("cannot write " + what + " '" + dir + "': " +
                          (ec ? ec.message() : std::string("a file of that name is in the way")) +
                          " (name a directory, or a path where one can be created)");

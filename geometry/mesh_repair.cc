@@ -9,11 +9,13 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <numeric>
@@ -51,7 +53,13 @@ std::vector<int> MergeVertices(std::vector<Eigen::Vector3d>& vertices, double di
   std::vector<int> remap(n, -1);
   std::vector<Eigen::Vector3d> kept;
   kept.reserve(vertices.size());
-  if (distance <= 0.0) {
+  // Grid cells are 64-bit integers: far-out coordinates (|x| / distance beyond 1e15) merge
+  // exactly instead.
+  bool grid_fits = distance > 0.0;
+  for (const Eigen::Vector3d& p : vertices) {
+    if (!(p.cwiseAbs().maxCoeff() / distance < 1e15)) grid_fits = false;
+  }
+  if (!grid_fits) {
     std::map<Key, int> seen;
     for (int i = 0; i < n; ++i) {
       auto [it, inserted] = seen.emplace(KeyOf(vertices[i]), static_cast<int>(kept.size()));
@@ -147,6 +155,78 @@ int CountComponents(const TriangleMesh& mesh) {
   return static_cast<int>(roots.size());
 }
 
+int CountCollinear(const Surface& surface) {
+  int n = 0;
+  for (Surface::Face_index f : surface.faces()) {
+    const auto h = surface.halfedge(f);
+    if (CGAL::collinear(surface.point(surface.source(h)), surface.point(surface.target(h)),
+                        surface.point(surface.target(surface.next(h))))) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+// Steps 2-4 on the surface: collinear faces collapsed, small holes filled, outwards.
+void RepairSurface(Surface& surface, const MeshRepairOptions& options, MeshRepairReport* report) {
+  // 2. Faces with collinear corners (zero area), collapsed so the surface stays closed.
+  //    Faces merely below degenerate_area_m2 are left for ValidateMesh to report.
+  const int collinear = CountCollinear(surface);
+  if (collinear > 0) {
+    PMP::remove_degenerate_faces(surface);
+    surface.collect_garbage();
+    report->collapsed_degenerate_faces = collinear - CountCollinear(surface);
+  }
+
+  // 3. Holes: the small ones filled, the others reported.
+  std::vector<Surface::Halfedge_index> borders;
+  PMP::extract_boundary_cycles(surface, std::back_inserter(borders));
+  for (Surface::Halfedge_index h : borders) {
+    if (!surface.is_border(h)) continue;  // closed by an earlier fill
+    const MeshHole hole = HoleOf(surface, h);
+    bool filled = false;
+    if (options.fill_holes && hole.edges <= options.max_hole_edges &&
+        hole.diameter_m <= options.max_hole_diameter_m) {
+      // Counted from the face total: CGAL closes a three-edge hole without reporting it.
+      const auto faces_before = surface.number_of_faces();
+      std::vector<Surface::Face_index> added;
+      PMP::triangulate_hole(surface, h, std::back_inserter(added));
+      const int n = static_cast<int>(surface.number_of_faces()) - static_cast<int>(faces_before);
+      if (n > 0 && !surface.is_border(h)) {
+        filled = true;
+        report->filled_holes.push_back(hole);
+        report->added_hole_faces += n;
+      }
+    }
+    if (!filled) report->open_holes.push_back(hole);
+  }
+
+  // 4. Outwards, where the surface is closed (and not empty).
+  if (options.orient && surface.number_of_faces() > 0 && CGAL::is_closed(surface)) {
+    PMP::orient_to_bound_a_volume(surface);
+  }
+}
+
+TriangleMesh FromSurface(const Surface& surface) {
+  TriangleMesh out;
+  std::vector<int> slot(surface.number_of_vertices() + surface.number_of_removed_vertices(), -1);
+  for (Surface::Vertex_index v : surface.vertices()) {
+    if (surface.is_isolated(v)) continue;
+    slot[v.idx()] = static_cast<int>(out.vertices_m.size());
+    const Point& p = surface.point(v);
+    out.vertices_m.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (Surface::Face_index f : surface.faces()) {
+    std::vector<int> corners;
+    for (Surface::Vertex_index v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
+      corners.push_back(slot[v.idx()]);
+    }
+    if (corners.size() != 3) throw std::logic_error("RepairMesh: CGAL made a non-triangular face");
+    out.faces.emplace_back(corners[0], corners[1], corners[2]);
+  }
+  return out;
+}
+
 }  // namespace
 
 bool MeshRepairReport::Changed() const {
@@ -157,6 +237,7 @@ bool MeshRepairReport::Changed() const {
 
 std::vector<std::string> MeshRepairReport::Actions() const {
   std::vector<std::string> out;
+  if (!failure.empty()) out.push_back("left the mesh as loaded: " + failure);
   if (merged_vertices > 0) out.push_back("merged " + Plural(merged_vertices, "duplicate vertex", "duplicate vertices"));
   if (dropped_repeated_vertex_faces > 0) {
     out.push_back("dropped " + Plural(dropped_repeated_vertex_faces, "face", "faces") +
@@ -166,7 +247,8 @@ std::vector<std::string> MeshRepairReport::Actions() const {
     out.push_back("dropped " + Plural(dropped_duplicate_faces, "duplicated face", "duplicated faces"));
   }
   if (collapsed_degenerate_faces > 0) {
-    out.push_back("collapsed " + Plural(collapsed_degenerate_faces, "zero-area face", "zero-area faces"));
+    out.push_back("collapsed " + Plural(collapsed_degenerate_faces, "zero-area face", "zero-area faces") +
+                  " (collinear corners)");
   }
   if (split_non_manifold_vertices > 0) {
     out.push_back("split " + Plural(split_non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
@@ -257,92 +339,47 @@ MeshRepairReport RepairMesh(TriangleMesh& mesh, const MeshRepairOptions& options
   for (const auto& f : soup) polygons.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
 
   TriangleMesh out;
-  bool as_surface = false;
-  Surface surface;
-  if (options.orient) {
-    const size_t points_before = points.size();
-    PMP::orient_polygon_soup(points, polygons);
-    report.split_non_manifold_vertices = static_cast<int>(points.size() - points_before);
-  }
-  if (PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
-    PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
-    as_surface = true;
-  }
-
-  if (as_surface) {
-    // 2. Zero-area faces, collapsed so the surface stays closed.
-    int degenerate = 0;
-    for (Surface::Face_index f : surface.faces()) {
-      const auto h = surface.halfedge(f);
-      const Point& a = surface.point(surface.source(h));
-      const Point& b = surface.point(surface.target(h));
-      const Point& c = surface.point(surface.target(surface.next(h)));
-      if (std::sqrt(CGAL::to_double(Kernel::Triangle_3(a, b, c).squared_area())) <=
-              options.degenerate_area_m2 ||
-          CGAL::collinear(a, b, c)) {
-        ++degenerate;
+  try {
+    if (options.orient) {
+      const size_t points_before = points.size();
+      PMP::orient_polygon_soup(points, polygons);
+      report.split_non_manifold_vertices = static_cast<int>(points.size() - points_before);
+    }
+    // Only the points faces use: CGAL's volume orientation walks every vertex of the
+    // surface and cannot handle isolated ones.
+    {
+      std::vector<std::size_t> slot(points.size(), SIZE_MAX);
+      std::vector<Point> used;
+      for (auto& poly : polygons) {
+        for (std::size_t& i : poly) {
+          if (slot[i] == SIZE_MAX) {
+            slot[i] = used.size();
+            used.push_back(points[i]);
+          }
+          i = slot[i];
+        }
+      }
+      points = std::move(used);
+    }
+    if (!polygons.empty() && PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+      Surface surface;
+      PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
+      RepairSurface(surface, options, &report);
+      out = FromSurface(surface);
+    } else {
+      // Orientation off and the faces do not form a polygon mesh (or no face is left):
+      // the soup as merged.
+      for (const Point& p : points) out.vertices_m.emplace_back(p.x(), p.y(), p.z());
+      for (const auto& poly : polygons) {
+        out.faces.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[1]),
+                               static_cast<int>(poly[2]));
       }
     }
-    if (degenerate > 0) {
-      const auto faces_before = surface.number_of_faces();
-      PMP::remove_degenerate_faces(surface);
-      surface.collect_garbage();
-      report.collapsed_degenerate_faces =
-          std::max<int>(degenerate, static_cast<int>(faces_before) - static_cast<int>(surface.number_of_faces()));
-    }
-
-    // 3. Holes: the small ones filled, the others reported.
-    std::vector<Surface::Halfedge_index> borders;
-    PMP::extract_boundary_cycles(surface, std::back_inserter(borders));
-    for (Surface::Halfedge_index h : borders) {
-      const MeshHole hole = HoleOf(surface, h);
-      if (options.fill_holes && hole.edges <= options.max_hole_edges &&
-          hole.diameter_m <= options.max_hole_diameter_m) {
-        // Counted from the face total: CGAL closes a three-edge hole without reporting it.
-        const auto faces_before = surface.number_of_faces();
-        std::vector<Surface::Face_index> added;
-        PMP::triangulate_hole(surface, h, std::back_inserter(added));
-        report.filled_holes.push_back(hole);
-        report.added_hole_faces +=
-            static_cast<int>(surface.number_of_faces()) - static_cast<int>(faces_before);
-      } else {
-        report.open_holes.push_back(hole);
-      }
-    }
-
-    // 4. Outwards, where the surface is closed.
-    if (options.orient && CGAL::is_closed(surface)) PMP::orient_to_bound_a_volume(surface);
-
-    std::vector<int> slot(surface.number_of_vertices() + surface.number_of_removed_vertices(), -1);
-    for (Surface::Vertex_index v : surface.vertices()) {
-      if (surface.is_isolated(v)) continue;
-      slot[v.idx()] = static_cast<int>(out.vertices_m.size());
-      const Point& p = surface.point(v);
-      out.vertices_m.emplace_back(p.x(), p.y(), p.z());
-    }
-    for (Surface::Face_index f : surface.faces()) {
-      std::vector<int> corners;
-      for (Surface::Vertex_index v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
-        corners.push_back(slot[v.idx()]);
-      }
-      if (corners.size() != 3) throw std::logic_error("RepairMesh: CGAL made a non-triangular face");
-      out.faces.emplace_back(corners[0], corners[1], corners[2]);
-    }
-  } else {
-    // Orientation off and the faces do not form a polygon mesh: the soup as merged.
-    std::vector<bool> used(points.size(), false);
-    for (const auto& poly : polygons) {
-      for (std::size_t i : poly) used[i] = true;
-    }
-    std::vector<int> slot(points.size(), -1);
-    for (size_t i = 0; i < points.size(); ++i) {
-      if (!used[i]) continue;
-      slot[i] = static_cast<int>(out.vertices_m.size());
-      out.vertices_m.emplace_back(points[i].x(), points[i].y(), points[i].z());
-    }
-    for (const auto& poly : polygons) {
-      out.faces.emplace_back(slot[poly[0]], slot[poly[1]], slot[poly[2]]);
-    }
+  } catch (const CGAL::Failure_exception& e) {
+    // A precondition CGAL checks outside optimised builds: leave the mesh as it was.
+    MeshRepairReport failed;
+    failed.failure = std::string("CGAL could not repair it (") + e.what() + ")";
+    return failed;
   }
 
   // Faces reversed relative to the input: output vertices map back to merged input vertices

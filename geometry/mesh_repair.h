@@ -21,8 +21,10 @@ struct MeshRepairOptions {
   /// Vertices closer than this (metres) are merged into one (the first in index order).
   /// 0 merges only vertices at identical positions. Must be finite and >= 0.
   double merge_distance_m = 1e-7;
-  /// Faces whose area is at most this (m^2) after merging are collapsed away (CGAL's
-  /// remove_degenerate_faces, which keeps the surface closed). Must be finite and >= 0.
+  /// The area (m^2) at or below which a face counts as degenerate for the untouched test
+  /// (ValidateMesh's threshold). Faces with exactly collinear corners are collapsed away
+  /// (CGAL's remove_degenerate_faces, which keeps the surface closed); faces merely below
+  /// this area are left for ValidateMesh to report. Must be finite and >= 0.
   double degenerate_area_m2 = 1e-14;
   /// Orient faces consistently (faces across an edge traverse it in opposite directions)
   /// and, for a closed result, outwards (positive enclosed volume, each closed component
@@ -51,7 +53,7 @@ struct MeshRepairReport {
   int dropped_repeated_vertex_faces = 0;
   /// Faces dropped because another face has the same three vertices.
   int dropped_duplicate_faces = 0;
-  /// Faces of (near-)zero area removed by edge collapses and flips.
+  /// Faces with collinear corners removed by edge collapses and flips.
   int collapsed_degenerate_faces = 0;
   /// Vertices duplicated to split non-manifold vertices and edges apart (CGAL's
   /// orient_polygon_soup does this where a consistent orientation needs it).
@@ -65,6 +67,9 @@ struct MeshRepairReport {
   std::vector<MeshHole> open_holes;
   /// Vertices no face uses any more, removed at the end.
   int removed_unreferenced_vertices = 0;
+  /// Non-empty when the repair gave up (a CGAL precondition failed on this input): the mesh
+  /// is returned unchanged and every count above is zero.
+  std::string failure;
 
   /// True when RepairMesh changed the mesh.
   bool Changed() const;
@@ -75,13 +80,13 @@ struct MeshRepairReport {
   std::string Summary() const;
 };
 
-/// Repairs `mesh` in place as `options` allows and says what it did. A mesh that is already
-/// a closed, outward-oriented 2-manifold without degenerate faces is left untouched (and
-/// this costs one ValidateMesh). Vertex positions are never moved, except where a
-/// degenerate face is collapsed. Does not throw on bad geometry: what cannot be repaired
-/// (NaN vertices, out-of-range indices, large holes) is left for ValidateMesh to report;
-/// faces with NaN vertices or out-of-range indices make RepairMesh return without change.
-/// Throws std::invalid_argument for options out of range.
+/// Repairs `mesh` in place as `options` allow and says what it did. A mesh that is already
+/// a closed, outward-oriented 2-manifold in one piece without degenerate faces is left
+/// untouched (and this costs one ValidateMesh). Vertex positions are never moved, except
+/// where a collinear face is collapsed (onto existing points). Does not throw on bad
+/// geometry: a mesh with any non-finite vertex or an out-of-range index is returned
+/// unchanged, and what cannot be repaired (large holes, near-zero-area faces) is left for
+/// ValidateMesh to report. Throws std::invalid_argument for options out of range.
 MeshRepairReport RepairMesh(TriangleMesh& mesh, const MeshRepairOptions& options = {});
 
 }  // namespace packbot::geometry

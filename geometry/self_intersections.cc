@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 
 #include <algorithm>
 #include <iterator>
@@ -49,9 +50,14 @@ SelfIntersectionReport FindSelfIntersections(const TriangleMesh& mesh, int max_p
   report.checked = true;
 
   std::vector<std::pair<Surface::Face_index, Surface::Face_index>> pairs;
-  // One more than asked, to tell a full answer from a truncated one.
-  PMP::self_intersections(surface, std::back_inserter(pairs),
-                          CGAL::parameters::maximum_number(static_cast<unsigned>(max_pairs) + 1));
+  try {
+    // One more than asked, to tell a full answer from a truncated one.
+    PMP::self_intersections(surface, std::back_inserter(pairs),
+                            CGAL::parameters::maximum_number(static_cast<unsigned>(max_pairs) + 1));
+  } catch (const CGAL::Failure_exception&) {
+    report.checked = false;
+    return report;
+  }
   for (const auto& [a, b] : pairs) {
     // polygon_soup_to_polygon_mesh adds faces in polygon order: face index = polygon index.
     const int fa = face_of_polygon[a.idx()], fb = face_of_polygon[b.idx()];
@@ -65,6 +71,8 @@ SelfIntersectionReport FindSelfIntersections(const TriangleMesh& mesh, int max_p
     }
     report.face_pairs.emplace_back(std::min(fa, fb), std::max(fa, fb));
   }
+  // CGAL counts collinear faces towards its limit and may stop before testing any pair.
+  if (static_cast<int>(pairs.size()) > max_pairs) report.truncated = true;
   std::sort(report.degenerate_faces.begin(), report.degenerate_faces.end());
   return report;
 }

@@ -27,8 +27,11 @@ struct SelfIntersectionReport {
 };
 
 /// Tests every pair of faces of `mesh` for an intersection other than their shared edge or
-/// vertex. Faces that repeat a vertex index are skipped. At most `max_pairs` pairs are
-/// returned (> 0). Never throws on bad geometry (see SelfIntersectionReport::checked).
+/// vertex. Faces that repeat a vertex index are skipped. Faces that meet only at a
+/// non-manifold vertex or edge (a bow-tie) count as intersecting there: such a surface
+/// bounds no solid either. At most `max_pairs` pairs are returned (> 0); `truncated` says
+/// the search stopped early (also when `max_pairs` collinear faces were met first). Never
+/// throws on bad geometry (see SelfIntersectionReport::checked).
 SelfIntersectionReport FindSelfIntersections(const TriangleMesh& mesh, int max_pairs = 100);
 
 }  // namespace packbot::geometry

@@ -58,7 +58,7 @@ Execution Start(const packing::Plan& any_plan, const std::vector<packing::PackIt
   Execution e;
   e.plan.container_id = any_plan.container_id;
   e.plan.container_inner_size_m = any_plan.container_inner_size_m;
-  for (const auto& item : items) e.plan.items.push_back({item.instance_id, item.mesh_path, item.mass_kg, item.class_tag});
+  for (const auto& item : items) e.plan.items.push_back({item.instance_id, item.mesh_path, item.mass_kg, item.class_tag, item.mesh_unit});
   return e;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -55,6 +56,23 @@ TEST(AtomicFile, WritesAndReplacesLeavingNoTemporary) {
   EXPECT_EQ(FilesIn(dir), 1);
 }
 
+TEST(AtomicFile, KeepsPermissionsAndWritesThroughSymlinks) {
+  const std::string dir = Dir("keep");
+  const std::string path = dir + "/report.json";
+  WriteFileAtomically(path, "old");
+  ASSERT_EQ(chmod(path.c_str(), 0640), 0);
+  WriteFileAtomically(path, "new");
+  struct stat st {};
+  ASSERT_EQ(stat(path.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  const std::string link = dir + "/latest.json";
+  std::filesystem::create_symlink(path, link);
+  WriteFileAtomically(link, "through the link");
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(Read(path), "through the link");
+  EXPECT_EQ(FilesIn(dir), 2);
+}
+
 TEST(AtomicFile, FailsWithAMessageAndLeavesNothing) {
   const std::string dir = Dir("fail");
   const std::string missing = Message(dir + "/no/such/dir/plan.json");
@@ -63,6 +81,7 @@ TEST(AtomicFile, FailsWithAMessageAndLeavesNothing) {
   const std::string directory = Message(dir);
   EXPECT_NE(directory.find("is a directory"), std::string::npos) << directory;
   EXPECT_NE(Message("/proc/packbot_test_plan.json"), "no error");
+  EXPECT_NE(Message("").find("no path given"), std::string::npos);
   EXPECT_EQ(FilesIn(dir), 0);
 }
 
@@ -76,9 +95,13 @@ TEST(AtomicFile, AWriterKilledMidWriteLeavesTheOldFileIntact) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     const std::string big(10 << 20, 'n');
-    internal::WriteFileAtomicallyInChunks(path, big, "policy", 64 << 10, [](std::size_t written) {
-      if (written >= (1u << 20)) raise(SIGKILL);
-    });
+    try {
+      internal::WriteFileAtomicallyInChunks(path, big, "policy", 64 << 10, [](std::size_t written) {
+        if (written >= (1u << 20)) raise(SIGKILL);
+      });
+    } catch (...) {
+      _exit(1);
+    }
     _exit(0);  // not reached
   }
   int status = 0;
@@ -100,22 +123,34 @@ TEST(AtomicFile, ConcurrentWritersNeverLeaveAMixedFile) {
     children[k] = fork();
     ASSERT_GE(children[k], 0);
     if (children[k] == 0) {
-      for (int i = 0; i < 40; ++i) WriteFileAtomically(path, k == 0 ? a : b);
+      try {
+        for (int i = 0; i < 40; ++i) WriteFileAtomically(path, k == 0 ? a : b);
+      } catch (...) {
+        _exit(1);
+      }
       _exit(0);
     }
   }
   int reads = 0;
+  int exit_status[2] = {-1, -1};
   bool running = true;
   while (running) {
     const std::string seen = Read(path);
     ASSERT_TRUE(seen == a || seen == b) << "a read of " << seen.size() << " bytes";
     ++reads;
     running = false;
-    for (pid_t c : children) {
-      if (waitpid(c, nullptr, WNOHANG) == 0) running = true;
+    for (int k = 0; k < 2; ++k) {
+      if (exit_status[k] >= 0) continue;
+      int status = 0;
+      if (waitpid(children[k], &status, WNOHANG) == children[k]) {
+        exit_status[k] = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+      } else {
+        running = true;
+      }
     }
   }
-  for (pid_t c : children) waitpid(c, nullptr, 0);
+  EXPECT_EQ(exit_status[0], 0);
+  EXPECT_EQ(exit_status[1], 0);
   const std::string last = Read(path);
   EXPECT_TRUE(last == a || last == b);
   EXPECT_GT(reads, 0);

@@ -192,6 +192,29 @@ TEST(MeshRepair, CollapsesZeroAreaFaces) {
   EXPECT_EQ(ValidateMesh(mesh).degenerate_faces, 0);
 }
 
+// Inputs the review found could crash CGAL's orientation: nothing left after collapsing,
+// vertices no face uses, coordinates far beyond an item's.
+TEST(MeshRepair, SurvivesMeshesThatCollapseToNothingOrHaveUnusedVertices) {
+  TriangleMesh collinear;
+  collinear.vertices_m = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  collinear.faces = {Eigen::Vector3i(0, 1, 2)};
+  EXPECT_NO_THROW(RepairMesh(collinear));
+  EXPECT_FALSE(ValidateMesh(collinear).IsClosedManifold());
+
+  TriangleMesh unused = MakeBox({0.1, 0.1, 0.1});
+  for (auto& f : unused.faces) Flip(f);
+  unused.vertices_m.push_back({5, 5, 5});
+  const MeshRepairReport r = RepairMesh(unused);
+  EXPECT_EQ(r.removed_unreferenced_vertices, 1);
+  EXPECT_EQ(r.reversed_faces, 12);
+  EXPECT_TRUE(ValidateMesh(unused).IsClosedManifold());
+
+  TriangleMesh far = MakeBox({0.1, 0.1, 0.1}).Transformed(
+      Eigen::Isometry3d(Eigen::Translation3d(1e13, 0, 0)));
+  for (auto& f : far.faces) Flip(f);
+  EXPECT_NO_THROW(RepairMesh(far));
+}
+
 TEST(MeshRepair, LeavesUnrepairableInputForValidation) {
   TriangleMesh mesh = MakeBox({0.1, 0.1, 0.1});
   for (auto& f : mesh.faces) Flip(f);

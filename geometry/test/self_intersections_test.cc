@@ -67,6 +67,15 @@ TEST(SelfIntersections, ReportsCollinearFacesAndSkipsUncheckableMeshes) {
   ASSERT_TRUE(r.checked);
   EXPECT_EQ(r.degenerate_faces, std::vector<int>{0});
 
+  // More collinear faces than pairs asked for: CGAL stops early, and says so.
+  TriangleMesh slivers;
+  for (int k = 0; k < 4; ++k) {
+    const int base = static_cast<int>(slivers.vertices_m.size());
+    slivers.vertices_m.insert(slivers.vertices_m.end(), {Eigen::Vector3d(0, k, 0), Eigen::Vector3d(1, k, 0), Eigen::Vector3d(2, k, 0)});
+    slivers.faces.emplace_back(base, base + 1, base + 2);
+  }
+  EXPECT_TRUE(FindSelfIntersections(slivers, 2).truncated);
+
   TriangleMesh broken = MakeBox({0.1, 0.1, 0.1});
   broken.faces[0][0] = 99;
   EXPECT_FALSE(FindSelfIntersections(broken).checked);

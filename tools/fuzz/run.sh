@@ -33,7 +33,7 @@ for t in "${targets[@]}"; do
   cp -n "$seeds"/* "$work"/ 2>/dev/null || true
   # -fork would add cores; one process keeps the CPU time equal to the wall time.
   ( cd "$found" && timeout $((seconds + 120)) "$bin/$pkg/$name" "$work" -max_total_time="$seconds" \
-      -max_len=65536 -rss_limit_mb=3000 -timeout=20 -print_final_stats=1 \
+      -max_len=262144 -rss_limit_mb=3000 -timeout=20 -print_final_stats=1 \
       -artifact_prefix="$found/" > "$log" 2>&1 ) || true
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   usr=$(grep -o "Done [0-9]* runs in [0-9]* second" "$log" | tail -1 | awk '{print $5}')

@@ -31,6 +31,7 @@ def pb_cc_fuzzer(name, srcs, corpus, corpus_dirs, deps = [], copts = [], **kwarg
         name = name + "_regression",
         size = "small",
         srcs = ["//tools/fuzz:replay_test.sh"],
-        args = ["$(location :%s)" % name] + corpus_dirs,
+        # -runs=0: under --config=fuzz the libFuzzer binary only replays the corpus too.
+        args = ["$(location :%s)" % name, "-runs=0"] + corpus_dirs,
         data = [":" + name] + corpus,
     )

@@ -35,13 +35,20 @@ expect() {
   if [ "$no_file" != "-" ] && [ -e "$no_file" ]; then
     fail "$name" "left an output file $no_file"
   fi
+  if ls -A "$t" "$t/dir" | grep -q '\.tmp\.\|\.probe\.'; then
+    fail "$name" "left a temporary file: $(ls -A "$t" "$t/dir" | grep '\.tmp\.\|\.probe\.')"
+  fi
 }
 
 # Inputs.
 printf '{"format": "packing-plan/1", "container": {"id": "A1", "inner_size_m": [0.2, 0.2' > "$t/truncated.json"
 head -c 3000 /dev/urandom > "$t/binary.json"
 printf '\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\xff\xfe\x1b[2J' > "$t/escape.json"
-python3 -c 'print("[" * 100000 + "]" * 100000)' > "$t/deep.json"
+{ head -c 100000 /dev/zero | tr '\0' '['; head -c 100000 /dev/zero | tr '\0' ']'; } > "$t/deep.json"
+[ "$(wc -c < "$t/deep.json")" -eq 200000 ] || { echo "FAIL: could not make deep.json" >&2; exit 1; }
+cp "$t/binary.json" "$t/binary.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n' > "$t/collinear.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n' > "$t/flat.obj"
 cat > "$t/nan_plan.json" <<'JSON'
 {"format": "packing-plan/1", "container": {"id": "A1", "inner_size_m": [0.25, 0.18, 0.08]},
  "items": [{"id": "a", "mesh": "tests/data/items/meshes/ycb_036_wood_block.ply", "mass_kg": 0.1, "class": "a"}],
@@ -72,7 +79,7 @@ expect pack-items-wrong-type 2 - -- "$pack" --items "$t/typed_items.json" --orde
 expect pack-containers-missing 2 - -- "$pack" --containers "$t/none.json" --order $order
 expect pack-containers-binary 2 - -- "$pack" --containers "$t/binary.json" --order $order
 expect pack-containers-huge 2 - -- "$pack" --containers "$t/huge_containers.json" --order $order
-expect pack-unknown-item 2 - -- "$pack" --order no_such_item --container A1
+expect pack-unknown-item 2 "$t/plan_unknown.json" -- "$pack" --order no_such_item --container A1 --out "$t/plan_unknown.json"
 expect pack-nan-step 2 - -- "$pack" --order $order --container A1 --xy-step nan
 expect pack-huge-step 2 - -- "$pack" --order $order --container A1 --xy-step 1e308
 expect pack-out-missing-dir 2 "$t/no/plan.json" -- "$pack" --order $order --container A1 --out "$t/no/plan.json"
@@ -88,7 +95,7 @@ expect simulate-plan-escape-bytes 2 - -- "$simulate" --plan "$t/escape.json"
 expect simulate-plan-truncated 2 - -- "$simulate" --plan "$t/truncated.json"
 expect simulate-plan-deep 2 - -- "$simulate" --plan "$t/deep.json"
 expect simulate-plan-huge-number 2 - -- "$simulate" --plan "$t/nan_plan.json"
-expect simulate-plan-wrong-type 2 - -- "$simulate" --plan "$t/typed_plan.json"
+expect simulate-plan-wrong-type 2 "$t/report_typed.json" -- "$simulate" --plan "$t/typed_plan.json" --report "$t/report_typed.json"
 expect simulate-plan-missing-mesh 2 - -- "$simulate" --plan "$t/missing_mesh_plan.json"
 expect simulate-report-unwritable 2 "$t/no/report.json" -- "$simulate" --plan "$t/good_plan_abs.json" --no-cache --report "$t/no/report.json"
 expect simulate-report-directory 2 - -- "$simulate" --plan "$t/good_plan_abs.json" --no-cache --report "$t/dir"
@@ -97,7 +104,9 @@ expect simulate-nan-error 2 - -- "$simulate" --plan "$t/good_plan_abs.json" --po
 
 # meshinfo (exit 1: loaded, but no solid)
 expect meshinfo-directory 2 - -- "$meshinfo" "$t/dir" --no-png
-expect meshinfo-binary-obj 2 - -- "$meshinfo" "$t/binary.json" --no-png
+expect meshinfo-binary-obj 2 - -- "$meshinfo" "$t/binary.obj" --no-png
+expect meshinfo-collinear-triangle 1 - -- "$meshinfo" "$t/collinear.obj" --no-png
+expect meshinfo-flat-square 1 - -- "$meshinfo" "$t/flat.obj" --no-png
 expect meshinfo-nan-vertex 1 - -- "$meshinfo" "$t/nan.obj" --no-png
 # 1e300 overflows the loader's 32-bit floats: reported as non-finite vertices.
 expect meshinfo-huge-coordinates 1 - -- "$meshinfo" "$t/huge.obj" --no-png
@@ -111,6 +120,7 @@ expect ndop-verify-binary 2 - -- "$ndop" --order $order --verify "$t/binary.json
 expect ndop-load-truncated 2 - -- "$ndop" --order $order --load "$t/truncated.json" --arrivals $order
 expect ndop-load-deep 2 - -- "$ndop" --order $order --load "$t/deep.json" --arrivals $order
 expect ndop-out-unwritable 2 "$t/no/cert.json" -- "$ndop" --order $order --container A1 --out "$t/no/cert.json"
+expect ndop-unknown-arrival 2 "$t/cert_bad.json" -- "$ndop" --order $order --container A1 --arrivals nope --out "$t/cert_bad.json"
 expect qop-load-binary 2 - -- "$qop" --order $order --load "$t/escape.json" --arrivals $order
 expect qop-load-plan-instead 2 - -- "$qop" --order $order --load "$t/good_plan.json" --arrivals $order
 expect qop-out-directory 2 - -- "$qop" --order $order --container A1 --out "$t/dir"
