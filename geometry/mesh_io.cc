@@ -693,8 +693,39 @@ std::string StlDiagnosis(std::string_view head, std::uintmax_t size) {
 
 // Whether CheckStructure has work for a file that starts with `head` (its first 84 bytes or
 // all of it if shorter) and has `size` bytes.
+// A binary glTF's header and chunk lengths must fit in the file: assimp allocates what they
+// declare before reading (a damaged 876-byte GLB from fuzzing asked for 4 GB).
+void CheckGlbStructure(std::string_view bytes, const std::string& source) {
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  if (bytes.size() < 12 || bytes.substr(0, 4) != "glTF") return;  // assimp says what is wrong
+  const std::uint32_t version = u32(4), length = u32(8);
+  const std::string damaged = " (the file is truncated or damaged; re-export it)";
+  if (length > bytes.size()) {
+    Fail(source, "its GLB header declares " + std::to_string(length) + " bytes but it has " +
+                     std::to_string(bytes.size()) + damaged);
+  }
+  if (version == 1) {
+    if (length < 20 || u32(12) > length - 20) {
+      Fail(source, "its GLB (version 1) content length exceeds the file" + damaged);
+    }
+    return;
+  }
+  for (std::size_t at = 12; at + 8 <= length;) {
+    const std::uint32_t chunk = u32(at);
+    if (chunk > length - at - 8) {
+      Fail(source, "GLB chunk at byte " + std::to_string(at) + " declares " + std::to_string(chunk) +
+                       " bytes, more than the " + std::to_string(length - at - 8) + " left" + damaged);
+    }
+    at += 8 + static_cast<std::size_t>(chunk);
+  }
+}
+
 bool NeedsStructureCheck(std::string_view format, std::string_view head, std::uintmax_t size) {
-  if (format == "obj" || format == "ply" || format == "off") return true;
+  if (format == "obj" || format == "ply" || format == "off" || format == "glb") return true;
   // A binary STL needs no check; for any other STL, IsAsciiStl decides on the whole text.
   return format == "stl" && !IsBinaryStlSize(head, size);
 }
@@ -704,6 +735,7 @@ void CheckStructure(std::string_view format, std::string_view bytes, const std::
   if (format == "obj") CheckObjStructure(bytes, source);
   if (format == "ply") CheckPlyStructure(bytes, source);
   if (format == "off") CheckOffStructure(bytes, source);
+  if (format == "glb") CheckGlbStructure(bytes, source);
   if (format == "stl" && IsAsciiStl(bytes)) CheckAsciiStlStructure(bytes, source);
 }
 

@@ -102,7 +102,7 @@ Eigen::Isometry3d PoseFromJson(std::string_view json_text, std::string_view wher
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw std::invalid_argument(std::string(where) + ": not valid JSON: " + PrintableText(e.what()));
   }
   auto read = [&](const char* field, auto& out) {

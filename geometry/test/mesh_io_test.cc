@@ -238,7 +238,9 @@ INSTANTIATE_TEST_SUITE_P(
         // assimp alone would abort the process (an assertion in its triangulation).
         BadFile{"truncated.off", "declares 6 faces, but it ends after 4"},
         // assimp alone would leak what it allocated before failing.
-        BadFile{"truncated_ascii.stl", "expected \"vertex x y z\", found the end of the file"}),
+        BadFile{"truncated_ascii.stl", "expected \"vertex x y z\", found the end of the file"},
+        // Found by fuzzing: assimp alone would allocate the 4 GB the JSON chunk declares.
+        BadFile{"chunk_4gb.glb", "declares 4294902184 bytes, more than the 856 left"}),
     [](const auto& info) { return TestName(info.param.file); });
 
 // Inputs that assimp 5.2 would misread silently (or hang or crash on) are rejected first.

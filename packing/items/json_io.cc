@@ -12,7 +12,7 @@ namespace packbot::packing::internal {
 nlohmann::json ParseJsonText(const std::string& text, const std::string& source_name) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw std::invalid_argument(source_name + ": not valid JSON: " + geometry::PrintableText(e.what()));
   }
 }

@@ -113,6 +113,8 @@ TEST(Plan, RejectsMalformedPlansNamingTheField) {
   EXPECT_NE(binary.find("not valid JSON"), std::string::npos) << binary;
   for (const char c : binary) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << static_cast<int>(static_cast<unsigned char>(c));
   EXPECT_NE(Error(Mutated("packing-plan/1", "packing-plan/9")).find("format"), std::string::npos);
+  // Found by fuzzing: a number beyond double escaped as nlohmann's out_of_range.
+  EXPECT_NE(Error(Mutated("[0.254,", "[1e999,")).find("number overflow"), std::string::npos);
   EXPECT_NE(Error(Mutated("[0.254,", "[0,")).find("container.inner_size_m"), std::string::npos);
   EXPECT_NE(Error(Mutated("\"mass_kg\": 0.11799999999999999", "\"mass_kg\": -1")).find("items[0].mass_kg"),
             std::string::npos);

@@ -8,6 +8,7 @@
 #   tools/fuzz/run.sh [SECONDS] [TARGET ...]      OUT=/tmp/packbot-fuzz by default
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+root="$PWD"
 seconds="${1:-900}"
 shift || true
 out="${OUT:-/tmp/packbot-fuzz}"
@@ -31,12 +32,21 @@ for t in "${targets[@]}"; do
   work="$out/corpus/$name"; found="$out/findings/$name"; log="$out/$name.log"
   mkdir -p "$work" "$found"
   cp -n "$seeds"/* "$work"/ 2>/dev/null || true
-  # -fork would add cores; one process keeps the CPU time equal to the wall time.
-  ( cd "$found" && timeout $((seconds + 120)) "$bin/$pkg/$name" "$work" -max_total_time="$seconds" \
-      -max_len=262144 -rss_limit_mb=3000 -timeout=20 -print_final_stats=1 \
-      -artifact_prefix="$found/" > "$log" 2>&1 ) || true
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  usr=$(grep -o "Done [0-9]* runs in [0-9]* second" "$log" | tail -1 | awk '{print $5}')
-  printf "%-22s %10s %12s %9s  %s\n" "$name" "${usr:-?}" "${execs:-?}" "$(ls "$found" | wc -l)" "$(ls "$work" | wc -l)"
+  # One process at a time (CPU time = wall time); after a finding libFuzzer stops, so it is
+  # restarted on the grown corpus until the time is used up.
+  : > "$log"
+  execs=0
+  began=$SECONDS
+  while [ $((SECONDS - began)) -lt "$seconds" ]; do
+    left=$((seconds - (SECONDS - began)))
+    ( LSAN_OPTIONS="suppressions=$root/tools/fuzz/lsan.supp" && export LSAN_OPTIONS && cd "$found" && \
+        timeout $((left + 120)) "$bin/$pkg/$name" "$work" -max_total_time="$left" \
+        -max_len=262144 -rss_limit_mb=3000 -timeout=20 -print_final_stats=1 \
+        -artifact_prefix="$found/" >> "$log" 2>&1 ) || true
+    n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    execs=$((execs + ${n:-0}))
+    sed -i 's/^stat::number_of_executed_units:/counted_units:/' "$log"
+  done
+  printf "%-22s %10s %12s %9s  %s\n" "$name" "$((SECONDS - began))" "$execs" "$(ls "$found" | wc -l)" "$(ls "$work" | wc -l)"
 done
 echo "logs and findings in $out"
