@@ -129,11 +129,13 @@ pb_cc_library(
     ],
 )
 
-# Mesh repair and self-intersections: CGAL PMP, each alone in its translation unit.
+# Mesh repair and self-intersections: CGAL PMP, each alone in its translation unit and
+# always -O2 (unoptimised CGAL makes every mesh load and test many times slower).
 pb_cc_library(
     name = "mesh_repair",
     srcs = ["mesh_repair.cc"],
     hdrs = ["mesh_repair.h"],
+    copts = ["-O2"],
     visibility = GEOMETRY_USERS,
     deps = [
         ":mesh",
@@ -146,6 +148,7 @@ pb_cc_library(
     name = "self_intersections",
     srcs = ["self_intersections.cc"],
     hdrs = ["self_intersections.h"],
+    copts = ["-O2"],
     visibility = GEOMETRY_USERS,
     deps = [
         ":mesh",

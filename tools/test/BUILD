@@ -5,7 +5,7 @@ package(default_visibility = ["//visibility:private"])
 
 sh_test(
     name = "meshinfo_cli_test",
-    size = "small",
+    size = "medium",
     srcs = ["meshinfo_cli_test.sh"],
     args = [
         "$(location //tools:meshinfo)",

@@ -26,6 +26,7 @@ pb_cc_test(
 
 pb_cc_test(
     name = "shipped_library_test",
+    size = "medium",
     srcs = ["shipped_library_test.cc"],
     data = ["//tests/data:item_library"],
     deps = [
