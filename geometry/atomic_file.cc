@@ -27,6 +27,22 @@ std::string Reason(int error) {
   throw FileWriteError("cannot write " + what + " '" + path + "': " + doing + ": " + Reason(error));
 }
 
+// The checks both writing and probing start with: a path given, and not a directory.
+void CheckTarget(const std::string& path, const std::string& what) {
+  if (path.empty()) throw FileWriteError("cannot write " + what + ": no path given");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) Fail(what, path, "opening it", EISDIR);
+}
+
+// Creates a new file ".NAME.TAG.PID.N" next to `target` (O_EXCL: unique across threads and
+// processes) and returns its descriptor, or -1 with errno set.
+int CreateSibling(const std::filesystem::path& target, const char* tag, std::filesystem::path* created) {
+  static std::atomic<unsigned long> counter{0};
+  *created = target.parent_path() / ("." + target.filename().string() + "." + tag + "." +
+                                     std::to_string(::getpid()) + "." + std::to_string(counter++));
+  return ::open(created->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+}
+
 }  // namespace
 
 namespace internal {
@@ -34,11 +50,9 @@ namespace internal {
 void WriteFileAtomicallyInChunks(const std::string& path, std::string_view contents,
                                  const std::string& what, std::size_t chunk_bytes,
                                  const std::function<void(std::size_t)>& after_chunk) {
-  static std::atomic<unsigned long> counter{0};
-  if (path.empty()) throw FileWriteError("cannot write " + what + ": no path given");
+  CheckTarget(path, what);
   std::filesystem::path target(path);
   std::error_code ec;
-  if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
   // A symbolic link is written through: its target is replaced, the link kept.
   if (std::filesystem::is_symlink(target, ec)) {
     const std::filesystem::path resolved = std::filesystem::weakly_canonical(target, ec);
@@ -47,10 +61,8 @@ void WriteFileAtomicallyInChunks(const std::string& path, std::string_view conte
   // The replaced file keeps its permissions.
   struct stat old_stat {};
   const bool replacing = ::stat(target.c_str(), &old_stat) == 0;
-  const std::filesystem::path temp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
-                              "." + std::to_string(counter++));
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  std::filesystem::path temp;
+  const int fd = CreateSibling(target, "tmp", &temp);
   if (fd < 0) Fail(what, path, "creating a temporary file next to it", errno);
   if (replacing) (void)::fchmod(fd, old_stat.st_mode & 07777);
   auto abandon = [&](const std::string& doing, int error) {
@@ -99,15 +111,9 @@ void WriteFileAtomically(const std::string& path, std::string_view contents, con
 }
 
 void CheckFileWritable(const std::string& path, const std::string& what) {
-  static std::atomic<unsigned long> counter{0};
-  const std::filesystem::path target(path);
-  std::error_code ec;
-  if (path.empty()) throw FileWriteError("cannot write " + what + ": no path given");
-  if (std::filesystem::is_directory(target, ec)) Fail(what, path, "opening it", EISDIR);
-  const std::filesystem::path probe =
-      target.parent_path() / ("." + target.filename().string() + ".probe." + std::to_string(::getpid()) +
-                              "." + std::to_string(counter++));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  CheckTarget(path, what);
+  std::filesystem::path probe;
+  const int fd = CreateSibling(path, "probe", &probe);
   if (fd < 0) Fail(what, path, "creating a file next to it", errno);
   ::close(fd);
   ::unlink(probe.c_str());

@@ -21,8 +21,6 @@
 #include <numeric>
 #include <set>
 #include <stdexcept>
-#include <tuple>
-#include <unordered_map>
 
 namespace packbot::geometry {
 namespace {
@@ -307,8 +305,8 @@ MeshRepairReport RepairMesh(TriangleMesh& mesh, const MeshRepairOptions& options
   std::vector<Eigen::Vector3d> vertices = mesh.vertices_m;
   const std::vector<int> remap =
       MergeVertices(vertices, options.merge_distance_m, &report.merged_vertices);
-  std::vector<std::array<int, 3>> soup;  // rotated to start at the smallest index
-  std::map<std::array<int, 3>, std::array<int, 3>> oriented;  // sorted -> as given
+  std::vector<std::vector<std::size_t>> polygons;  // CGAL's soup, in input face order
+  std::map<std::array<int, 3>, std::array<int, 3>> oriented;  // sorted -> as given (rotated)
   for (const Eigen::Vector3i& f : mesh.faces) {
     const int a = remap[f[0]], b = remap[f[1]], c = remap[f[2]];
     if (a == b || b == c || a == c) {
@@ -320,23 +318,11 @@ MeshRepairReport RepairMesh(TriangleMesh& mesh, const MeshRepairOptions& options
       ++report.dropped_duplicate_faces;
       continue;
     }
-    soup.push_back(face);
-  }
-
-  {
-    std::vector<bool> used(vertices.size(), false);
-    for (const auto& f : soup) {
-      for (int i : f) used[static_cast<size_t>(i)] = true;
-    }
-    report.removed_unreferenced_vertices =
-        static_cast<int>(std::count(used.begin(), used.end(), false));
+    polygons.push_back({std::size_t(a), std::size_t(b), std::size_t(c)});
   }
   std::vector<Point> points;
   points.reserve(vertices.size());
   for (const Eigen::Vector3d& p : vertices) points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<std::vector<std::size_t>> polygons;
-  polygons.reserve(soup.size());
-  for (const auto& f : soup) polygons.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
 
   TriangleMesh out;
   try {
@@ -359,6 +345,9 @@ MeshRepairReport RepairMesh(TriangleMesh& mesh, const MeshRepairOptions& options
           i = slot[i];
         }
       }
+      // orient_polygon_soup's copies are all used: what is dropped here no face uses.
+      report.removed_unreferenced_vertices =
+          static_cast<int>(points.size()) - static_cast<int>(used.size());
       points = std::move(used);
     }
     if (!polygons.empty() && PMP::is_polygon_soup_a_polygon_mesh(polygons)) {

@@ -25,8 +25,14 @@ using Surface = CGAL::Surface_mesh<Point>;
 SelfIntersectionReport FindSelfIntersections(const TriangleMesh& mesh, int max_pairs) {
   if (max_pairs <= 0) throw std::invalid_argument("FindSelfIntersections: max_pairs must be > 0");
   SelfIntersectionReport report;
-  const MeshValidationReport validation = ValidateMesh(mesh);
-  if (validation.non_finite_vertices > 0 || validation.out_of_range_faces > 0) return report;
+  // Only what CGAL cannot take is checked here (ValidateMesh reports the rest).
+  for (const Eigen::Vector3d& p : mesh.vertices_m) {
+    if (!p.allFinite()) return report;
+  }
+  const int nv = static_cast<int>(mesh.vertices_m.size());
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    if ((f.array() < 0).any() || (f.array() >= nv).any()) return report;
+  }
 
   std::vector<Point> points;
   points.reserve(mesh.vertices_m.size());

@@ -33,6 +33,14 @@ PackItem MakePackItem(const std::string& id, geometry::TriangleMesh mesh, double
   return item;
 }
 
+geometry::MeshRepairReport RepairLoadedMesh(const std::string& item_id, const std::string& mesh_path,
+                                            const LoadOrderOptions& options, geometry::TriangleMesh* mesh) {
+  if (!options.repair) return {};
+  geometry::MeshRepairReport report = geometry::RepairMesh(*mesh, *options.repair);
+  if (report.Changed() && options.on_repair) options.on_repair(item_id, mesh_path, report);
+  return report;
+}
+
 std::vector<PackItem> LoadOrder(const ItemLibrary& library, const std::vector<std::string>& order,
                                 const LoadOrderOptions& options) {
   if (order.empty()) throw std::invalid_argument("the order is empty: name at least one item");
@@ -52,11 +60,7 @@ std::vector<PackItem> LoadOrder(const ItemLibrary& library, const std::vector<st
       } catch (const std::exception& e) {
         throw std::runtime_error("item '" + id + "': " + e.what());
       }
-      geometry::MeshRepairReport repair;
-      if (options.repair) {
-        repair = geometry::RepairMesh(mesh, *options.repair);
-        if (repair.Changed() && options.on_repair) options.on_repair(id, path, repair);
-      }
+      const geometry::MeshRepairReport repair = RepairLoadedMesh(id, path, options, &mesh);
       PackItem item;
       try {
         item = MakePackItem(record.id, std::move(mesh), record.mass_kg, record.friction);

@@ -62,6 +62,13 @@ struct LoadOrderOptions {
       on_repair;
 };
 
+/// Repairs a freshly loaded `mesh` of item `item_id` (file `mesh_path`) as `options` say and
+/// calls `options.on_repair` when it changed. Returns what the repair did (nothing when
+/// `options.repair` is std::nullopt). LoadOrder and the plan loaders share it, so a plan's
+/// meshes are repaired exactly as the planner's were.
+geometry::MeshRepairReport RepairLoadedMesh(const std::string& item_id, const std::string& mesh_path,
+                                            const LoadOrderOptions& options, geometry::TriangleMesh* mesh);
+
 /// Builds the PackItems of an order (item ids, repeats allowed) from a library: loads each
 /// product's mesh once, repairs it as `options` allow, checks it is a closed solid and
 /// computes its mass properties from the recorded mass. Throws std::invalid_argument for an

@@ -16,7 +16,6 @@
 #include "packing/items/container_catalog.h"
 #include "packing/pack_item.h"
 #include "packing/planner.h"
-
 #include "tools/mesh_repair_cli.h"
 
 namespace packbot::tools {

@@ -66,10 +66,7 @@ ItemMeshes LoadPlanMeshes(const packing::Plan& plan, const std::string& plan_pat
       } catch (const std::exception& e) {
         throw std::invalid_argument(where + " cannot be loaded: " + e.what());
       }
-      if (options.repair) {
-        const geometry::MeshRepairReport repair = geometry::RepairMesh(mesh, *options.repair);
-        if (repair.Changed() && options.on_repair) options.on_repair(item.id, path, repair);
-      }
+      RepairLoadedMesh(item.id, path, options, &mesh);
       it = by_file.emplace(key, std::make_shared<const geometry::TriangleMesh>(std::move(mesh)))
                .first;
     }

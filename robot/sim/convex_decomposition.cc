@@ -1,11 +1,9 @@
 #include "robot/sim/convex_decomposition.h"
 
 #include <HACD/hacdHACD.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
