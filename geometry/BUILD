@@ -185,11 +185,22 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "cell_extremes",
+    srcs = ["cell_extremes.cc"],
+    hdrs = ["cell_extremes.h"],
+    visibility = GEOMETRY_USERS,
+    deps = [
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
     name = "heightmap",
     srcs = ["heightmap.cc"],
     hdrs = ["heightmap.h"],
     visibility = GEOMETRY_USERS,
     deps = [
+        ":cell_extremes",
         ":check",
         ":mesh",
         ":raycast",

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/cell_extremes.h"
 #include "geometry/check.h"
 #include "geometry/raycast.h"
 
@@ -14,6 +15,9 @@ namespace packbot::geometry {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+// Cells: a pose this close to the grid (0.2 um at 2 mm, far above a plan's float rounding)
+// is on it, so PlacePosedInto does not widen the item by a cell for rounding.
+constexpr double kOnGrid = 1e-4;
 
 void RequireResolution(double r) {
   if (!std::isfinite(r) || !(r > 0.0)) {
@@ -140,10 +144,29 @@ ItemHeightmaps ItemHeightmapper::Compute(const Eigen::Matrix3d& R) const {
   out.top = Heightmap(w, h, res, 0.0f);
   out.bottom = Heightmap(w, h, res, kInf);
 
+  const float height = static_cast<float>(out.bbox_size_m.z());
+  // Clamps float noise into the box; a miss stays 0 / +inf.
+  auto store = [&](int i, int j, float top, float bottom) {
+    out.top(i, j) = std::isfinite(top) ? std::clamp(top, 0.0f, height) : 0.0f;
+    out.bottom(i, j) = std::isfinite(bottom) ? std::clamp(bottom, 0.0f, height) : kInf;
+  };
+
+  if (impl_->options.sampling == HeightmapSampling::kExact) {
+    std::vector<Eigen::Vector3d> grid_vertices;
+    grid_vertices.reserve(impl_->mesh.vertices_m.size());
+    for (const auto& v : impl_->mesh.vertices_m) grid_vertices.push_back(R * v - out.bbox_min_m);
+    Heightmap top(w, h, res, -kInf), bottom(w, h, res, kInf);
+    RasterizeCellExtremes(grid_vertices, impl_->mesh.faces, CellGrid{w, h, res}, top.row(0),
+                          bottom.row(0));
+    for (int i = 0; i < w; ++i)
+      for (int j = 0; j < h; ++j) store(i, j, top(i, j), bottom(i, j));
+    return out;
+  }
+
   // Sample points in the rotated frame: cell corners (w+1 x h+1) and centres (w x h).
-  const bool conservative = impl_->options.conservative;
+  const bool corners = impl_->options.sampling == HeightmapSampling::kCentreAndCorners;
   std::vector<Eigen::Vector2d> samples;
-  if (conservative) {
+  if (corners) {
     for (int i = 0; i <= w; ++i)
       for (int j = 0; j <= h; ++j) samples.emplace_back(i * res, j * res);
   }
@@ -179,7 +202,7 @@ ItemHeightmaps ItemHeightmapper::Compute(const Eigen::Matrix3d& R) const {
       const size_t centre = first_centre + static_cast<size_t>(i) * h + j;
       float top = top_of(centre);
       float bottom = bottom_of(centre);
-      if (conservative) {
+      if (corners) {
         for (int di = 0; di <= 1; ++di) {
           for (int dj = 0; dj <= 1; ++dj) {
             const size_t corner = static_cast<size_t>(i + di) * (h + 1) + (j + dj);
@@ -188,10 +211,7 @@ ItemHeightmaps ItemHeightmapper::Compute(const Eigen::Matrix3d& R) const {
           }
         }
       }
-      // Clamp float noise into the box; a miss stays 0 / +inf.
-      const float height = static_cast<float>(out.bbox_size_m.z());
-      out.top(i, j) = std::isfinite(top) ? std::clamp(top, 0.0f, height) : 0.0f;
-      out.bottom(i, j) = std::isfinite(bottom) ? std::clamp(bottom, 0.0f, height) : kInf;
+      store(i, j, top, bottom);
     }
   }
   return out;
@@ -319,13 +339,13 @@ void PlacePosedInto(Heightmap* container, const ItemHeightmaps& maps,
   const double x0 = origin.x() / r, y0 = origin.y() / r;
   const auto& top = maps.top;
   for (int i = 0; i < top.nx(); ++i) {
-    const int c0 = static_cast<int>(std::floor(x0 + i + 1e-9));
-    const int c1 = static_cast<int>(std::ceil(x0 + i + 1 - 1e-9)) - 1;
+    const int c0 = static_cast<int>(std::floor(x0 + i + kOnGrid));
+    const int c1 = static_cast<int>(std::ceil(x0 + i + 1 - kOnGrid)) - 1;
     for (int j = 0; j < top.ny(); ++j) {
       if (top(i, j) == 0.0f) continue;
       const float z = static_cast<float>(top(i, j) + origin.z());
-      const int d0 = static_cast<int>(std::floor(y0 + j + 1e-9));
-      const int d1 = static_cast<int>(std::ceil(y0 + j + 1 - 1e-9)) - 1;
+      const int d0 = static_cast<int>(std::floor(y0 + j + kOnGrid));
+      const int d1 = static_cast<int>(std::ceil(y0 + j + 1 - kOnGrid)) - 1;
       for (int a = std::max(c0, 0); a <= std::min(c1, container->nx() - 1); ++a) {
         for (int b = std::max(d0, 0); b <= std::min(d1, container->ny() - 1); ++b) {
           (*container)(a, b) = std::max((*container)(a, b), z);

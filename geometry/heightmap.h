@@ -51,13 +51,24 @@ class Heightmap {
   std::vector<float> values_;
 };
 
+/// How ItemHeightmapper finds a cell's heights.
+enum class HeightmapSampling {
+  /// One ray through the cell's centre: the surface at that point (a thin feature between
+  /// centres is missed; eq. 2.8 may then underestimate Z and items may overlap).
+  kCellCentre,
+  /// Rays through the cell's four corners and its centre, H_t the highest hit and H_b the
+  /// lowest: catches features wider than half a cell, still misses thinner ones.
+  kCentreAndCorners,
+  /// The exact highest and lowest point of the mesh over the closed cell (every triangle
+  /// clipped to every cell; cell_extremes.h): eq. 2.8 never underestimates Z, so two items
+  /// placed by heightmaps never overlap, whatever their rims, blades or handles.
+  kExact,
+};
+
 struct HeightmapOptions {
   /// Grid resolution (m). The dissertation uses 2 mm.
   double resolution_m = 0.002;
-  /// When true each cell combines rays through its four corners and its centre (H_t takes
-  /// the highest hit, H_b the lowest), so thin features between cell centres are not
-  /// missed and Z from eq. 2.8 never underestimates. When false, one ray per cell centre.
-  bool conservative = true;
+  HeightmapSampling sampling = HeightmapSampling::kExact;
   /// Memory bound: a map of more cells than this (about 100 bytes per cell while it is
   /// computed: both maps, the sample points and the rays) is refused before anything is
   /// allocated, naming its size; 4 million cells is a 4 m x 4 m item at 2 mm, or a few

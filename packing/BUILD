@@ -154,6 +154,19 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "pile_surface",
+    srcs = ["pile_surface.cc"],
+    hdrs = ["pile_surface.h"],
+    visibility = ["//packing/test:__pkg__"],
+    deps = [
+        "//geometry:cell_extremes",
+        "//geometry:heightmap",
+        "//geometry:mesh",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
     name = "planner",
     srcs = ["planner.cc"],
     hdrs = ["planner.h"],
@@ -165,6 +178,7 @@ pb_cc_library(
         ":heightmap_support",
         ":heuristics",
         ":pack_item",
+        ":pile_surface",
         ":placement_verifier",
         ":plan",
         ":sensed_obstacle",

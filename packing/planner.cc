@@ -18,6 +18,7 @@
 #include "geometry/pose.h"
 #include "geometry/stable_poses.h"
 #include "packing/heightmap_support.h"
+#include "packing/pile_surface.h"
 
 namespace packbot::packing {
 
@@ -86,6 +87,11 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   }
   if (!(o.robust_margin_m >= 0.0) || !std::isfinite(o.robust_margin_m)) {
     fail("robust_margin_m must be finite and >= 0");
+  }
+  if (!(o.contact_refine_resolution_m >= 0.0) ||
+      !(o.contact_refine_resolution_m <= o.orientations.resolution_m)) {
+    fail("contact_refine_resolution_m must be >= 0 and at most the heightmap resolution (" +
+         std::to_string(o.orientations.resolution_m) + " m)");
   }
   if (!(o.min_item_clearance_m >= 0.0) || !std::isfinite(o.min_item_clearance_m)) {
     fail("min_item_clearance_m must be finite and >= 0");
@@ -169,11 +175,15 @@ struct Pile {
   std::vector<Placement> placements;
   // Where the physics verifier last left each placed item (none: at its planned pose).
   std::vector<std::optional<Eigen::Isometry3d>> settled;
+  // The pile's exact top surface on a finer grid (PlannerOptions::contact_refine_resolution_m).
+  std::optional<PileSurface> surface;
 
-  Pile(const ContainerSpec& c, double resolution_m, const StabilityOptions& s)
+  Pile(const ContainerSpec& c, double resolution_m, const StabilityOptions& s, double refine_m)
       : map(geometry::MakeContainerHeightmap(c.inner_size_m.x(), c.inner_size_m.y(), resolution_m)),
         label(static_cast<size_t>(map.nx()) * map.ny(), -1),
-        stability(c.inner_size_m, s) {}
+        stability(c.inner_size_m, s) {
+    if (refine_m > 0.0) surface.emplace(c.inner_size_m, refine_m);
+  }
 };
 
 // Items directly under a placement (support within `tol_m`) and their ancestors.
@@ -245,15 +255,25 @@ struct Planner::Impl {
   }
 
   // Robot-feasibility and stability of one placement (ConstraintLevel::kAll); on success the
-  // grasp. Counts the first failed check.
+  // grasp. Counts the first failed check. With `refine` and the pile's fine surface, *T_io is
+  // first lowered onto the pile by the clearance the fine surface measures, and every check
+  // is of the lowered pose.
   std::optional<std::optional<Eigen::Isometry3d>> Check(const Pile& pile, const PackItem& item,
                                                         const Product& product,
                                                         const ItemOrientation& orientation,
-                                                        const Eigen::Isometry3d& T,
+                                                        Eigen::Isometry3d* T_io, bool refine,
                                                         RejectionCounts* counts,
                                                         StageTimes* times) const {
     if (options.constraints == ConstraintLevel::kNonOverlap) return std::optional<Eigen::Isometry3d>();
     auto t0 = Clock::now();
+    if (refine && pile.surface) {
+      // Less a micrometre, so float rounding never turns the contact into an overlap.
+      const double drop = pile.surface->DropClearance_m(*item.mesh, *T_io) - 1e-6;
+      if (drop > 0.0) T_io->translation().z() -= drop;
+      times->refine_s += Seconds(t0);
+      t0 = Clock::now();
+    }
+    const Eigen::Isometry3d& T = *T_io;
     std::vector<Eigen::Isometry3d> grasps;
     if (options.grasp_mode == GraspMode::kTopCentre) {
       if (auto g = TopCentreGrasp(orientation.maps, T, options.cup.cup_radius_m)) grasps.push_back(*g);
@@ -322,6 +342,7 @@ struct Planner::Impl {
       }
     }
     if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
+    if (pile->surface) pile->surface->Add(*item.mesh, T);
     pile->placed.push_back(&item);
     pile->settled.emplace_back();
     Placement p;
@@ -379,7 +400,8 @@ struct Planner::Impl {
       ++counts->collision;
       return false;
     }
-    const auto grasp = Check(*pile, item, product, posed.orientation, prior.T_container_item, counts, times);
+    Eigen::Isometry3d T = prior.T_container_item;  // kept where it was: not refined
+    const auto grasp = Check(*pile, item, product, posed.orientation, &T, false, counts, times);
     if (!grasp) return false;
     ++counts->accepted;
     Commit(pile, item, posed.orientation, posed.x, posed.y, true, prior.T_container_item, *grasp);
@@ -501,13 +523,15 @@ struct Planner::Impl {
     counts->not_checked += not_checked;
     const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
     int verified = 0;
-    // The least severe candidate the verifier rejected: (rank, grasp, verdict).
-    std::optional<std::tuple<int, std::optional<Eigen::Isometry3d>, PlacementVerdict>> least_bad;
-    auto commit = [&](int k, const std::optional<Eigen::Isometry3d>& grasp,
+    // The least severe candidate the verifier rejected: (rank, pose, grasp, verdict).
+    std::optional<std::tuple<int, Eigen::Isometry3d, std::optional<Eigen::Isometry3d>, PlacementVerdict>>
+        least_bad;
+    // Candidate k at T (its checked pose: on its grid cell, perhaps lowered by Check).
+    auto commit = [&](int k, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp,
                       const PlacementVerdict* verdict) {
       const Candidate& c = candidates[order[k]];
       ++counts->accepted;
-      Commit(pile, item, orientations[c.orientation], c.x_cell, c.y_cell, true, c.T_container_item, grasp);
+      Commit(pile, item, orientations[c.orientation], c.x_cell, c.y_cell, true, T, grasp);
       // The pile as the verifier's simulation left it, for the next step's check.
       if (verdict != nullptr && verdict->T_container_item_settled.size() == pile->settled.size()) {
         for (size_t j = 0; j < pile->settled.size(); ++j) pile->settled[j] = verdict->T_container_item_settled[j];
@@ -516,7 +540,8 @@ struct Planner::Impl {
     for (int k = 0; k < n; ++k) {
       const Candidate& c = candidates[order[k]];
       const ItemOrientation& o = orientations[c.orientation];
-      const auto grasp = Check(*pile, item, product, o, c.T_container_item, counts, times);
+      Eigen::Isometry3d T = c.T_container_item;
+      const auto grasp = Check(*pile, item, product, o, &T, true, counts, times);
       if (!grasp) continue;
       if (physics) {
         if (verified >= options.verify_candidates || *physics_spent >= options.verify_item_budget) {
@@ -530,30 +555,31 @@ struct Planner::Impl {
           if (require_verified) return false;
           ++counts->unverified;
           counts->not_checked += n - 1 - k;
-          commit(k, *grasp, nullptr);
+          commit(k, T, *grasp, nullptr);
           return true;
         }
         ++verified;
         ++*physics_spent;
-        const PlacementVerdict verdict = Verify(*pile, item, c.T_container_item, *grasp, times);
+        const PlacementVerdict verdict = Verify(*pile, item, T, *grasp, times);
         if (!verdict.accepted) {
           ++counts->physics;
-          if (!least_bad || verdict.severity < std::get<2>(*least_bad).severity) {
-            least_bad.emplace(k, *grasp, verdict);
+          if (!least_bad || verdict.severity < std::get<3>(*least_bad).severity) {
+            least_bad.emplace(k, T, *grasp, verdict);
           }
           continue;
         }
         counts->not_checked += n - 1 - k;
-        commit(k, *grasp, &verdict);
+        commit(k, T, *grasp, &verdict);
         return true;
       }
       counts->not_checked += n - 1 - k;
-      commit(k, *grasp, nullptr);
+      commit(k, T, *grasp, nullptr);
       return true;
     }
     if (least_bad && !require_verified) {
       ++counts->unverified;
-      commit(std::get<0>(*least_bad), std::get<1>(*least_bad), &std::get<2>(*least_bad));
+      commit(std::get<0>(*least_bad), std::get<1>(*least_bad), std::get<2>(*least_bad),
+             &std::get<3>(*least_bad));
       return true;
     }
     return false;
@@ -596,7 +622,8 @@ struct Planner::Impl {
     std::vector<std::shared_ptr<const Product>> product(items.size());
     for (size_t k = 0; k < items.size(); ++k) product[k] = ProductOf(items[k], &result.times);
 
-    Pile pile(container, options.orientations.resolution_m, options.stability);
+    Pile pile(container, options.orientations.resolution_m, options.stability,
+              options.constraints == ConstraintLevel::kAll ? options.contact_refine_resolution_m : 0.0);
     std::vector<char> done(items.size(), 0);
     for (const auto& f : fixed) {
       const int k = lookup(f.item, "fixed");
@@ -621,6 +648,7 @@ struct Planner::Impl {
       for (int a = 0; a < pile.map.nx(); ++a) {
         for (int b = 0; b < pile.map.ny(); ++b) pile.map(a, b) = std::max(pile.map(a, b), obstacle->map(a, b));
       }
+      if (pile.surface) pile.surface->Add(obstacle->map);
       if (obstacle->body && options.constraints == ConstraintLevel::kAll) {
         pile.stability.AddFixed(*obstacle->body, Eigen::Isometry3d::Identity());
       }
@@ -783,6 +811,7 @@ struct Planner::Impl {
     stats["time_grasps_s"] = result.times.grasps_s;
     stats["time_reach_s"] = result.times.reach_s;
     stats["time_stability_s"] = result.times.stability_s;
+    stats["time_refine_s"] = result.times.refine_s;
     if (options.verifier && options.constraints == ConstraintLevel::kAll) {
       int unverified = 0;
       for (const auto& [id, counts] : result.rejections) unverified += counts.unverified;

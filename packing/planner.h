@@ -149,6 +149,13 @@ struct PlannerOptions {
   /// wall slides along it, but one lowered flush against a neighbour that cannot give way
   /// (pinned by a wall or other items) scrapes it and trips the guarded move. 0: off.
   double min_item_clearance_m = 0.0;
+  /// With ConstraintLevel::kAll: each checked candidate is first lowered onto the pile by
+  /// the clearance an exact map of the pile on cells of this size measures (pile_surface.h),
+  /// and every check is of the lowered pose. The 2 mm maps put an item over a slope up to a
+  /// cell times the slopes too high (a can on a can floats millimetres up, where a stability
+  /// check with contacts within a small gap finds no contact). 0: off. At most the
+  /// heightmap resolution.
+  double contact_refine_resolution_m = 0.0005;
   /// With ConstraintLevel::kAll: the N candidates checked are the best-ranked ones that the
   /// heightmaps show supported from below (heightmap_support.h, with the stability
   /// options' push fraction and contact gap or scale), looked for among the best
@@ -225,6 +232,7 @@ struct StageTimes {
   double grasps_s = 0.0;        // grasp selection, tool path
   double reach_s = 0.0;         // inverse kinematics along the path
   double stability_s = 0.0;     // contacts and LP
+  double refine_s = 0.0;        // lowering candidates onto the fine pile surface
   double physics_s = 0.0;       // the placement verifier (simulated drops)
   int physics_calls = 0;        // candidates handed to the verifier
 };

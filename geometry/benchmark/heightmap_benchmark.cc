@@ -1,4 +1,4 @@
-// Heightmap benchmarks: raycasting H_t/H_b of a 10k-triangle mesh at 2 mm, and the
+// Heightmap benchmarks: H_t/H_b of a 10k-triangle mesh at 2 mm (rays at centres, at centres and corners, exact), and the
 // whole-grid LowestZ (eq. 2.8) of a 50x50 item map over a 160x160 container map.
 #include <benchmark/benchmark.h>
 
@@ -18,7 +18,7 @@ void BM_ItemHeightmaps10kTriangles2mm(benchmark::State& state) {
   const TriangleMesh mesh = TenThousandTriangles();
   HeightmapOptions options;
   options.resolution_m = 0.002;
-  options.conservative = state.range(0) != 0;
+  options.sampling = static_cast<HeightmapSampling>(state.range(0));
   const ItemHeightmapper mapper(mesh, options);  // BVH built once, as in the planner
   const Eigen::Matrix3d R = RotationFromRollPitchYaw(0.3, 0.2, 0.1);
   for (auto _ : state) {
@@ -27,7 +27,9 @@ void BM_ItemHeightmaps10kTriangles2mm(benchmark::State& state) {
   }
   state.counters["triangles"] = static_cast<double>(mesh.faces.size());
 }
-BENCHMARK(BM_ItemHeightmaps10kTriangles2mm)->ArgName("conservative")->Arg(0)->Arg(1)
+BENCHMARK(BM_ItemHeightmaps10kTriangles2mm)->ArgName("sampling")->Arg(static_cast<int>(HeightmapSampling::kCellCentre))
+    ->Arg(static_cast<int>(HeightmapSampling::kCentreAndCorners))
+    ->Arg(static_cast<int>(HeightmapSampling::kExact))
     ->Unit(benchmark::kMillisecond);
 
 void BM_ItemHeightmapperBuild10kTriangles(benchmark::State& state) {

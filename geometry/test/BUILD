@@ -107,6 +107,12 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "cell_extremes_test",
+    srcs = ["cell_extremes_test.cc"],
+    deps = ["//geometry:cell_extremes"],
+)
+
+pb_cc_test(
     name = "image_io_test",
     srcs = ["image_io_test.cc"],
     deps = ["//geometry:image_io"],

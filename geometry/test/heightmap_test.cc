@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -61,7 +62,7 @@ TEST(Heightmap, BowlTopAndBottomMatchItsProfile) {
   const double R = 0.08, t = 0.005, foot = 0.03;
   const TriangleMesh bowl = MakeBowl(R, t, foot, 256, 64);
   HeightmapOptions options;
-  options.conservative = false;  // one ray per cell centre: compare with the exact profile
+  options.sampling = HeightmapSampling::kCellCentre;  // one ray per centre: compare with the profile
   const ItemHeightmaps maps = ComputeItemHeightmaps(bowl, Eigen::Matrix3d::Identity(), options);
   const double res = options.resolution_m;
   const double z_foot = R - std::sqrt(R * R - foot * foot);
@@ -92,20 +93,61 @@ TEST(Heightmap, BowlTopAndBottomMatchItsProfile) {
   EXPECT_GT(checked, 1000);
 }
 
-TEST(Heightmap, ConservativeMapsContainCentreSampledMaps) {
+TEST(Heightmap, ExactMapsContainRaySampledMaps) {
   const TriangleMesh sphere = MakeSphere(0.03, 48, 24);
-  HeightmapOptions centre;
-  centre.conservative = false;
+  HeightmapOptions centre, corners;
+  centre.sampling = HeightmapSampling::kCellCentre;
+  corners.sampling = HeightmapSampling::kCentreAndCorners;
   const Eigen::Matrix3d R = RotationFromRollPitchYaw(0.3, 0.2, 0.1);
   const ItemHeightmaps a = ComputeItemHeightmaps(sphere, R, centre);
+  const ItemHeightmaps c = ComputeItemHeightmaps(sphere, R, corners);
   const ItemHeightmaps b = ComputeItemHeightmaps(sphere, R);
   ASSERT_EQ(a.top.nx(), b.top.nx());
+  ASSERT_EQ(c.top.nx(), b.top.nx());
   for (int i = 0; i < a.top.nx(); ++i) {
     for (int j = 0; j < a.top.ny(); ++j) {
-      EXPECT_GE(b.top(i, j), a.top(i, j));
-      EXPECT_LE(b.bottom(i, j), a.bottom(i, j));
+      EXPECT_GE(c.top(i, j), a.top(i, j));
+      EXPECT_LE(c.bottom(i, j), a.bottom(i, j));
+      EXPECT_GE(b.top(i, j), c.top(i, j) - 1e-6f);
+      EXPECT_LE(b.bottom(i, j), c.bottom(i, j) + 1e-6f);
+      // A smooth surface peaks at a corner of most cells: exact and corner sampling agree
+      // to within what the facets bend in a cell.
+      EXPECT_LE(b.top(i, j), c.top(i, j) + 0.002f);
     }
   }
+}
+
+TEST(Heightmap, ExactMapsSeeAThinRimThatRaysMiss) {
+  // A thin-walled tube (0.4 mm wall, 6 cm high) whose wall crosses cells between their
+  // corners and centres: ray sampling sees the floor or nothing there, the exact map the rim.
+  std::vector<ProfilePoint> profile = {
+      {0.0, 0.0}, {0.0204, 0.0}, {0.0204, 0.06}, {0.02, 0.06}, {0.02, 0.002}, {0.0, 0.002}};
+  const TriangleMesh cup = MakeLathe(profile, 256);
+  HeightmapOptions corners;
+  corners.sampling = HeightmapSampling::kCentreAndCorners;
+  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const ItemHeightmaps rays = ComputeItemHeightmaps(cup, R, corners);
+  const ItemHeightmaps exact = ComputeItemHeightmaps(cup, R);
+  // Every cell the rim (radius 20-20.4 mm) crosses is at the rim's height in the exact map.
+  int rim_cells = 0, missed_by_rays = 0;
+  for (int i = 0; i < exact.top.nx(); ++i) {
+    for (int j = 0; j < exact.top.ny(); ++j) {
+      const double x0 = exact.bbox_min_m.x() + i * 0.002, y0 = exact.bbox_min_m.y() + j * 0.002;
+      // Nearest and farthest points of the cell from the axis.
+      const double nx = std::clamp(0.0, x0, x0 + 0.002), ny = std::clamp(0.0, y0, y0 + 0.002);
+      const double near = std::hypot(nx, ny);
+      const double far = std::hypot(std::max(std::abs(x0), std::abs(x0 + 0.002)),
+                                    std::max(std::abs(y0), std::abs(y0 + 0.002)));
+      if (near < 0.0199 && far > 0.0205) {  // the cell surely contains part of the rim
+        ++rim_cells;
+        EXPECT_NEAR(exact.top(i, j), 0.06, 1e-5) << i << "," << j;
+        if (rays.top(i, j) < 0.059) ++missed_by_rays;
+      }
+      EXPECT_GE(exact.top(i, j), rays.top(i, j) - 1e-6f);
+    }
+  }
+  EXPECT_GT(rim_cells, 50);
+  EXPECT_GT(missed_by_rays, 0) << "the rays should miss part of a 0.4 mm rim at 2 mm cells";
 }
 
 Heightmap RandomMap(std::mt19937& rng, int nx, int ny, double miss_fraction, float scale) {

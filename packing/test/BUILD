@@ -120,3 +120,14 @@ pb_cc_test(
         "//packing:sensed_obstacle",
     ],
 )
+
+pb_cc_test(
+    name = "pile_surface_test",
+    srcs = ["pile_surface_test.cc"],
+    deps = [
+        "//geometry:collision",
+        "//geometry:heightmap",
+        "//geometry:primitives",
+        "//packing:pile_surface",
+    ],
+)

@@ -1,0 +1,121 @@
+#include "geometry/cell_extremes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace packbot::geometry {
+namespace {
+
+// Edges touching a cell within this distance do not count for it.
+constexpr double kTouch_m = 1e-9;
+
+// A convex polygon of at most 3 + 4 corners (a triangle clipped by four half-planes).
+struct Polygon {
+  std::array<Eigen::Vector3d, 8> p;
+  int n = 0;
+};
+
+// Keeps the part of `in` where sign * (coordinate `axis`) <= sign * bound (Sutherland-Hodgman).
+void Clip(const Polygon& in, int axis, double bound, double sign, Polygon* out) {
+  out->n = 0;
+  for (int k = 0; k < in.n; ++k) {
+    const Eigen::Vector3d& a = in.p[k];
+    const Eigen::Vector3d& b = in.p[(k + 1) % in.n];
+    const double da = sign * (a[axis] - bound);
+    const double db = sign * (b[axis] - bound);
+    if (da <= 0.0) out->p[out->n++] = a;
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+      const double t = da / (da - db);
+      Eigen::Vector3d c = a + t * (b - a);
+      c[axis] = bound;  // exactly on the line, whatever the rounding
+      out->p[out->n++] = c;
+    }
+  }
+}
+
+}  // namespace
+
+void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
+                           const std::vector<Eigen::Vector3i>& faces, const CellGrid& grid,
+                           float* max_z, float* min_z) {
+  const int nx = grid.nx, ny = grid.ny;
+  const double r = grid.resolution_m;
+  if (nx < 0 || ny < 0) throw std::invalid_argument("RasterizeCellExtremes: negative grid size");
+  if (!std::isfinite(r) || !(r > 0.0)) {
+    throw std::invalid_argument("RasterizeCellExtremes: resolution must be finite and > 0 m");
+  }
+  auto top = [&](int i, int j) -> float& { return max_z[static_cast<size_t>(i) * ny + j]; };
+  auto bot = [&](int i, int j) -> float& { return min_z[static_cast<size_t>(i) * ny + j]; };
+  const int nv = static_cast<int>(v.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const Eigen::Vector3i& face = faces[f];
+    for (int k = 0; k < 3; ++k) {
+      if (face[k] < 0 || face[k] >= nv) {
+        throw std::invalid_argument("RasterizeCellExtremes: face " + std::to_string(f) +
+                                    " indexes vertex " + std::to_string(face[k]) + " of " +
+                                    std::to_string(nv));
+      }
+    }
+  }
+  if (nx == 0 || ny == 0) return;
+  if (!max_z || !min_z) throw std::invalid_argument("RasterizeCellExtremes: null output array");
+
+  for (const Eigen::Vector3i& face : faces) {
+    const Eigen::Vector3d& a = v[face[0]];
+    const Eigen::Vector3d& b = v[face[1]];
+    const Eigen::Vector3d& c = v[face[2]];
+    const double x0 = std::min({a.x(), b.x(), c.x()}), x1 = std::max({a.x(), b.x(), c.x()});
+    const double y0 = std::min({a.y(), b.y(), c.y()}), y1 = std::max({a.y(), b.y(), c.y()});
+    const int i0 = std::max(0, static_cast<int>(std::floor((x0 + kTouch_m) / r)));
+    const int i1 = std::min(nx - 1, static_cast<int>(std::floor((x1 - kTouch_m) / r)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((y0 + kTouch_m) / r)));
+    const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - kTouch_m) / r)));
+    // A triangle within one cell (or thinner than the touch distance) needs no clipping.
+    if (i0 == i1 && j0 == j1 && x0 >= i0 * r && x1 <= (i0 + 1) * r && y0 >= j0 * r &&
+        y1 <= (j0 + 1) * r) {
+      const float hi = static_cast<float>(std::max({a.z(), b.z(), c.z()}));
+      const float lo = static_cast<float>(std::min({a.z(), b.z(), c.z()}));
+      top(i0, j0) = std::max(top(i0, j0), hi);
+      bot(i0, j0) = std::min(bot(i0, j0), lo);
+      continue;
+    }
+    Polygon tri;
+    tri.p[0] = a;
+    tri.p[1] = b;
+    tri.p[2] = c;
+    tri.n = 3;
+    Polygon column, tmp, cell;
+    for (int i = i0; i <= i1; ++i) {
+      // The strip x in [i r, (i + 1) r], less the touch distance.
+      Clip(tri, 0, i * r + kTouch_m, -1.0, &tmp);
+      if (tmp.n == 0) continue;
+      Clip(tmp, 0, (i + 1) * r - kTouch_m, 1.0, &column);
+      if (column.n == 0) continue;
+      double cy0 = column.p[0].y(), cy1 = cy0;
+      for (int k = 1; k < column.n; ++k) {
+        cy0 = std::min(cy0, column.p[k].y());
+        cy1 = std::max(cy1, column.p[k].y());
+      }
+      const int ja = std::max(j0, static_cast<int>(std::floor((cy0 + kTouch_m) / r)));
+      const int jb = std::min(j1, static_cast<int>(std::floor((cy1 - kTouch_m) / r)));
+      for (int j = ja; j <= jb; ++j) {
+        Clip(column, 1, j * r + kTouch_m, -1.0, &tmp);
+        if (tmp.n == 0) continue;
+        Clip(tmp, 1, (j + 1) * r - kTouch_m, 1.0, &cell);
+        if (cell.n == 0) continue;
+        double hi = cell.p[0].z(), lo = hi;
+        for (int k = 1; k < cell.n; ++k) {
+          hi = std::max(hi, cell.p[k].z());
+          lo = std::min(lo, cell.p[k].z());
+        }
+        top(i, j) = std::max(top(i, j), static_cast<float>(hi));
+        bot(i, j) = std::min(bot(i, j), static_cast<float>(lo));
+      }
+    }
+  }
+}
+
+}  // namespace packbot::geometry

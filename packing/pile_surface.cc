@@ -1,0 +1,122 @@
+#include "packing/pile_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "geometry/cell_extremes.h"
+
+namespace packbot::packing {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// The mesh's vertices in the container frame and the window of cells its footprint covers,
+// clipped to the grid (empty when it misses the grid).
+struct Window {
+  int i0 = 0, j0 = 0, nx = 0, ny = 0;
+  std::vector<Eigen::Vector3d> vertices;  // relative to the window's corner in x and y
+  double min_z = 0.0;
+};
+
+Window WindowOf(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, double r, int nx,
+                int ny) {
+  Window w;
+  Eigen::AlignedBox3d box;
+  w.vertices.reserve(mesh.vertices_m.size());
+  for (const auto& v : mesh.vertices_m) {
+    w.vertices.push_back(T * v);
+    box.extend(w.vertices.back());
+  }
+  if (box.isEmpty()) return w;
+  w.min_z = box.min().z();
+  w.i0 = std::clamp(static_cast<int>(std::floor(box.min().x() / r)), 0, nx);
+  w.j0 = std::clamp(static_cast<int>(std::floor(box.min().y() / r)), 0, ny);
+  const int i1 = std::clamp(static_cast<int>(std::ceil(box.max().x() / r)), 0, nx);
+  const int j1 = std::clamp(static_cast<int>(std::ceil(box.max().y() / r)), 0, ny);
+  w.nx = std::max(0, i1 - w.i0);
+  w.ny = std::max(0, j1 - w.j0);
+  const Eigen::Vector3d shift(w.i0 * r, w.j0 * r, 0.0);
+  for (auto& v : w.vertices) v -= shift;
+  return w;
+}
+
+}  // namespace
+
+PileSurface::PileSurface(const Eigen::Vector3d& size, double r, long max_cells)
+    : resolution_m_(r) {
+  if (!std::isfinite(r) || !(r > 0.0)) {
+    throw std::invalid_argument("PileSurface: resolution must be finite and > 0 m, got " +
+                                std::to_string(r));
+  }
+  if (!size.allFinite() || !(size.minCoeff() > 0.0)) {
+    throw std::invalid_argument("PileSurface: container size must be finite and > 0 m");
+  }
+  const double cx = std::ceil(size.x() / r - 1e-9), cy = std::ceil(size.y() / r - 1e-9);
+  if (cx * cy > static_cast<double>(max_cells)) {
+    throw std::invalid_argument("PileSurface: " + std::to_string(static_cast<long long>(cx)) + " x " +
+                                std::to_string(static_cast<long long>(cy)) + " cells of " +
+                                std::to_string(r) + " m exceed the limit of " +
+                                std::to_string(max_cells) + "; choose a coarser resolution");
+  }
+  nx_ = static_cast<int>(cx);
+  ny_ = static_cast<int>(cy);
+  top_.assign(static_cast<size_t>(nx_) * ny_, 0.0f);
+}
+
+void PileSurface::Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) {
+  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
+  if (w.nx == 0 || w.ny == 0) return;
+  std::vector<float> top(static_cast<size_t>(w.nx) * w.ny, -kInf), bottom(top.size(), kInf);
+  geometry::RasterizeCellExtremes(w.vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, resolution_m_},
+                                  top.data(), bottom.data());
+  for (int i = 0; i < w.nx; ++i) {
+    for (int j = 0; j < w.ny; ++j) {
+      float& cell = top_[static_cast<size_t>(w.i0 + i) * ny_ + (w.j0 + j)];
+      cell = std::max(cell, top[static_cast<size_t>(i) * w.ny + j]);
+    }
+  }
+}
+
+void PileSurface::Add(const geometry::Heightmap& map) {
+  const double R = map.resolution_m(), r = resolution_m_;
+  for (int a = 0; a < map.nx(); ++a) {
+    // Fine cells overlapping [a R, (a + 1) R] (a shared edge alone does not count).
+    const int i0 = std::max(0, static_cast<int>(std::floor(a * R / r + 1e-9)));
+    const int i1 = std::min(nx_, static_cast<int>(std::ceil((a + 1) * R / r - 1e-9)));
+    for (int b = 0; b < map.ny(); ++b) {
+      const float z = map(a, b);
+      const int j0 = std::max(0, static_cast<int>(std::floor(b * R / r + 1e-9)));
+      const int j1 = std::min(ny_, static_cast<int>(std::ceil((b + 1) * R / r - 1e-9)));
+      for (int i = i0; i < i1; ++i) {
+        for (int j = j0; j < j1; ++j) {
+          float& cell = top_[static_cast<size_t>(i) * ny_ + j];
+          cell = std::max(cell, z);
+        }
+      }
+    }
+  }
+}
+
+double PileSurface::DropClearance_m(const geometry::TriangleMesh& mesh,
+                                    const Eigen::Isometry3d& T) const {
+  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
+  double clearance = std::max(0.0, w.min_z);  // the floor, under every part of the item
+  if (w.nx == 0 || w.ny == 0) return clearance;
+  std::vector<float> top(static_cast<size_t>(w.nx) * w.ny, -kInf), bottom(top.size(), kInf);
+  geometry::RasterizeCellExtremes(w.vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, resolution_m_},
+                                  top.data(), bottom.data());
+  for (int i = 0; i < w.nx; ++i) {
+    for (int j = 0; j < w.ny; ++j) {
+      const float b = bottom[static_cast<size_t>(i) * w.ny + j];
+      if (!std::isfinite(b)) continue;
+      const float pile = top_[static_cast<size_t>(w.i0 + i) * ny_ + (w.j0 + j)];
+      clearance = std::min(clearance, static_cast<double>(b) - static_cast<double>(pile));
+    }
+  }
+  return std::max(0.0, clearance);
+}
+
+}  // namespace packbot::packing

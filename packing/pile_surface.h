@@ -1,0 +1,55 @@
+#pragma once
+// The exact top surface of a pile on a fine grid over the container floor, and how far an
+// item can drop straight onto it. The planner's 2 mm heightmaps give each candidate the
+// lowest Z that the cells allow (eq. 2.8 on exact cell extremes): safe, but over a slope that
+// Z is high by up to a cell times the slopes of both surfaces, so a can laid on a can, or a
+// fruit on a curved lid, floats one to four millimetres above its support. A stability model
+// with contacts within a small gap then finds no contact under it, and the item drops that
+// far in the simulator. Lowering each candidate by the clearance this finer map measures
+// closes most of that gap and is still never too far: the map is an exact upper bound of
+// the pile, the item's map an exact lower bound of the item.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "geometry/heightmap.h"
+#include "geometry/mesh.h"
+
+namespace packbot::packing {
+
+class PileSurface {
+ public:
+  /// An empty container of `inner_size_m` (the floor at z = 0) on cells of `resolution_m`.
+  /// Throws std::invalid_argument for a size or resolution that is not finite and positive,
+  /// or a grid of more than `max_cells` cells.
+  PileSurface(const Eigen::Vector3d& inner_size_m, double resolution_m, long max_cells = 4'000'000);
+
+  /// Raises the surface to `mesh` at `T_container_mesh` (parts outside the floor are left
+  /// out).
+  void Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh);
+
+  /// Raises the surface to a coarser map of the same floor (its cell (0, 0) at the floor's
+  /// corner, e.g. a sensed obstacle): each of its cells raises every cell here it overlaps.
+  void Add(const geometry::Heightmap& map);
+
+  /// How far `mesh` at `T_container_mesh` can move straight down before it reaches the
+  /// floor or the surface, measured cell by cell (>= 0; 0 when it already touches or
+  /// overlaps). Parts outside the floor count against the floor only.
+  double DropClearance_m(const geometry::TriangleMesh& mesh,
+                         const Eigen::Isometry3d& T_container_mesh) const;
+
+  double resolution_m() const { return resolution_m_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  /// Height of cell (i, j) (the floor is 0).
+  float At(int i, int j) const { return top_[static_cast<size_t>(i) * ny_ + j]; }
+
+ private:
+  double resolution_m_;
+  int nx_ = 0;
+  int ny_ = 0;
+  std::vector<float> top_;
+};
+
+}  // namespace packbot::packing

@@ -1,0 +1,85 @@
+#include "packing/pile_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "geometry/collision.h"
+#include "geometry/heightmap.h"
+#include "geometry/primitives.h"
+
+namespace packbot::packing {
+namespace {
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+const Eigen::Vector3d kBox(0.3, 0.2, 0.2);
+
+TEST(PileSurface, EmptyFloorClearanceIsTheHeightOfTheLowestPoint) {
+  const PileSurface surface(kBox, 0.0005);
+  const geometry::TriangleMesh box = geometry::MakeBox({0.05, 0.04, 0.03});  // centred
+  EXPECT_NEAR(surface.DropClearance_m(box, At(0.1, 0.1, 0.015 + 0.0123)), 0.0123, 1e-7);
+  EXPECT_NEAR(surface.DropClearance_m(box, At(0.1, 0.1, 0.015)), 0.0, 1e-7);
+  EXPECT_EQ(surface.DropClearance_m(box, At(0.1, 0.1, 0.01)), 0.0);  // below the floor
+  // Partly outside the floor's footprint: the floor still counts.
+  EXPECT_NEAR(surface.DropClearance_m(box, At(-0.01, 0.1, 0.02)), 0.005, 1e-7);
+}
+
+TEST(PileSurface, BoxOnBoxDropsExactly) {
+  PileSurface surface(kBox, 0.0005);
+  const geometry::TriangleMesh box = geometry::MakeBox({0.05, 0.04, 0.03});
+  surface.Add(box, At(0.1, 0.1, 0.015));
+  EXPECT_NEAR(surface.DropClearance_m(box, At(0.11, 0.1, 0.045 + 0.002)), 0.002, 1e-6);
+  // Beside it (1 mm gap): the floor.
+  EXPECT_NEAR(surface.DropClearance_m(box, At(0.151, 0.1, 0.02)), 0.005, 1e-6);
+}
+
+TEST(PileSurface, SphereOnSphereEndsCloseWithoutOverlap) {
+  // The second sphere rests on the first's shoulder, where both surfaces slope: the 2 mm
+  // maps leave it floating; dropping by the fine clearance brings it within a fraction of a
+  // millimetre and never into the first.
+  const double R = 0.03;
+  const geometry::TriangleMesh sphere = geometry::MakeSphere(R, 96, 48);
+  const geometry::CollisionMesh cm(sphere);
+  const Eigen::Isometry3d T_low = At(0.1, 0.1, R);
+  for (double dx : {0.0, 0.015, 0.03, 0.045}) {
+    PileSurface surface(kBox, 0.0005);
+    surface.Add(sphere, T_low);
+    // Start 5 mm above where the spheres would touch.
+    const double z_touch = R + std::sqrt(4 * R * R - dx * dx);
+    Eigen::Isometry3d T = At(0.1 + dx, 0.1, z_touch + 0.005);
+    const double drop = surface.DropClearance_m(sphere, T);
+    EXPECT_GT(drop, 0.004) << dx;
+    T.translation().z() -= drop;
+    EXPECT_FALSE(geometry::Collide(cm, T, cm, T_low, 1e-7)) << dx;
+    const double gap = geometry::Distance(cm, T, cm, T_low).distance_m;
+    EXPECT_LT(gap, 0.0006) << "dx " << dx << " drop " << drop;
+  }
+}
+
+TEST(PileSurface, CoarseMapsRaiseEveryCellTheyCover) {
+  PileSurface surface(kBox, 0.0005);
+  geometry::Heightmap coarse = geometry::MakeContainerHeightmap(0.3, 0.2, 0.002);
+  coarse(3, 4) = 0.05f;  // x in [6, 8] mm, y in [8, 10] mm
+  surface.Add(coarse);
+  EXPECT_FLOAT_EQ(surface.At(12, 16), 0.05f);
+  EXPECT_FLOAT_EQ(surface.At(15, 19), 0.05f);
+  EXPECT_FLOAT_EQ(surface.At(11, 16), 0.0f);
+  EXPECT_FLOAT_EQ(surface.At(16, 16), 0.0f);
+  EXPECT_FLOAT_EQ(surface.At(12, 20), 0.0f);
+}
+
+TEST(PileSurface, RejectsBadSizes) {
+  EXPECT_THROW(PileSurface(kBox, 0.0), std::invalid_argument);
+  EXPECT_THROW(PileSurface(kBox, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(PileSurface(Eigen::Vector3d(0.3, 0.0, 0.2), 0.001), std::invalid_argument);
+  EXPECT_THROW(PileSurface(kBox, 1e-6), std::invalid_argument);  // 60 billion cells
+}
+
+}  // namespace
+}  // namespace packbot::packing
