@@ -188,6 +188,8 @@ pb_cc_library(
     name = "cell_extremes",
     srcs = ["cell_extremes.cc"],
     hdrs = ["cell_extremes.h"],
+    # Always -O2: it runs per item orientation and per candidate, also in fastbuild tests.
+    copts = ["-O2"],
     visibility = GEOMETRY_USERS,
     deps = [
         "//third_party/eigen",

@@ -157,9 +157,11 @@ pb_cc_library(
     name = "pile_surface",
     srcs = ["pile_surface.cc"],
     hdrs = ["pile_surface.h"],
+    copts = ["-O2"],  # per candidate, also in fastbuild tests
     visibility = ["//packing/test:__pkg__"],
     deps = [
         "//geometry:cell_extremes",
+        "//geometry:check",
         "//geometry:heightmap",
         "//geometry:mesh",
         "//third_party/eigen",

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/cell_extremes.h"
+#include "geometry/check.h"
 
 namespace packbot::packing {
 namespace {
@@ -116,6 +117,67 @@ double PileSurface::DropClearance_m(const geometry::TriangleMesh& mesh,
       clearance = std::min(clearance, static_cast<double>(b) - static_cast<double>(pile));
     }
   }
+  return std::max(0.0, clearance);
+}
+
+PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& mesh,
+                                               const Eigen::Matrix3d& R,
+                                               const Eigen::Vector3d& origin) const {
+  Underside u;
+  u.mesh = &mesh;
+  u.R_rotated_mesh = R;
+  u.origin_rotated_m = origin;
+  const double r = resolution_m_;
+  std::vector<Eigen::Vector3d> vertices;
+  vertices.reserve(mesh.vertices_m.size());
+  Eigen::AlignedBox3d box;
+  for (const auto& v : mesh.vertices_m) {
+    vertices.push_back(R * v - Eigen::Vector3d(origin.x(), origin.y(), 0.0));
+    box.extend(vertices.back());
+  }
+  if (box.isEmpty()) return u;
+  if (box.min().x() < -1e-9 || box.min().y() < -1e-9) {
+    throw std::invalid_argument("PileSurface::UndersideOf: the origin must lie at or below the rotated mesh");
+  }
+  u.nx = std::max(1, static_cast<int>(std::ceil(box.max().x() / r - 1e-9)));
+  u.ny = std::max(1, static_cast<int>(std::ceil(box.max().y() / r - 1e-9)));
+  if (static_cast<double>(u.nx) * u.ny > 4e7) {
+    throw std::invalid_argument("PileSurface::UndersideOf: the item's underside needs " +
+                                std::to_string(u.nx) + " x " + std::to_string(u.ny) + " cells");
+  }
+  std::vector<float> top(static_cast<size_t>(u.nx) * u.ny, -kInf);
+  u.min_z.assign(top.size(), kInf);
+  geometry::RasterizeCellExtremes(vertices, mesh.faces, geometry::CellGrid{u.nx, u.ny, r}, top.data(),
+                                  u.min_z.data());
+  return u;
+}
+
+double PileSurface::DropClearance_m(const Underside& u, const Eigen::Isometry3d& T) const {
+  if ((T.linear() - u.R_rotated_mesh).cwiseAbs().maxCoeff() > 1e-9) {
+    throw std::invalid_argument("PileSurface::DropClearance_m: the pose's rotation is not the underside's");
+  }
+  PB_CHECK(u.mesh != nullptr);
+  const double r = resolution_m_;
+  const double fx = (u.origin_rotated_m.x() + T.translation().x()) / r;
+  const double fy = (u.origin_rotated_m.y() + T.translation().y()) / r;
+  const double ix = std::round(fx), iy = std::round(fy);
+  if (std::abs(fx - ix) > 1e-6 || std::abs(fy - iy) > 1e-6) return DropClearance_m(*u.mesh, T);
+  const int i0 = static_cast<int>(ix), j0 = static_cast<int>(iy);
+  const double dz = T.translation().z();
+  double clearance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < u.nx; ++i) {
+    const float* bottom = u.min_z.data() + static_cast<size_t>(i) * u.ny;
+    const int a = i0 + i;
+    const bool inside_x = a >= 0 && a < nx_;
+    for (int j = 0; j < u.ny; ++j) {
+      if (!std::isfinite(bottom[j])) continue;
+      const int b = j0 + j;
+      // Outside the floor: only the floor (z = 0) is under it.
+      const float pile = inside_x && b >= 0 && b < ny_ ? top_[static_cast<size_t>(a) * ny_ + b] : 0.0f;
+      clearance = std::min(clearance, bottom[j] + dz - static_cast<double>(pile));
+    }
+  }
+  if (!std::isfinite(clearance)) return 0.0;
   return std::max(0.0, clearance);
 }
 

@@ -39,6 +39,31 @@ class PileSurface {
   double DropClearance_m(const geometry::TriangleMesh& mesh,
                          const Eigen::Isometry3d& T_container_mesh) const;
 
+  /// An item's underside at one rotation on this surface's cells, for DropClearance_m at
+  /// many translations (the planner's candidates of one orientation): cell (i, j) is the
+  /// lowest point of the rotated mesh over [o_x + i r, o_x + (i + 1) r] x [o_y + j r, ...]
+  /// with o = `origin_rotated_m` (in the rotated frame).
+  struct Underside {
+    const geometry::TriangleMesh* mesh = nullptr;  // not owned; must outlive the Underside
+    Eigen::Matrix3d R_rotated_mesh = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d origin_rotated_m = Eigen::Vector3d::Zero();
+    int nx = 0;
+    int ny = 0;
+    std::vector<float> min_z;  // i-major, +inf where the item has no surface
+  };
+
+  /// The underside of `mesh` rotated by R_rotated_mesh, its grid starting at
+  /// `origin_rotated_m` (x, y at or below the rotated mesh's minimum; the planner passes its
+  /// heightmaps' origin, so that every candidate of the orientation lands on these cells).
+  Underside UndersideOf(const geometry::TriangleMesh& mesh, const Eigen::Matrix3d& R_rotated_mesh,
+                        const Eigen::Vector3d& origin_rotated_m) const;
+
+  /// DropClearance_m of the underside's mesh at T_container_mesh, whose rotation must be the
+  /// underside's (std::invalid_argument otherwise): a lookup of the precomputed cells when
+  /// T puts the grid origin on a cell corner here (within 1e-6 cells), else the mesh is
+  /// rasterised at T as DropClearance_m(mesh, T) does.
+  double DropClearance_m(const Underside& underside, const Eigen::Isometry3d& T_container_mesh) const;
+
   double resolution_m() const { return resolution_m_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }

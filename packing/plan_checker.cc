@@ -9,6 +9,28 @@
 #include "packing/pile_heightmaps.h"
 
 namespace packbot::packing {
+namespace {
+
+// Whether a at T_a and b at T_b interpenetrate deeper than `tolerance_m`: Collide says so and
+// no shift of a by the tolerance along one of the six axis directions separates them (a
+// separating shift bounds the penetration depth by the tolerance). Collide's depth is per
+// triangle pair and can read an edge that touches a face, or a contact crossed by a rounding
+// error, as millimetres deep; the shifts settle it.
+bool OverlapsDeeperThan(const geometry::CollisionMesh& a, const Eigen::Isometry3d& T_a,
+                        const geometry::CollisionMesh& b, const Eigen::Isometry3d& T_b,
+                        double tolerance_m) {
+  if (!geometry::Collide(a, T_a, b, T_b, tolerance_m)) return false;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      Eigen::Isometry3d shifted = T_a;
+      shifted.translation()[axis] += sign * tolerance_m;
+      if (!geometry::Collide(a, shifted, b, T_b)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 PlanCheckOptions CheckOptionsFor(const PlannerOptions& planner) {
   PlanCheckOptions o;
@@ -83,7 +105,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const std::vector<PackItem>& items,
     auto& cm = collision[item.mesh.get()];
     if (!cm) cm = std::make_shared<geometry::CollisionMesh>(*item.mesh);
     for (const Placed& other : placed) {
-      if (geometry::Collide(*cm, T, *other.mesh, other.T, options.tolerance_m)) {
+      if (OverlapsDeeperThan(*cm, T, *other.mesh, other.T, options.tolerance_m)) {
         violation(step, p.item, "overlaps " + other.item->instance_id + " by more than the tolerance");
       }
     }

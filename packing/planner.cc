@@ -255,24 +255,19 @@ struct Planner::Impl {
   }
 
   // Robot-feasibility and stability of one placement (ConstraintLevel::kAll); on success the
-  // grasp. Counts the first failed check. With `refine` and the pile's fine surface, *T_io is
-  // first lowered onto the pile by the clearance the fine surface measures, and every check
-  // is of the lowered pose.
+  // grasp. Counts the first failed check. Given a cache for the item's underside on the
+  // pile's fine surface, a candidate that passes the grasp, tool path and reach checks is
+  // lowered onto the pile by the clearance the fine surface measures (*T_io is changed) when
+  // its tool path and reach still hold there; the stability check is of the final pose.
   std::optional<std::optional<Eigen::Isometry3d>> Check(const Pile& pile, const PackItem& item,
                                                         const Product& product,
                                                         const ItemOrientation& orientation,
-                                                        Eigen::Isometry3d* T_io, bool refine,
+                                                        Eigen::Isometry3d* T_io,
+                                                        std::optional<PileSurface::Underside>* underside,
                                                         RejectionCounts* counts,
                                                         StageTimes* times) const {
     if (options.constraints == ConstraintLevel::kNonOverlap) return std::optional<Eigen::Isometry3d>();
     auto t0 = Clock::now();
-    if (refine && pile.surface) {
-      // Less a micrometre, so float rounding never turns the contact into an overlap.
-      const double drop = pile.surface->DropClearance_m(*item.mesh, *T_io) - 1e-6;
-      if (drop > 0.0) T_io->translation().z() -= drop;
-      times->refine_s += Seconds(t0);
-      t0 = Clock::now();
-    }
     const Eigen::Isometry3d& T = *T_io;
     std::vector<Eigen::Isometry3d> grasps;
     if (options.grasp_mode == GraspMode::kTopCentre) {
@@ -314,6 +309,27 @@ struct Planner::Impl {
       }
     } else {
       chosen = clear.front();
+    }
+    if (underside != nullptr && pile.surface) {
+      t0 = Clock::now();
+      if (!*underside) {
+        *underside = pile.surface->UndersideOf(*item.mesh, orientation.maps.R_oriented_mesh,
+                                               orientation.maps.bbox_min_m);
+      }
+      // Less a micrometre, so float rounding never turns the contact into an overlap.
+      const double drop = pile.surface->DropClearance_m(**underside, T) - 1e-6;
+      if (drop > 0.0) {
+        Eigen::Isometry3d lowered = T;
+        lowered.translation().z() -= drop;
+        const Eigen::Isometry3d T_gripper = lowered * *chosen;
+        if (GripperPathClear(pile.map, height, T_gripper, options.gripper, options.tool_clearance_m) &&
+            (!options.arm ||
+             robot::CheckTopDownPath(*options.arm, FlangeFromGripper(T_gripper, options.gripper), options.reach)
+                 .feasible)) {
+          *T_io = lowered;
+        }
+      }
+      times->refine_s += Seconds(t0);
     }
     t0 = Clock::now();
     const bool stable = pile.stability.CheckWith(item, T).stable;
@@ -401,7 +417,7 @@ struct Planner::Impl {
       return false;
     }
     Eigen::Isometry3d T = prior.T_container_item;  // kept where it was: not refined
-    const auto grasp = Check(*pile, item, product, posed.orientation, &T, false, counts, times);
+    const auto grasp = Check(*pile, item, product, posed.orientation, &T, nullptr, counts, times);
     if (!grasp) return false;
     ++counts->accepted;
     Commit(pile, item, posed.orientation, posed.x, posed.y, true, prior.T_container_item, *grasp);
@@ -526,6 +542,8 @@ struct Planner::Impl {
     // The least severe candidate the verifier rejected: (rank, pose, grasp, verdict).
     std::optional<std::tuple<int, Eigen::Isometry3d, std::optional<Eigen::Isometry3d>, PlacementVerdict>>
         least_bad;
+    // The item's underside on the fine pile surface, per orientation, made when first needed.
+    std::vector<std::optional<PileSurface::Underside>> undersides(orientations.size());
     // Candidate k at T (its checked pose: on its grid cell, perhaps lowered by Check).
     auto commit = [&](int k, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp,
                       const PlacementVerdict* verdict) {
@@ -541,7 +559,7 @@ struct Planner::Impl {
       const Candidate& c = candidates[order[k]];
       const ItemOrientation& o = orientations[c.orientation];
       Eigen::Isometry3d T = c.T_container_item;
-      const auto grasp = Check(*pile, item, product, o, &T, true, counts, times);
+      const auto grasp = Check(*pile, item, product, o, &T, &undersides[c.orientation], counts, times);
       if (!grasp) continue;
       if (physics) {
         if (verified >= options.verify_candidates || *physics_spent >= options.verify_item_budget) {

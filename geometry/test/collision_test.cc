@@ -324,6 +324,20 @@ TEST(CollideTest, SmallBoxSinkingARoundingErrorIntoABigOneDoesNotCollide) {
   EXPECT_TRUE(Collide(big, Eigen::Isometry3d::Identity(), small, T, 1e-6));
 }
 
+TEST(CollideTest, BoxOnASharpRimSunkByRoundingOnlyTouches) {
+  // A box lying on the knife-edge rim of a cup (outer wall up to the rim at r = 3 cm,
+  // inner wall sloping away from it), sunk 50 nm into it as float poses leave items: the
+  // only normal-compatible axis of an (edge, face) pair is sideways through the rim, so
+  // judged as a crossing it read millimetres deep. Touching within rounding is a contact.
+  const CollisionMesh cup(MakeLathe({{0.0, 0.0}, {0.03, 0.0}, {0.03, 0.05}, {0.027, 0.045}, {0.0, 0.045}}, 64));
+  const CollisionMesh box(MakeBox({0.1, 0.1, 0.02}));
+  for (double dx : {0.0, 0.011}) {
+    EXPECT_FALSE(Collide(box, At(dx, 0.0, 0.06 - 5e-8), cup, Eigen::Isometry3d::Identity(), 1e-6));
+    EXPECT_FALSE(Collide(cup, Eigen::Isometry3d::Identity(), box, At(dx, 0.0, 0.06 - 5e-8), 1e-6));
+    EXPECT_TRUE(Collide(box, At(dx, 0.0, 0.06 - 1e-3), cup, Eigen::Isometry3d::Identity(), 1e-6));
+  }
+}
+
 TEST(CollideTest, TiltedBoxRestingOnAnEdge) {
   // Box b rotated 45 degrees about y stands on its lower edge on box a's top face. The pose
   // is not exactly representable, so FCL sees a tiny gap or a tiny overlap; either way the

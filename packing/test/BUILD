@@ -131,3 +131,13 @@ pb_cc_test(
         "//packing:pile_surface",
     ],
 )
+
+pb_cc_test(
+    name = "plan_checker_test",
+    srcs = ["plan_checker_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//packing:pack_item",
+        "//packing:plan_checker",
+    ],
+)

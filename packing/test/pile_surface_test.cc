@@ -62,6 +62,38 @@ TEST(PileSurface, SphereOnSphereEndsCloseWithoutOverlap) {
   }
 }
 
+TEST(PileSurface, PrecomputedUndersideAgreesWithRasterisingAtThePose) {
+  PileSurface surface(kBox, 0.0005);
+  const geometry::TriangleMesh sphere = geometry::MakeSphere(0.03, 48, 24);
+  const geometry::TriangleMesh box = geometry::MakeBox({0.06, 0.05, 0.04});
+  surface.Add(sphere, At(0.1, 0.1, 0.03));
+  surface.Add(box, At(0.17, 0.1, 0.02));
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Eigen::AlignedBox3d rotated;
+  for (const auto& v : box.vertices_m) rotated.extend(R * v);
+  // The grid origin a little below the rotated box, on 2 mm cells of the rotated frame.
+  const Eigen::Vector3d origin(std::floor(rotated.min().x() / 0.002) * 0.002,
+                               std::floor(rotated.min().y() / 0.002) * 0.002, rotated.min().z());
+  const PileSurface::Underside u = surface.UndersideOf(box, R, origin);
+  int lookups = 0;
+  for (int x = 30; x < 120; x += 7) {
+    for (int y = 20; y < 90; y += 9) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = R;
+      // On the grid: the origin lands on a 2 mm cell corner of the container.
+      T.translation() = Eigen::Vector3d(x * 0.002 - origin.x(), y * 0.002 - origin.y(), 0.09);
+      EXPECT_NEAR(surface.DropClearance_m(u, T), surface.DropClearance_m(box, T), 1e-6) << x << "," << y;
+      ++lookups;
+      // Off the grid: the same answer, by rasterising at T.
+      T.translation().x() += 0.00031;
+      EXPECT_NEAR(surface.DropClearance_m(u, T), surface.DropClearance_m(box, T), 1e-9);
+    }
+  }
+  EXPECT_GT(lookups, 50);
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  EXPECT_THROW(surface.DropClearance_m(u, turned), std::invalid_argument);
+}
+
 TEST(PileSurface, CoarseMapsRaiseEveryCellTheyCover) {
   PileSurface surface(kBox, 0.0005);
   geometry::Heightmap coarse = geometry::MakeContainerHeightmap(0.3, 0.2, 0.002);
