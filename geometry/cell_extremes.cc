@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +15,19 @@ constexpr double kTouch_m = 1e-9;
 
 // A convex polygon of at most 3 + 4 corners (a triangle clipped by four half-planes).
 struct Polygon {
-  std::array<Eigen::Vector3d, 8> p;
+  std::array<Eigen::Vector3d, 16> p;  // 7 at most; room for rounding
   int n = 0;
 };
+
+// Rounds a height up (Up) or down to a float, so the maps stay bounds of the mesh.
+float Up(double z) {
+  const float f = static_cast<float>(z);
+  return static_cast<double>(f) < z ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+float Down(double z) {
+  const float f = static_cast<float>(z);
+  return static_cast<double>(f) > z ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
 
 // Keeps the part of `in` where sign * (coordinate `axis`) <= sign * bound (Sutherland-Hodgman).
 void Clip(const Polygon& in, int axis, double bound, double sign, Polygon* out) {
@@ -26,6 +37,7 @@ void Clip(const Polygon& in, int axis, double bound, double sign, Polygon* out) 
     const Eigen::Vector3d& b = in.p[(k + 1) % in.n];
     const double da = sign * (a[axis] - bound);
     const double db = sign * (b[axis] - bound);
+    if (out->n + 2 > static_cast<int>(out->p.size())) break;  // cannot happen for convex input
     if (da <= 0.0) out->p[out->n++] = a;
     if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
       const double t = da / (da - db);
@@ -76,8 +88,8 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
     // A triangle within one cell (or thinner than the touch distance) needs no clipping.
     if (i0 == i1 && j0 == j1 && x0 >= i0 * r && x1 <= (i0 + 1) * r && y0 >= j0 * r &&
         y1 <= (j0 + 1) * r) {
-      const float hi = static_cast<float>(std::max({a.z(), b.z(), c.z()}));
-      const float lo = static_cast<float>(std::min({a.z(), b.z(), c.z()}));
+      const float hi = Up(std::max({a.z(), b.z(), c.z()}));
+      const float lo = Down(std::min({a.z(), b.z(), c.z()}));
       top(i0, j0) = std::max(top(i0, j0), hi);
       bot(i0, j0) = std::min(bot(i0, j0), lo);
       continue;
@@ -111,8 +123,8 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
           hi = std::max(hi, cell.p[k].z());
           lo = std::min(lo, cell.p[k].z());
         }
-        top(i, j) = std::max(top(i, j), static_cast<float>(hi));
-        bot(i, j) = std::min(bot(i, j), static_cast<float>(lo));
+        top(i, j) = std::max(top(i, j), Up(hi));
+        bot(i, j) = std::min(bot(i, j), Down(lo));
       }
     }
   }

@@ -53,11 +53,13 @@ constexpr double kGeometryEpsilon_m = 1e-10;
 // Separating-axis candidates whose depth differs by less than this are tied; the earlier
 // (physically preferred) candidate wins.
 constexpr double kTieSlack_m = 1e-12;
-// Triangles that some axis separates within this distance touch (depth 0). Poses from
-// single-precision heightmaps leave touching items crossing by ~1e-8 m (a float's rounding of
-// 0.2 m); judged as crossings, an edge that touches a face gets a depth along the only
-// normal-compatible axis, sideways through the whole rim: a spray bottle lying on a cup's
-// rim read 5.7 mm deep.
+// Triangles that one of their two face normals separates within this distance touch (depth
+// 0). Poses from single-precision heightmaps leave touching items crossing by ~1e-8 m (a
+// float's rounding of 0.2 m); judged as crossings, an edge that touches a face gets a depth
+// along the only normal-compatible axis, sideways through the whole rim: a spray bottle lying
+// on a cup's rim read 5.7 mm deep. Only the face normals get this allowance: on the edge
+// axes a sliver of 1e-8 would let solids that overlap deeply, offset by rounding on two axes,
+// pass as touching.
 constexpr double kTouchRounding_m = 1e-7;
 // A direction u is compatible with a triangle's outward unit normal n when n . u >= -kCos.
 constexpr double kNormalCompatibilityCos = 1e-6;
@@ -170,7 +172,7 @@ PairPenetration ComputePairPenetration(const WorldTriangle& p, const WorldTriang
       best_compatible = {depth, u};
     }
   }
-  // Triangles that merely touch (some axis separates them within rounding) are a contact of
+  // Triangles that merely touch (some axis separates them, or a face normal within rounding) are a contact of
   // depth 0 unless they are coplanar and face the same way: then the two surfaces coincide
   // and the solids behind them overlap (two copies of an item at one pose), which only the
   // normal rule above sees. Without this, the rule misjudges an edge touching a face: a
@@ -178,7 +180,9 @@ PairPenetration ComputePairPenetration(const WorldTriangle& p, const WorldTriang
   // through the whole cone (n_p . (-z) < 0 rules out the true, vertical separation).
   const bool coincident_faces = p.n.dot(q.n) > 1.0 - 1e-9 &&
                                 std::abs(p.n.dot(q.v[0] - p.v[0])) <= kGeometryEpsilon_m;
-  if (best_any->depth_m <= kTouchRounding_m && !coincident_faces) {
+  const double normal_separation = std::min(separation(p.n), separation(-q.n));
+  if ((best_any->depth_m <= kGeometryEpsilon_m || normal_separation <= kTouchRounding_m) &&
+      !coincident_faces) {
     return {0.0, best_any->normal_a_to_b};
   }
   // No compatible direction happens for crossing faces whose normals point the same way;

@@ -11,7 +11,9 @@
 //   merely touch (coplanar faces, an edge on a face) as intersecting, and floating-point
 //   rounding decides whether an exact touch comes out as a 1e-16 m gap or a 1e-16 m overlap.
 //   Collide() therefore measures, for every triangle pair FCL reports, how far the pair
-//   penetrates and only counts pairs deeper than a tolerance (1 nm by default).
+//   penetrates and only counts pairs deeper than a tolerance (1 nm by default). A pair that
+//   one of its two face normals separates within 0.1 um is a touch whatever the tolerance:
+//   poses from single-precision heightmaps leave touching items crossing by ~1e-8 m.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

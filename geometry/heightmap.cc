@@ -15,9 +15,10 @@ namespace packbot::geometry {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-// Cells: a pose this close to the grid (0.2 um at 2 mm, far above a plan's float rounding)
-// is on it, so PlacePosedInto does not widen the item by a cell for rounding.
-constexpr double kOnGrid = 1e-4;
+// A pose this close to the grid (metres; above a plan's float rounding of 0.3 m, below the
+// collision checks' 0.1 um touch rule) is on it, so PlacePosedInto does not widen the item by
+// a cell for rounding.
+constexpr double kOnGrid_m = 2e-8;
 
 void RequireResolution(double r) {
   if (!std::isfinite(r) || !(r > 0.0)) {
@@ -338,6 +339,7 @@ void PlacePosedInto(Heightmap* container, const ItemHeightmaps& maps,
   const Eigen::Vector3d origin = maps.bbox_min_m + T_container_mesh.translation();
   const double x0 = origin.x() / r, y0 = origin.y() / r;
   const auto& top = maps.top;
+  const double kOnGrid = kOnGrid_m / r;  // in cells
   for (int i = 0; i < top.nx(); ++i) {
     const int c0 = static_cast<int>(std::floor(x0 + i + kOnGrid));
     const int c1 = static_cast<int>(std::ceil(x0 + i + 1 - kOnGrid)) - 1;

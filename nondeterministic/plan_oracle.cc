@@ -19,6 +19,10 @@ struct PlanConstraintOracle::Impl {
   std::vector<geometry::ItemHeightmaps> maps;       // at the placement's rotation
   std::vector<int> x, y;                            // map corner cell
   std::vector<double> z_bottom;
+  // How far below the 2 mm maps' Z (eq. 2.8 over the items placed before it in the plan) the
+  // planner set each item: it lowers candidates onto an exact finer map of the pile
+  // (PlannerOptions::contact_refine_resolution_m), by up to a cell times the slopes.
+  std::vector<double> lowered;
   std::unique_ptr<packing::PileStability> pile;     // every placement, in plan order
 
   geometry::Heightmap MapOf(const std::vector<int>& present) const {
@@ -45,6 +49,8 @@ PlanConstraintOracle::PlanConstraintOracle(const packing::Plan& plan,
   std::map<const geometry::TriangleMesh*, std::unique_ptr<geometry::ItemHeightmapper>> mappers;
   const bool all = options.constraints == packing::ConstraintLevel::kAll;
   if (all) impl_->pile = std::make_unique<packing::PileStability>(impl_->size, options.stability);
+  geometry::Heightmap before =
+      geometry::MakeContainerHeightmap(impl_->size.x(), impl_->size.y(), hopt.resolution_m);
   for (const auto& p : plan.placements) {
     auto it = by_id.find(p.item);
     if (it == by_id.end()) throw std::invalid_argument("plan places unknown item '" + p.item + "'");
@@ -61,6 +67,12 @@ PlanConstraintOracle::PlanConstraintOracle(const packing::Plan& plan,
     impl_->x.push_back(static_cast<int>(std::lround(corner.x() / hopt.resolution_m)));
     impl_->y.push_back(static_cast<int>(std::lround(corner.y() / hopt.resolution_m)));
     impl_->z_bottom.push_back(corner.z());
+    const int cx = std::clamp(impl_->x.back(), 0, std::max(0, before.nx() - maps.bottom.nx()));
+    const int cy = std::clamp(impl_->y.back(), 0, std::max(0, before.ny() - maps.bottom.ny()));
+    const bool fits = maps.bottom.nx() <= before.nx() && maps.bottom.ny() <= before.ny();
+    const double z_maps = fits ? std::max(0.0f, geometry::LowestZ(before, maps.bottom, cx, cy)) : 0.0;
+    impl_->lowered.push_back(std::clamp(z_maps - corner.z(), 0.0, 0.01));
+    geometry::PlacePosedInto(&before, maps, p.T_container_item);
     if (all) impl_->pile->Add(item, p.T_container_item);
   }
 }
@@ -74,10 +86,11 @@ bool PlanConstraintOracle::ManipulationFeasible(int item, const std::vector<int>
   const geometry::Heightmap map = m.MapOf(present);
   const auto& maps = m.maps.at(item);
   // The item comes down vertically to its planned height: nothing present may stop it higher
-  // (1 mm tolerance: poses read back from a file, rasterisation of off-grid items).
+  // (1 mm tolerance: poses read back from a file, rasterisation of off-grid items; plus what
+  // the planner lowered it below the maps' Z in its own plan).
   const int x = std::clamp(m.x[item], 0, std::max(0, map.nx() - maps.bottom.nx()));
   const int y = std::clamp(m.y[item], 0, std::max(0, map.ny() - maps.bottom.ny()));
-  if (geometry::LowestZ(map, maps.bottom, x, y) > m.z_bottom[item] + 0.001) return false;
+  if (geometry::LowestZ(map, maps.bottom, x, y) > m.z_bottom[item] + 0.001 + m.lowered[item]) return false;
   if (m.options.constraints == packing::ConstraintLevel::kNonOverlap || !m.G[item]) return true;
   return packing::GripperPathClear(map, m.size.z(), m.T[item] * *m.G[item], m.options.gripper,
                                    m.options.tool_clearance_m - 0.001);

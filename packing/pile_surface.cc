@@ -103,8 +103,13 @@ void PileSurface::Add(const geometry::Heightmap& map) {
 
 double PileSurface::DropClearance_m(const geometry::TriangleMesh& mesh,
                                     const Eigen::Isometry3d& T) const {
+  return std::max(0.0, SignedClearance_m(mesh, T));
+}
+
+double PileSurface::SignedClearance_m(const geometry::TriangleMesh& mesh,
+                                      const Eigen::Isometry3d& T) const {
   const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
-  double clearance = std::max(0.0, w.min_z);  // the floor, under every part of the item
+  double clearance = w.min_z;  // the floor, under every part of the item
   if (w.nx == 0 || w.ny == 0) return clearance;
   std::vector<float> top(static_cast<size_t>(w.nx) * w.ny, -kInf), bottom(top.size(), kInf);
   geometry::RasterizeCellExtremes(w.vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, resolution_m_},
@@ -117,7 +122,7 @@ double PileSurface::DropClearance_m(const geometry::TriangleMesh& mesh,
       clearance = std::min(clearance, static_cast<double>(b) - static_cast<double>(pile));
     }
   }
-  return std::max(0.0, clearance);
+  return clearance;
 }
 
 PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& mesh,

@@ -23,7 +23,10 @@ class PileSurface {
   /// An empty container of `inner_size_m` (the floor at z = 0) on cells of `resolution_m`.
   /// Throws std::invalid_argument for a size or resolution that is not finite and positive,
   /// or a grid of more than `max_cells` cells.
-  PileSurface(const Eigen::Vector3d& inner_size_m, double resolution_m, long max_cells = 4'000'000);
+  PileSurface(const Eigen::Vector3d& inner_size_m, double resolution_m, long max_cells = kMaxCells);
+
+  /// 16 million cells (64 MB): a 2 m x 2 m floor at 0.5 mm.
+  static constexpr long kMaxCells = 16'000'000;
 
   /// Raises the surface to `mesh` at `T_container_mesh` (parts outside the floor are left
   /// out).
@@ -38,6 +41,11 @@ class PileSurface {
   /// overlaps). Parts outside the floor count against the floor only.
   double DropClearance_m(const geometry::TriangleMesh& mesh,
                          const Eigen::Isometry3d& T_container_mesh) const;
+
+  /// DropClearance_m without the clamp at 0: negative by how deep the mesh at T reaches into
+  /// the surface or below the floor (measured cell by cell).
+  double SignedClearance_m(const geometry::TriangleMesh& mesh,
+                           const Eigen::Isometry3d& T_container_mesh) const;
 
   /// An item's underside at one rotation on this surface's cells, for DropClearance_m at
   /// many translations (the planner's candidates of one orientation): cell (i, j) is the

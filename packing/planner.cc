@@ -93,6 +93,14 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
     fail("contact_refine_resolution_m must be >= 0 and at most the heightmap resolution (" +
          std::to_string(o.orientations.resolution_m) + " m)");
   }
+  if (o.contact_refine_resolution_m > 0.0) {
+    // Candidates' maps start on heightmap cell corners; they must be fine cell corners too.
+    const double ratio = o.orientations.resolution_m / o.contact_refine_resolution_m;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6) {
+      fail("contact_refine_resolution_m must divide the heightmap resolution (" +
+           std::to_string(o.orientations.resolution_m) + " m) a whole number of times");
+    }
+  }
   if (!(o.min_item_clearance_m >= 0.0) || !std::isfinite(o.min_item_clearance_m)) {
     fail("min_item_clearance_m must be finite and >= 0");
   }
@@ -410,9 +418,16 @@ struct Planner::Impl {
       return false;
     }
     // The item must come down vertically to exactly this height: not blocked above it, and
-    // resting (not floating) there.
+    // resting (not floating) there. The planner may have lowered it below the 2 mm maps' Z
+    // onto its fine surface (Check); then the fine surface must show it resting.
     const float z = geometry::LowestZ(pile->map, maps.bottom, posed.x, posed.y);
-    if (std::abs(std::max(0.0f, z) - posed.z_bottom) > 1e-5) {
+    const double z_maps = std::max(0.0f, z);
+    bool resting = std::abs(z_maps - posed.z_bottom) <= 1e-5;
+    if (!resting && pile->surface && posed.z_bottom < z_maps) {
+      const double clearance = pile->surface->SignedClearance_m(*item.mesh, prior.T_container_item);
+      resting = clearance >= -1e-6 && clearance <= 1e-5;
+    }
+    if (!resting) {
       ++counts->collision;
       return false;
     }
@@ -897,6 +912,16 @@ Planner::Planner(const ContainerSpec& container, const PlannerOptions& options)
     throw std::invalid_argument("container '" + container.id + "' needs a positive inner size");
   }
   ValidatePlannerOptions(options);
+  if (options.constraints == ConstraintLevel::kAll && options.contact_refine_resolution_m > 0.0) {
+    const double r = options.contact_refine_resolution_m;
+    const double cells = std::ceil(container.inner_size_m.x() / r) * std::ceil(container.inner_size_m.y() / r);
+    if (cells > static_cast<double>(PileSurface::kMaxCells)) {
+      throw std::invalid_argument("container '" + container.id + "': its floor on cells of contact_refine_resolution_m = " +
+                                  std::to_string(r) + " m needs " + std::to_string(static_cast<long long>(cells)) +
+                                  " cells, more than " + std::to_string(PileSurface::kMaxCells) +
+                                  "; use a coarser contact_refine_resolution_m (or 0 to turn the refinement off)");
+    }
+  }
   impl_->container = container;
   impl_->options = options;
   impl_->options.reach.container_inner_size_m = container.inner_size_m;

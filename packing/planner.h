@@ -149,9 +149,11 @@ struct PlannerOptions {
   /// wall slides along it, but one lowered flush against a neighbour that cannot give way
   /// (pinned by a wall or other items) scrapes it and trips the guarded move. 0: off.
   double min_item_clearance_m = 0.0;
-  /// With ConstraintLevel::kAll: each checked candidate is first lowered onto the pile by
-  /// the clearance an exact map of the pile on cells of this size measures (pile_surface.h),
-  /// and every check is of the lowered pose. The 2 mm maps put an item over a slope up to a
+  /// With ConstraintLevel::kAll: a checked candidate that passes the grasp, tool path and
+  /// reach checks is lowered onto the pile by the clearance an exact map of the pile on cells
+  /// of this size measures (pile_surface.h), when its tool path and reach still hold there;
+  /// the stability check, the physics check and the plan have the lowered pose (ranking and
+  /// the clearance and support filters see the maps' pose). Must divide the heightmap cell. The 2 mm maps put an item over a slope up to a
   /// cell times the slopes too high (a can on a can floats millimetres up, where a stability
   /// check with contacts within a small gap finds no contact). 0: off. At most the
   /// heightmap resolution.

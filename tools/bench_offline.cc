@@ -177,13 +177,15 @@ void PrintStages(const char* label, const Row& row) {
     s.grasps_s += o.stages.grasps_s;
     s.reach_s += o.stages.reach_s;
     s.stability_s += o.stages.stability_s;
+    s.refine_s += o.stages.refine_s;
     total += o.time_s;
   }
   if (total <= 0) return;
   auto pct = [&](double v) { return 100.0 * v / total; };
-  std::printf("  %-28s orientations %4.1f%%  candidates %4.1f%%  scoring %4.1f%%  grasps+tool %4.1f%%  IK %4.1f%%  stability %4.1f%%\n",
+  std::printf("  %-28s orientations %4.1f%%  candidates %4.1f%%  scoring %4.1f%%  grasps+tool %4.1f%%  IK %4.1f%%  "
+              "refine %4.1f%%  stability %4.1f%%\n",
               label, pct(s.orientations_s), pct(s.candidates_s), pct(s.scoring_s), pct(s.grasps_s),
-              pct(s.reach_s), pct(s.stability_s));
+              pct(s.reach_s), pct(s.refine_s), pct(s.stability_s));
 }
 
 int Run(int argc, char** argv) {

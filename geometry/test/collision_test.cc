@@ -325,17 +325,25 @@ TEST(CollideTest, SmallBoxSinkingARoundingErrorIntoABigOneDoesNotCollide) {
 }
 
 TEST(CollideTest, BoxOnASharpRimSunkByRoundingOnlyTouches) {
-  // A box lying on the knife-edge rim of a cup (outer wall up to the rim at r = 3 cm,
-  // inner wall sloping away from it), sunk 50 nm into it as float poses leave items: the
+  // A box lying on the knife-edge rim of a flared cup (outer wall widening up to the rim
+  // at r = 3 cm, its normal pointing down; inner wall sloping away from the rim), sunk 50 nm into it as float poses leave items: the
   // only normal-compatible axis of an (edge, face) pair is sideways through the rim, so
   // judged as a crossing it read millimetres deep. Touching within rounding is a contact.
-  const CollisionMesh cup(MakeLathe({{0.0, 0.0}, {0.03, 0.0}, {0.03, 0.05}, {0.027, 0.045}, {0.0, 0.045}}, 64));
+  const CollisionMesh cup(MakeLathe({{0.0, 0.0}, {0.025, 0.0}, {0.03, 0.05}, {0.027, 0.045}, {0.0, 0.045}}, 64));
   const CollisionMesh box(MakeBox({0.1, 0.1, 0.02}));
   for (double dx : {0.0, 0.011}) {
     EXPECT_FALSE(Collide(box, At(dx, 0.0, 0.06 - 5e-8), cup, Eigen::Isometry3d::Identity(), 1e-6));
     EXPECT_FALSE(Collide(cup, Eigen::Isometry3d::Identity(), box, At(dx, 0.0, 0.06 - 5e-8), 1e-6));
     EXPECT_TRUE(Collide(box, At(dx, 0.0, 0.06 - 1e-3), cup, Eigen::Isometry3d::Identity(), 1e-6));
   }
+}
+
+TEST(CollideTest, DeepOverlapOffsetByRoundingOnTwoAxesStillCollides) {
+  // Two unit boxes 5 mm into each other along x, offset by 50 nm in y and z: every crossing
+  // pair lies within 50 nm of a face boundary on an edge axis, but no face normal separates
+  // it, so it is an overlap, not a touch.
+  EXPECT_TRUE(Collide(UnitBox(), Eigen::Isometry3d::Identity(), UnitBox(), At(0.995, 5e-8, 5e-8)));
+  EXPECT_TRUE(Collide(UnitBox(), At(0.995, 5e-8, 5e-8), UnitBox(), Eigen::Isometry3d::Identity()));
 }
 
 TEST(CollideTest, TiltedBoxRestingOnAnEdge) {

@@ -20,6 +20,9 @@ DeviationReport CheckDeviation(const geometry::Heightmap& sensed, const geometry
   const double r = sensed.resolution_m();
   geometry::HeightmapOptions hopt;
   hopt.resolution_m = r;
+  // Point samples, like the sensed map's per-cell medians (exact cell extremes would count
+  // every cell the item's outline grazes against a noisy median).
+  hopt.sampling = geometry::HeightmapSampling::kCentreAndCorners;
   const geometry::ItemHeightmaps maps = geometry::ComputeItemHeightmaps(mesh, T.linear(), hopt);
   // The maps' origin in the container frame: the rotated mesh's box corner, translated.
   const Eigen::Vector3d origin = T.translation() + maps.bbox_min_m;

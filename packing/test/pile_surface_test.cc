@@ -84,9 +84,11 @@ TEST(PileSurface, PrecomputedUndersideAgreesWithRasterisingAtThePose) {
       T.translation() = Eigen::Vector3d(x * 0.002 - origin.x(), y * 0.002 - origin.y(), 0.09);
       EXPECT_NEAR(surface.DropClearance_m(u, T), surface.DropClearance_m(box, T), 1e-6) << x << "," << y;
       ++lookups;
-      // Off the grid: the same answer, by rasterising at T.
+      // Off the grid, it rasterises at T: no overlap after the drop there either.
       T.translation().x() += 0.00031;
-      EXPECT_NEAR(surface.DropClearance_m(u, T), surface.DropClearance_m(box, T), 1e-9);
+      const double off = surface.DropClearance_m(u, T);
+      T.translation().z() -= off;
+      EXPECT_NEAR(surface.SignedClearance_m(box, T), 0.0, 1e-7);
     }
   }
   EXPECT_GT(lookups, 50);

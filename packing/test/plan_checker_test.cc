@@ -56,7 +56,7 @@ TEST(CheckPlan, ItemLyingOnASharpRimOnlyTouchesIt) {
   // upwards separates them, so it is not an overlap beyond the tolerance.
   const std::vector<PackItem> items = {
       MakePackItem("first",
-                   geometry::MakeLathe({{0.0, 0.0}, {0.03, 0.0}, {0.03, 0.05}, {0.027, 0.045}, {0.0, 0.045}}, 64),
+                   geometry::MakeLathe({{0.0, 0.0}, {0.025, 0.0}, {0.03, 0.05}, {0.027, 0.045}, {0.0, 0.045}}, 64),
                    0.1),
       MakePackItem("second", geometry::MakeBox({0.1, 0.1, 0.02}), 0.2)};
   const Eigen::Isometry3d T_cup = At(0.1, 0.1, 0.0);
