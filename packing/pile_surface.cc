@@ -14,22 +14,23 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// The mesh's vertices in the container frame and the window of cells its footprint covers,
-// clipped to the grid (empty when it misses the grid).
+// The window of cells the mesh's footprint covers, clipped to the grid (empty when it
+// misses the grid), with the mesh's highest and lowest point over each of its cells.
 struct Window {
   int i0 = 0, j0 = 0, nx = 0, ny = 0;
-  std::vector<Eigen::Vector3d> vertices;  // relative to the window's corner in x and y
-  double min_z = 0.0;
+  double min_z = 0.0;  // the mesh's lowest point, container frame
+  std::vector<float> top, bottom;  // i-major over the window
 };
 
 Window WindowOf(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, double r, int nx,
                 int ny) {
   Window w;
   Eigen::AlignedBox3d box;
-  w.vertices.reserve(mesh.vertices_m.size());
+  std::vector<Eigen::Vector3d> vertices;  // container frame, then relative to the window
+  vertices.reserve(mesh.vertices_m.size());
   for (const auto& v : mesh.vertices_m) {
-    w.vertices.push_back(T * v);
-    box.extend(w.vertices.back());
+    vertices.push_back(T * v);
+    box.extend(vertices.back());
   }
   if (box.isEmpty()) return w;
   w.min_z = box.min().z();
@@ -39,8 +40,13 @@ Window WindowOf(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, 
   const int j1 = std::clamp(static_cast<int>(std::ceil(box.max().y() / r)), 0, ny);
   w.nx = std::max(0, i1 - w.i0);
   w.ny = std::max(0, j1 - w.j0);
+  if (w.nx == 0 || w.ny == 0) return w;
   const Eigen::Vector3d shift(w.i0 * r, w.j0 * r, 0.0);
-  for (auto& v : w.vertices) v -= shift;
+  for (auto& v : vertices) v -= shift;
+  w.top.assign(static_cast<size_t>(w.nx) * w.ny, -kInf);
+  w.bottom.assign(w.top.size(), kInf);
+  geometry::RasterizeCellExtremes(vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, r}, w.top.data(),
+                                  w.bottom.data());
   return w;
 }
 
@@ -69,14 +75,10 @@ PileSurface::PileSurface(const Eigen::Vector3d& size, double r, long max_cells)
 
 void PileSurface::Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) {
   const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
-  if (w.nx == 0 || w.ny == 0) return;
-  std::vector<float> top(static_cast<size_t>(w.nx) * w.ny, -kInf), bottom(top.size(), kInf);
-  geometry::RasterizeCellExtremes(w.vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, resolution_m_},
-                                  top.data(), bottom.data());
   for (int i = 0; i < w.nx; ++i) {
     for (int j = 0; j < w.ny; ++j) {
       float& cell = top_[static_cast<size_t>(w.i0 + i) * ny_ + (w.j0 + j)];
-      cell = std::max(cell, top[static_cast<size_t>(i) * w.ny + j]);
+      cell = std::max(cell, w.top[static_cast<size_t>(i) * w.ny + j]);
     }
   }
 }
@@ -111,12 +113,9 @@ double PileSurface::SignedClearance_m(const geometry::TriangleMesh& mesh,
   const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
   double clearance = w.min_z;  // the floor, under every part of the item
   if (w.nx == 0 || w.ny == 0) return clearance;
-  std::vector<float> top(static_cast<size_t>(w.nx) * w.ny, -kInf), bottom(top.size(), kInf);
-  geometry::RasterizeCellExtremes(w.vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, resolution_m_},
-                                  top.data(), bottom.data());
   for (int i = 0; i < w.nx; ++i) {
     for (int j = 0; j < w.ny; ++j) {
-      const float b = bottom[static_cast<size_t>(i) * w.ny + j];
+      const float b = w.bottom[static_cast<size_t>(i) * w.ny + j];
       if (!std::isfinite(b)) continue;
       const float pile = top_[static_cast<size_t>(w.i0 + i) * ny_ + (w.j0 + j)];
       clearance = std::min(clearance, static_cast<double>(b) - static_cast<double>(pile));

@@ -289,9 +289,17 @@ struct Planner::Impl {
       return std::nullopt;
     }
     const double height = container.inner_size_m.z();
+    auto path_clear = [&](const Eigen::Isometry3d& T_container_gripper) {
+      return GripperPathClear(pile.map, height, T_container_gripper, options.gripper, options.tool_clearance_m);
+    };
+    auto reachable = [&](const Eigen::Isometry3d& T_container_gripper) {
+      return robot::CheckTopDownPath(*options.arm, FlangeFromGripper(T_container_gripper, options.gripper),
+                                     options.reach)
+          .feasible;
+    };
     std::vector<Eigen::Isometry3d> clear;
     for (const auto& G : grasps) {
-      if (GripperPathClear(pile.map, height, T * G, options.gripper, options.tool_clearance_m)) {
+      if (path_clear(T * G)) {
         clear.push_back(G);
       }
     }
@@ -304,8 +312,7 @@ struct Planner::Impl {
     if (options.arm) {
       t0 = Clock::now();
       for (const auto& G : clear) {
-        if (robot::CheckTopDownPath(*options.arm, FlangeFromGripper(T * G, options.gripper), options.reach)
-                .feasible) {
+        if (reachable(T * G)) {
           chosen = G;
           break;
         }
@@ -330,10 +337,7 @@ struct Planner::Impl {
         Eigen::Isometry3d lowered = T;
         lowered.translation().z() -= drop;
         const Eigen::Isometry3d T_gripper = lowered * *chosen;
-        if (GripperPathClear(pile.map, height, T_gripper, options.gripper, options.tool_clearance_m) &&
-            (!options.arm ||
-             robot::CheckTopDownPath(*options.arm, FlangeFromGripper(T_gripper, options.gripper), options.reach)
-                 .feasible)) {
+        if (path_clear(T_gripper) && (!options.arm || reachable(T_gripper))) {
           *T_io = lowered;
         }
       }
