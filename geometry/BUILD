@@ -53,6 +53,14 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "gltf_structure",
+    srcs = ["gltf_structure.cc"],
+    hdrs = ["gltf_structure.h"],
+    visibility = ["//geometry:__subpackages__"],
+    deps = ["//third_party/nlohmann_json"],
+)
+
+pb_cc_library(
     name = "mesh_io",
     srcs = ["mesh_io.cc"],
     hdrs = ["mesh_io.h"],
@@ -60,6 +68,7 @@ pb_cc_library(
     deps = [
         ":atomic_file",
         ":check",
+        ":gltf_structure",
         ":length_unit",
         ":mesh",
         "//third_party/assimp",

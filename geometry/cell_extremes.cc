@@ -99,13 +99,18 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
     tri.p[1] = b;
     tri.p[2] = c;
     tri.n = 3;
-    Polygon column, tmp, cell;
+    Polygon column, tmp;
     for (int i = i0; i <= i1; ++i) {
-      // The strip x in [i r, (i + 1) r], less the touch distance.
-      Clip(tri, 0, i * r + kTouch_m, -1.0, &tmp);
-      if (tmp.n == 0) continue;
-      Clip(tmp, 0, (i + 1) * r - kTouch_m, 1.0, &column);
-      if (column.n == 0) continue;
+      // The strip x in [i r, (i + 1) r], less the touch distance (the whole triangle when
+      // it lies inside).
+      if (x0 >= i * r + kTouch_m && x1 <= (i + 1) * r - kTouch_m) {
+        column = tri;
+      } else {
+        Clip(tri, 0, i * r + kTouch_m, -1.0, &tmp);
+        if (tmp.n == 0) continue;
+        Clip(tmp, 0, (i + 1) * r - kTouch_m, 1.0, &column);
+        if (column.n == 0) continue;
+      }
       double cy0 = column.p[0].y(), cy1 = cy0;
       for (int k = 1; k < column.n; ++k) {
         cy0 = std::min(cy0, column.p[k].y());
@@ -114,15 +119,24 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
       const int ja = std::max(j0, static_cast<int>(std::floor((cy0 + kTouch_m) / r)));
       const int jb = std::min(j1, static_cast<int>(std::floor((cy1 - kTouch_m) / r)));
       for (int j = ja; j <= jb; ++j) {
-        Clip(column, 1, j * r + kTouch_m, -1.0, &tmp);
-        if (tmp.n == 0) continue;
-        Clip(tmp, 1, (j + 1) * r - kTouch_m, 1.0, &cell);
-        if (cell.n == 0) continue;
-        double hi = cell.p[0].z(), lo = hi;
-        for (int k = 1; k < cell.n; ++k) {
-          hi = std::max(hi, cell.p[k].z());
-          lo = std::min(lo, cell.p[k].z());
+        // The column (convex) within y in [lo, hi]: its vertices there and its edges'
+        // crossings of the two lines hold the extremes of z (linear on the triangle). The
+        // same points a clip to the cell would make, without building the polygon.
+        const double lo_y = j * r + kTouch_m, hi_y = (j + 1) * r - kTouch_m;
+        double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < column.n; ++k) {
+          const Eigen::Vector3d& p = column.p[k];
+          const Eigen::Vector3d& q = column.p[k + 1 < column.n ? k + 1 : 0];
+          if (p.y() >= lo_y && p.y() <= hi_y) hi = std::max(hi, p.z()), lo = std::min(lo, p.z());
+          for (const double line : {lo_y, hi_y}) {
+            const double dp = p.y() - line, dq = q.y() - line;
+            if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) {
+              const double z = p.z() + dp / (dp - dq) * (q.z() - p.z());
+              hi = std::max(hi, z), lo = std::min(lo, z);
+            }
+          }
         }
+        if (!(hi >= lo)) continue;  // the column misses the cell
         top(i, j) = std::max(top(i, j), Up(hi));
         bot(i, j) = std::min(bot(i, j), Down(lo));
       }

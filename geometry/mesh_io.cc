@@ -30,6 +30,7 @@
 
 #include "geometry/atomic_file.h"
 #include "geometry/check.h"
+#include "geometry/gltf_structure.h"
 #include "geometry/length_unit.h"
 
 // How the Debian build of assimp 5.2.5 treats bad input, and what this file does about it:
@@ -50,6 +51,8 @@
 //    skipped, renumbering every later vertex; an out-of-range index is an error, but in the
 //    second or a later object it leaks the meshes built so far. -> CheckObjStructure.
 //  - glTF: a non-base64 byte in an embedded buffer leaks the decoded data (not guarded).
+//    Buffers, buffer views and accessors are allocated as declared before they are read (a
+//    44-byte buffer declaring 4e9 bytes). -> GltfStructureProblem (gltf_structure.h).
 //  - Binary STL and glTF readers reject short files cleanly. A text file cut at a line
 //    boundary can still load, as an open mesh that ValidateMesh reports.
 
@@ -695,7 +698,7 @@ std::string StlDiagnosis(std::string_view head, std::uintmax_t size) {
 // all of it if shorter) and has `size` bytes.
 // A binary glTF's header and chunk lengths must fit in the file: assimp allocates what they
 // declare before reading (a damaged 876-byte GLB from fuzzing asked for 4 GB).
-void CheckGlbStructure(std::string_view bytes, const std::string& source) {
+void CheckGlbStructure(std::string_view bytes, const std::string& directory, const std::string& source) {
   auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
@@ -714,28 +717,47 @@ void CheckGlbStructure(std::string_view bytes, const std::string& source) {
     }
     return;
   }
+  std::optional<std::string_view> json;
+  GltfDataSources sources;
+  sources.directory = directory;
   for (std::size_t at = 12; at + 8 <= length;) {
     const std::uint32_t chunk = u32(at);
     if (chunk > length - at - 8) {
       Fail(source, "GLB chunk at byte " + std::to_string(at) + " declares " + std::to_string(chunk) +
                        " bytes, more than the " + std::to_string(length - at - 8) + " left" + damaged);
     }
+    const std::uint32_t type = u32(at + 4);
+    if (type == 0x4E4F534Au && !json) json = bytes.substr(at + 8, chunk);                     // "JSON"
+    if (type == 0x004E4942u && !sources.bin_chunk_bytes) sources.bin_chunk_bytes = chunk;  // "BIN"
     at += 8 + static_cast<std::size_t>(chunk);
+  }
+  if (json) {
+    if (const auto problem = GltfStructureProblem(*json, sources)) Fail(source, *problem);
   }
 }
 
+// A text glTF: what its JSON declares must fit in the data it has (gltf_structure.h).
+void CheckGltfStructure(std::string_view bytes, const std::string& directory, const std::string& source) {
+  GltfDataSources sources;
+  sources.directory = directory;
+  if (const auto problem = GltfStructureProblem(bytes, sources)) Fail(source, *problem);
+}
+
 bool NeedsStructureCheck(std::string_view format, std::string_view head, std::uintmax_t size) {
-  if (format == "obj" || format == "ply" || format == "off" || format == "glb") return true;
+  if (format == "obj" || format == "ply" || format == "off" || format == "glb" || format == "gltf") return true;
   // A binary STL needs no check; for any other STL, IsAsciiStl decides on the whole text.
   return format == "stl" && !IsBinaryStlSize(head, size);
 }
 
 // Format checks that must run before assimp sees `bytes` (see the top of this file).
-void CheckStructure(std::string_view format, std::string_view bytes, const std::string& source) {
+// `directory`: where a glTF's external buffers are (empty for a memory buffer).
+void CheckStructure(std::string_view format, std::string_view bytes, const std::string& directory,
+                    const std::string& source) {
   if (format == "obj") CheckObjStructure(bytes, source);
   if (format == "ply") CheckPlyStructure(bytes, source);
   if (format == "off") CheckOffStructure(bytes, source);
-  if (format == "glb") CheckGlbStructure(bytes, source);
+  if (format == "glb") CheckGlbStructure(bytes, directory, source);
+  if (format == "gltf") CheckGltfStructure(bytes, directory, source);
   if (format == "stl" && IsAsciiStl(bytes)) CheckAsciiStlStructure(bytes, source);
 }
 
@@ -1025,7 +1047,8 @@ TriangleMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
   if (NeedsStructureCheck(format, head, size)) {
     file.clear();
     file.seekg(0);
-    CheckStructure(format, ReadWholeFile(file), source);
+    const fs::path directory = fs::path(path).parent_path();
+    CheckStructure(format, ReadWholeFile(file), directory.empty() ? "." : directory.string(), source);
   }
   file.close();
 
@@ -1048,7 +1071,7 @@ TriangleMesh LoadMeshFromMemory(const std::string& bytes, const std::string& for
     Fail(source, "unsupported format hint '" + format_hint + "'; supported are " + SupportedList());
   }
   if (bytes.empty()) Fail(source, "the buffer is empty (0 bytes)");
-  CheckStructure(format, bytes, source);
+  CheckStructure(format, bytes, "", source);
 
   Assimp::Importer importer;
   ConfigureImporter(importer);

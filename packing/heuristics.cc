@@ -169,62 +169,78 @@ std::vector<double> ScoreCandidates(Heuristic heuristic, const geometry::Heightm
 
 namespace {
 
-// Gap (m) from each cell of the window [-R, n + R) around an orientation's footprint to the
-// nearest footprint cell (between cell edges); -1 inside the footprint, +inf beyond R.
-struct GapMap {
-  int R = 0, nx = 0, ny = 0;
-  std::vector<double> gap_m;
-  double at(int i, int j) const { return gap_m[static_cast<size_t>(i + R) * ny + (j + R)]; }
+// The cells around an orientation's footprint within R cells of it, nearest first: offset
+// (di, dj) from the footprint's corner cell and the gap (m) to the nearest footprint cell,
+// measured between cell edges (an edge-adjacent cell has gap 0). Cells inside the footprint
+// are not listed (the pile under an item is below it by eq. 2.8).
+struct GapRing {
+  struct Cell {
+    int di = 0, dj = 0;
+    double gap_m = 0.0;
+  };
+  std::vector<Cell> cells;  // ascending gap, ties in (di, dj) order
 };
 
-GapMap MakeGapMap(const ItemOrientation& orientation, double resolution_m, int R) {
+GapRing MakeGapRing(const ItemOrientation& orientation, double resolution_m, int R) {
   const auto& top = orientation.maps.top;
   const auto& bottom = orientation.maps.bottom;
-  auto in_footprint = [&](int i, int j) {
-    return i >= 0 && j >= 0 && i < top.nx() && j < top.ny() &&
-           (top(i, j) != 0.0f || std::isfinite(bottom(i, j)));
-  };
-  GapMap g;
-  g.R = R;
-  g.nx = top.nx() + 2 * R;
-  g.ny = top.ny() + 2 * R;
-  g.gap_m.assign(static_cast<size_t>(g.nx) * g.ny, std::numeric_limits<double>::infinity());
-  for (int i = -R; i < top.nx() + R; ++i) {
-    for (int j = -R; j < top.ny() + R; ++j) {
-      double& out = g.gap_m[static_cast<size_t>(i + R) * g.ny + (j + R)];
-      if (in_footprint(i, j)) {
-        out = -1.0;
-        continue;
-      }
-      double best2 = std::numeric_limits<double>::infinity();
-      for (int di = -R; di <= R; ++di) {
-        for (int dj = -R; dj <= R; ++dj) {
-          if (!in_footprint(i + di, j + dj)) continue;
-          const double gx = std::max(0, std::abs(di) - 1), gy = std::max(0, std::abs(dj) - 1);
-          best2 = std::min(best2, gx * gx + gy * gy);
-        }
-      }
-      if (std::isfinite(best2)) out = std::sqrt(best2) * resolution_m;
+  const int nx = top.nx(), ny = top.ny();
+  // The footprint on a window padded by 2R, so that every lookup below is in range.
+  const int P = 2 * R, wx = nx + 2 * P, wy = ny + 2 * P;
+  std::vector<unsigned char> fp(static_cast<size_t>(wx) * wy, 0);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      fp[static_cast<size_t>(i + P) * wy + (j + P)] = top(i, j) != 0.0f || std::isfinite(bottom(i, j));
     }
   }
-  return g;
+  constexpr int kFar = std::numeric_limits<int>::max() / 4;
+  auto edge_gap2 = [](int d) {
+    const int g = std::max(0, std::abs(d) - 1);
+    return g * g;
+  };
+  // The squared gap is separable: min over di of (gap(di)^2 + min over dj of gap(dj)^2), so
+  // two passes of 2R + 1 look-ups each replace the (2R + 1)^2 of the window.
+  // cols(a, j): min over footprint cells (a, j + dj), |dj| <= R, of gap(dj)^2.
+  const int vx = nx + 2 * R, vy = ny + 2 * R;  // the cells listed: [-R, n + R)
+  std::vector<int> cols(static_cast<size_t>(wx) * vy, kFar);
+  for (int a = 0; a < wx; ++a) {
+    for (int j = 0; j < vy; ++j) {
+      int best = kFar;
+      for (int dj = -R; dj <= R; ++dj) {
+        if (fp[static_cast<size_t>(a) * wy + (j + R + dj)]) best = std::min(best, edge_gap2(dj));
+      }
+      cols[static_cast<size_t>(a) * vy + j] = best;
+    }
+  }
+  GapRing ring;
+  for (int i = 0; i < vx; ++i) {
+    for (int j = 0; j < vy; ++j) {
+      if (fp[static_cast<size_t>(i + R) * wy + (j + R)]) continue;  // inside the footprint
+      int best = kFar;
+      for (int di = -R; di <= R; ++di) {
+        const int c = cols[static_cast<size_t>(i + R + di) * vy + j];
+        if (c < kFar) best = std::min(best, edge_gap2(di) + c);
+      }
+      if (best < kFar) ring.cells.push_back({i - R, j - R, std::sqrt(static_cast<double>(best)) * resolution_m});
+    }
+  }
+  std::stable_sort(ring.cells.begin(), ring.cells.end(),
+                   [](const GapRing::Cell& a, const GapRing::Cell& b) { return a.gap_m < b.gap_m; });
+  return ring;
 }
 
-double Clearance(const geometry::Heightmap& container, const GapMap& gaps, const Candidate& c,
+// The smallest gap of a ring cell higher than the candidate's bottom (or a wall, with
+// `include_walls`), `search_radius_m` when none is closer: the first such cell of the ring.
+double Clearance(const geometry::Heightmap& container, const GapRing& ring, const Candidate& c,
                  double search_radius_m, bool include_walls = true) {
   const float z = static_cast<float>(c.z_m) + 1e-4f;
-  double best = search_radius_m;
-  for (int i = -gaps.R; i < gaps.nx - gaps.R; ++i) {
-    const int a = c.x_cell + i;
-    for (int j = -gaps.R; j < gaps.ny - gaps.R; ++j) {
-      const double g = gaps.at(i, j);
-      if (g < 0.0 || g >= best) continue;
-      const int b = c.y_cell + j;
-      const bool wall = a < 0 || b < 0 || a >= container.nx() || b >= container.ny();
-      if (wall ? include_walls : container(a, b) > z) best = g;
-    }
+  for (const GapRing::Cell& cell : ring.cells) {
+    if (cell.gap_m >= search_radius_m) break;
+    const int a = c.x_cell + cell.di, b = c.y_cell + cell.dj;
+    const bool wall = a < 0 || b < 0 || a >= container.nx() || b >= container.ny();
+    if (wall ? include_walls : container(a, b) > z) return cell.gap_m;
   }
-  return best;
+  return search_radius_m;
 }
 
 int WindowCells(double search_radius_m, double resolution_m) {
@@ -238,7 +254,7 @@ double HorizontalClearance_m(const geometry::Heightmap& container,
                              double search_radius_m) {
   if (!(search_radius_m > 0.0)) return 0.0;
   const int R = WindowCells(search_radius_m, container.resolution_m());
-  return Clearance(container, MakeGapMap(orientation, container.resolution_m(), R), candidate,
+  return Clearance(container, MakeGapRing(orientation, container.resolution_m(), R), candidate,
                    search_radius_m);
 }
 
@@ -256,10 +272,10 @@ std::vector<double> RobustMarginTerms(const geometry::Heightmap& container,
   std::vector<double> out(candidates.size(), 0.0);
   if (!(delta_m > 0.0)) return out;
   const int R = WindowCells(2 * delta_m, container.resolution_m());
-  std::vector<std::optional<GapMap>> gaps(orientations.size());
+  std::vector<std::optional<GapRing>> gaps(orientations.size());
   for (size_t k = 0; k < candidates.size(); ++k) {
     const int o = candidates[k].orientation;
-    if (!gaps.at(o)) gaps[o] = MakeGapMap(orientations[o], container.resolution_m(), R);
+    if (!gaps.at(o)) gaps[o] = MakeGapRing(orientations[o], container.resolution_m(), R);
     out[k] = weight / std::max(Clearance(container, *gaps[o], candidates[k], 2 * delta_m), delta_m);
   }
   return out;
@@ -271,21 +287,21 @@ struct ClearanceMeter::Impl {
   double search_radius_m;
   bool include_walls;
   int R;
-  std::vector<std::optional<GapMap>> gaps;
+  std::vector<std::optional<GapRing>> gaps;
 };
 
 ClearanceMeter::ClearanceMeter(const geometry::Heightmap& container, const std::vector<ItemOrientation>& orientations,
                                double search_radius_m, bool include_walls)
     : impl_(std::make_unique<Impl>(Impl{&container, &orientations, search_radius_m, include_walls,
                                         WindowCells(search_radius_m, container.resolution_m()),
-                                        std::vector<std::optional<GapMap>>(orientations.size())})) {}
+                                        std::vector<std::optional<GapRing>>(orientations.size())})) {}
 ClearanceMeter::~ClearanceMeter() = default;
 
 double ClearanceMeter::operator()(const Candidate& c) {
   Impl& m = *impl_;
   if (!(m.search_radius_m > 0.0)) return 0.0;
   auto& g = m.gaps.at(static_cast<size_t>(c.orientation));
-  if (!g) g = MakeGapMap((*m.orientations)[c.orientation], m.container->resolution_m(), m.R);
+  if (!g) g = MakeGapRing((*m.orientations)[c.orientation], m.container->resolution_m(), m.R);
   return Clearance(*m.container, *g, c, m.search_radius_m, m.include_walls);
 }
 

@@ -567,22 +567,25 @@ struct PileStability::Impl {
 
   // Equilibrium of the bodies with `included[i]` (bodies [0, n) of `all_bodies`), using the
   // contact pairs listed (pairs with an excluded body are skipped).
+  // With `only_movable` >= 0, every other body is treated as immovable (a support like the
+  // container): the equilibrium of that body alone, which the whole pile's needs.
   StabilityReport Solve(const std::vector<const Body*>& all_bodies,
                         const std::vector<bool>& included,
-                        const std::vector<const PairContacts*>& pairs) const {
+                        const std::vector<const PairContacts*>& pairs, int only_movable = -1) const {
     StabilityReport report;
     const int n = static_cast<int>(all_bodies.size());
+    auto fixed = [&](int i) { return all_bodies[i]->fixed || (only_movable >= 0 && i != only_movable); };
     std::vector<int> block(n, -1);  // first LP row of each included body
     int num_rows = 0;
     for (int i = 0; i < n; ++i) {
-      if (included[i] && !all_bodies[i]->fixed) block[i] = num_rows, num_rows += 6, ++report.num_bodies;
+      if (included[i] && !fixed(i)) block[i] = num_rows, num_rows += 6, ++report.num_bodies;
     }
     std::vector<const PairContacts*> used;
     std::vector<int> contact_count(n, 0);
     for (const PairContacts* pair : pairs) {
       if (!included[pair->b] || (pair->a != kContainer && !included[pair->a])) continue;
       // A pair of two immovable bodies (or the container and one) carries nothing.
-      if (all_bodies[pair->b]->fixed && (pair->a == kContainer || all_bodies[pair->a]->fixed)) continue;
+      if (fixed(pair->b) && (pair->a == kContainer || fixed(pair->a))) continue;
       used.push_back(pair);
       report.num_contacts += static_cast<int>(pair->points.size());
       contact_count[pair->b] += static_cast<int>(pair->points.size());
@@ -593,7 +596,7 @@ struct PileStability::Impl {
       return report;
     }
     for (int i = 0; i < n; ++i) {
-      if (included[i] && !all_bodies[i]->fixed && contact_count[i] == 0) {
+      if (included[i] && !fixed(i) && contact_count[i] == 0) {
         report.reason = BodyName(*all_bodies[i], i) + " has no contact";
         return report;
       }
@@ -713,6 +716,18 @@ struct PileStability::Impl {
     return report;
   }
 
+  // The bodies and contacts the whole pile's Solve would report.
+  static StabilityReport Counts(const std::vector<const Body*>& all,
+                                const std::vector<const PairContacts*>& pairs) {
+    StabilityReport r;
+    for (const Body* b : all) r.num_bodies += b->fixed ? 0 : 1;
+    for (const PairContacts* pair : pairs) {
+      if (all[pair->b]->fixed && (pair->a == kContainer || all[pair->a]->fixed)) continue;
+      r.num_contacts += static_cast<int>(pair->points.size());
+    }
+    return r;
+  }
+
   // All bodies of the pile plus optionally one more, with all their contacts.
   StabilityReport SolveAll(const Body* extra, const std::vector<PairContacts>* extra_pairs) const {
     std::vector<const Body*> all;
@@ -721,11 +736,25 @@ struct PileStability::Impl {
       all.push_back(&bodies[i]);
       for (const PairContacts& pair : contacts[i]) pairs.push_back(&pair);
     }
+    const std::vector<bool> included(all.size() + (extra != nullptr ? 1 : 0), true);
     if (extra != nullptr) {
       all.push_back(extra);
       for (const PairContacts& pair : *extra_pairs) pairs.push_back(&pair);
+      if (all.size() > 1) {
+        // The new body's balance rows are the same in the whole pile's LP, so when it cannot
+        // balance on the pile held still (a 6-row LP), the pile cannot hold it either: most
+        // rejected candidates are rejected here without the whole pile's LP.
+        const int last = static_cast<int>(all.size()) - 1;
+        StabilityReport alone = Solve(all, included, pairs, last);
+        if (!alone.stable) {
+          const StabilityReport counts = Counts(all, pairs);
+          alone.num_bodies = counts.num_bodies;
+          alone.num_contacts = counts.num_contacts;
+          return alone;
+        }
+      }
     }
-    return Solve(all, std::vector<bool>(all.size(), true), pairs);
+    return Solve(all, included, pairs);
   }
 };
 

@@ -32,6 +32,23 @@ BENCHMARK(BM_ItemHeightmaps10kTriangles2mm)->ArgName("sampling")->Arg(static_cas
     ->Arg(static_cast<int>(HeightmapSampling::kExact))
     ->Unit(benchmark::kMillisecond);
 
+// The planner's fine underside (PlannerOptions::contact_refine_resolution_m): exact maps at
+// 0.5 mm, where most triangles span several cells and are clipped.
+void BM_ExactItemHeightmaps10kTriangles05mm(benchmark::State& state) {
+  const TriangleMesh mesh = TenThousandTriangles();
+  HeightmapOptions options;
+  options.resolution_m = 0.0005;
+  options.sampling = HeightmapSampling::kExact;
+  const ItemHeightmapper mapper(mesh, options);
+  const Eigen::Matrix3d R = RotationFromRollPitchYaw(0.3, 0.2, 0.1);
+  for (auto _ : state) {
+    ItemHeightmaps maps = mapper.Compute(R);
+    benchmark::DoNotOptimize(maps.top.values().data());
+  }
+  state.counters["triangles"] = static_cast<double>(mesh.faces.size());
+}
+BENCHMARK(BM_ExactItemHeightmaps10kTriangles05mm)->Unit(benchmark::kMillisecond);
+
 void BM_ItemHeightmapperBuild10kTriangles(benchmark::State& state) {
   const TriangleMesh mesh = TenThousandTriangles();
   for (auto _ : state) {

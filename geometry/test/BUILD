@@ -39,6 +39,12 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "gltf_structure_test",
+    srcs = ["gltf_structure_test.cc"],
+    deps = ["//geometry:gltf_structure"],
+)
+
+pb_cc_test(
     name = "mesh_io_test",
     srcs = ["mesh_io_test.cc"],
     data = glob(["data/**"]),

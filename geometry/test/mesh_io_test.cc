@@ -240,7 +240,14 @@ INSTANTIATE_TEST_SUITE_P(
         // assimp alone would leak what it allocated before failing.
         BadFile{"truncated_ascii.stl", "expected \"vertex x y z\", found the end of the file"},
         // Found by fuzzing: assimp alone would allocate the 4 GB the JSON chunk declares.
-        BadFile{"chunk_4gb.glb", "declares 4294902184 bytes, more than the 856 left"}),
+        BadFile{"chunk_4gb.glb", "declares 4294902184 bytes, more than the 856 left"},
+        // assimp alone would allocate what these declare before reading (gigabytes).
+        BadFile{"buffer_4gb.gltf", "buffer 0 declares 4000000000 bytes but its embedded data holds 168"},
+        BadFile{"view_4gb.gltf", "buffer view 0 spans 4000000000 bytes from byte 0 of buffer 0, which has 168"},
+        BadFile{"buffer_999.glb", "buffer 0 declares 999 bytes but the GLB's binary chunk holds 168"},
+        BadFile{"accessor_3e8.gltf",
+                "accessor 0 declares 300000000 elements, 3600000000 bytes of buffer view 0, which has 96"},
+        BadFile{"zeros_3e8.gltf", "accessor 0 declares 300000000 elements (3600000000 bytes) without a buffer view"}),
     [](const auto& info) { return TestName(info.param.file); });
 
 // Inputs that assimp 5.2 would misread silently (or hang or crash on) are rejected first.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/primitives.h"
@@ -135,6 +137,66 @@ TEST(Heuristics, HorizontalClearanceMeasuresTheGapToWallsAndTallerNeighbours) {
                                        {At(container, cube, 0, 15), At(container, cube, 40, 15)}, 0.01, 1.0);
   EXPECT_DOUBLE_EQ(batch[0], tight);
   EXPECT_DOUBLE_EQ(batch[1], free);
+}
+
+// Brute force of HorizontalClearance_m: every pile cell (or wall cell) within the radius of
+// the footprint, the gap between cell edges to its nearest footprint cell.
+double BruteClearance(const geometry::Heightmap& container, const ItemOrientation& o,
+                      const Candidate& c, double radius_m) {
+  const auto& top = o.maps.top;
+  const auto& bottom = o.maps.bottom;
+  auto in_fp = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < top.nx() && j < top.ny() &&
+           (top(i, j) != 0.0f || std::isfinite(bottom(i, j)));
+  };
+  const double r = container.resolution_m();
+  const int R = static_cast<int>(std::ceil(radius_m / r)) + 2;
+  double best = radius_m;
+  for (int i = -R; i < top.nx() + R; ++i) {
+    for (int j = -R; j < top.ny() + R; ++j) {
+      if (in_fp(i, j)) continue;
+      const int a = c.x_cell + i, b = c.y_cell + j;
+      const bool wall = a < 0 || b < 0 || a >= container.nx() || b >= container.ny();
+      if (!wall && !(container(a, b) > static_cast<float>(c.z_m) + 1e-4f)) continue;
+      for (int fi = 0; fi < top.nx(); ++fi) {
+        for (int fj = 0; fj < top.ny(); ++fj) {
+          if (!in_fp(fi, fj)) continue;
+          const double gx = std::max(0, std::abs(i - fi) - 1), gy = std::max(0, std::abs(j - fj) - 1);
+          best = std::min(best, std::hypot(gx, gy) * r);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+TEST(Heuristics, HorizontalClearanceMatchesBruteForceOnIrregularFootprints) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto container = geometry::MakeContainerHeightmap(0.12, 0.1, 0.002);  // 60 x 50 cells
+  for (int i = 0; i < container.nx(); ++i)
+    for (int j = 0; j < container.ny(); ++j) container(i, j) = u(rng) < 0.03 ? 0.05f : 0.0f;
+  ItemOrientation o;  // a tilted bowl: a round, non-rectangular footprint
+  o.maps = geometry::ComputeItemHeightmaps(geometry::MakeBowl(0.02, 0.003, 0.012, 16),
+                                           Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  int checked = 0, between = 0;  // cases with a gap strictly between 0 and the radius
+  for (int x = -2; x < container.nx() - o.maps.top.nx() + 3; x += 5) {
+    for (int y = -2; y < container.ny() - o.maps.top.ny() + 3; y += 4) {
+      Candidate c;
+      c.x_cell = x;
+      c.y_cell = y;
+      c.z_m = 0.0;
+      for (double radius : {0.003, 0.008}) {
+        const double brute = BruteClearance(container, o, c, radius);
+        EXPECT_NEAR(HorizontalClearance_m(container, o, c, radius), brute, 1e-12)
+            << "at " << x << ", " << y << " radius " << radius;
+        ++checked;
+        between += brute > 0.0 && brute < radius;
+      }
+    }
+  }
+  EXPECT_GT(checked, 40);
+  EXPECT_GT(between, 10);
 }
 
 TEST(Heuristics, Names) {
