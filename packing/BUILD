@@ -169,6 +169,18 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "pile_distance",
+    srcs = ["pile_distance.cc"],
+    hdrs = ["pile_distance.h"],
+    visibility = ["//packing/test:__pkg__"],
+    deps = [
+        "//geometry:collision",
+        "//geometry:mesh",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
     name = "planner",
     srcs = ["planner.cc"],
     hdrs = ["planner.h"],
@@ -180,6 +192,7 @@ pb_cc_library(
         ":heightmap_support",
         ":heuristics",
         ":pack_item",
+        ":pile_distance",
         ":pile_surface",
         ":placement_verifier",
         ":plan",

@@ -18,6 +18,7 @@
 #include "geometry/pose.h"
 #include "geometry/stable_poses.h"
 #include "packing/heightmap_support.h"
+#include "packing/pile_distance.h"
 #include "packing/pile_surface.h"
 
 namespace packbot::packing {
@@ -185,6 +186,8 @@ struct Pile {
   std::vector<std::optional<Eigen::Isometry3d>> settled;
   // The pile's exact top surface on a finer grid (PlannerOptions::contact_refine_resolution_m).
   std::optional<PileSurface> surface;
+  // Exact distances to the placed items, for the last of the lowering (with `surface`).
+  PileDistance distance;
 
   Pile(const ContainerSpec& c, double resolution_m, const StabilityOptions& s, double refine_m)
       : map(geometry::MakeContainerHeightmap(c.inner_size_m.x(), c.inner_size_m.y(), resolution_m)),
@@ -333,13 +336,17 @@ struct Planner::Impl {
       }
       // Less a micrometre, so float rounding never turns the contact into an overlap.
       const double drop = pile.surface->DropClearance_m(**underside, T) - 1e-6;
-      if (drop > 0.0) {
+      auto lower_by = [&](double by) {
         Eigen::Isometry3d lowered = T;
-        lowered.translation().z() -= drop;
+        lowered.translation().z() -= by;
         const Eigen::Isometry3d T_gripper = lowered * *chosen;
-        if (path_clear(T_gripper) && (!options.arm || reachable(T_gripper))) {
-          *T_io = lowered;
-        }
+        if (path_clear(T_gripper) && (!options.arm || reachable(T_gripper))) *T_io = lowered;
+      };
+      if (drop > 0.0) lower_by(drop);
+      if (options.settle_on_contacts) {
+        // T is *T_io: the fine surface's pose when it held.
+        const double exact = pile.distance.SettleDrop_m(*item.mesh, T);
+        if (exact > 0.0) lower_by(exact);
       }
       times->refine_s += Seconds(t0);
     }
@@ -370,7 +377,10 @@ struct Planner::Impl {
       }
     }
     if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
-    if (pile->surface) pile->surface->Add(*item.mesh, T);
+    if (pile->surface) {
+      pile->surface->Add(*item.mesh, T);
+      if (options.settle_on_contacts) pile->distance.Add(item.mesh, T);
+    }
     pile->placed.push_back(&item);
     pile->settled.emplace_back();
     Placement p;
@@ -430,6 +440,13 @@ struct Planner::Impl {
     if (!resting && pile->surface && posed.z_bottom < z_maps) {
       const double clearance = pile->surface->SignedClearance_m(*item.mesh, prior.T_container_item);
       resting = clearance >= -1e-6 && clearance <= 1e-5;
+      if (!resting && clearance < 0.0 && options.settle_on_contacts && pile->distance.modelled()) {
+        // Settled below the fine surface onto its exact contacts (Check): it must touch
+        // them and cross nothing.
+        pile->distance.Prepare(item.mesh);
+        resting = pile->distance.DropBound_m(*item.mesh, prior.T_container_item) <= 5e-5 &&
+                  !pile->distance.Overlaps(*item.mesh, prior.T_container_item);
+      }
     }
     if (!resting) {
       ++counts->collision;
@@ -461,6 +478,9 @@ struct Planner::Impl {
       return false;
     }
     auto t0 = Clock::now();
+    if (pile->surface && options.settle_on_contacts && options.constraints == ConstraintLevel::kAll) {
+      pile->distance.Prepare(item.mesh);
+    }
     const double height = container.inner_size_m.z();
     int positions = 0;
     const auto candidates =
@@ -685,7 +705,10 @@ struct Planner::Impl {
       for (int a = 0; a < pile.map.nx(); ++a) {
         for (int b = 0; b < pile.map.ny(); ++b) pile.map(a, b) = std::max(pile.map(a, b), obstacle->map(a, b));
       }
-      if (pile.surface) pile.surface->Add(obstacle->map);
+      if (pile.surface) {
+        pile.surface->Add(obstacle->map);
+        pile.distance.AddUnmodelled();
+      }
       if (obstacle->body && options.constraints == ConstraintLevel::kAll) {
         pile.stability.AddFixed(*obstacle->body, Eigen::Isometry3d::Identity());
       }

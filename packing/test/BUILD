@@ -122,6 +122,16 @@ pb_cc_test(
 )
 
 pb_cc_test(
+    name = "pile_distance_test",
+    srcs = ["pile_distance_test.cc"],
+    deps = [
+        "//geometry:collision",
+        "//geometry:primitives",
+        "//packing:pile_distance",
+    ],
+)
+
+pb_cc_test(
     name = "pile_surface_test",
     srcs = ["pile_surface_test.cc"],
     deps = [

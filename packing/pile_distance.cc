@@ -1,0 +1,88 @@
+#include "packing/pile_distance.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace packbot::packing {
+namespace {
+
+// Container-frame bounds of the mesh's vertices at T.
+Eigen::AlignedBox3d PosedBounds(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : mesh.vertices_m) box.extend(T * v);
+  return box;
+}
+
+bool OverlapXY(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return a.min().x() <= b.max().x() && b.min().x() <= a.max().x() && a.min().y() <= b.max().y() &&
+         b.min().y() <= a.max().y();
+}
+
+}  // namespace
+
+std::shared_ptr<const geometry::CollisionMesh> PileDistance::Build(
+    const std::shared_ptr<const geometry::TriangleMesh>& mesh) {
+  if (!mesh) throw std::invalid_argument("PileDistance: null mesh");
+  auto& slot = cache_[mesh.get()];
+  if (!slot) {
+    slot = std::make_shared<const geometry::CollisionMesh>(*mesh);
+    meshes_.push_back(mesh);
+  }
+  return slot;
+}
+
+void PileDistance::Add(const std::shared_ptr<const geometry::TriangleMesh>& mesh,
+                       const Eigen::Isometry3d& T_container_mesh) {
+  auto collision = Build(mesh);
+  bodies_.push_back({std::move(collision), T_container_mesh, PosedBounds(*mesh, T_container_mesh)});
+}
+
+void PileDistance::Prepare(const std::shared_ptr<const geometry::TriangleMesh>& mesh) { Build(mesh); }
+
+const geometry::CollisionMesh& PileDistance::CollisionOf(const geometry::TriangleMesh& mesh) const {
+  const auto it = cache_.find(&mesh);
+  if (it == cache_.end()) throw std::invalid_argument("PileDistance: the item's mesh was not prepared");
+  return *it->second;
+}
+
+double PileDistance::DropBound_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) const {
+  const geometry::CollisionMesh& item = CollisionOf(mesh);
+  const Eigen::AlignedBox3d box = PosedBounds(mesh, T);
+  double bound = std::max(0.0, box.min().z());  // the floor
+  for (const Body& body : bodies_) {
+    if (bound <= 0.0) break;
+    if (!OverlapXY(box, body.bounds_m)) continue;           // not below the item's path
+    if (body.bounds_m.max().z() <= box.min().z() - bound) continue;  // farther than the bound
+    bound = std::min(bound, geometry::Distance(item, T, *body.collision, body.T_container_mesh).distance_m);
+  }
+  return bound;
+}
+
+bool PileDistance::Overlaps(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T,
+                            double tolerance_m) const {
+  const geometry::CollisionMesh& item = CollisionOf(mesh);
+  const Eigen::AlignedBox3d box = PosedBounds(mesh, T);
+  if (box.min().z() < -tolerance_m) return true;
+  for (const Body& body : bodies_) {
+    if (!box.intersects(body.bounds_m)) continue;
+    if (geometry::Collide(item, T, *body.collision, body.T_container_mesh, tolerance_m)) return true;
+  }
+  return false;
+}
+
+double PileDistance::SettleDrop_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh,
+                                  double tolerance_m, int max_steps, double margin_m) const {
+  if (unmodelled_) return 0.0;
+  Eigen::Isometry3d T = T_container_mesh;
+  double total = 0.0;
+  for (int step = 0; step < max_steps; ++step) {
+    const double d = DropBound_m(mesh, T) - margin_m;
+    if (!(d > tolerance_m)) break;
+    T.translation().z() -= d;
+    total += d;
+  }
+  return total;
+}
+
+}  // namespace packbot::packing
