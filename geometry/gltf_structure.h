@@ -1,8 +1,10 @@
 #pragma once
 // What a glTF 2.0 file's JSON declares, checked against the data it has, before assimp reads
-// it: assimp's glTF reader (Debian's 5.2.5) allocates what buffers and accessors declare
-// before it reads them, so a 44-byte embedded buffer that declares 4e9 bytes, or an accessor
-// of 3e8 positions over a 36-byte view, costs gigabytes instead of an error.
+// it. Debian's assimp 5.2.5 refuses a text glTF whose buffer, buffer view or accessor
+// declares more than there is, in its own terms ("expected 4000000000 bytes, but found 224"
+// for a 168-byte buffer; "data is null when extracting data from accessors[0]"), but accepts
+// a GLB whose buffer declares more than its binary chunk holds. This check refuses all of
+// them first, naming the entry and both sizes in the file's terms.
 
 #include <cstdint>
 #include <optional>

@@ -51,8 +51,8 @@
 //    skipped, renumbering every later vertex; an out-of-range index is an error, but in the
 //    second or a later object it leaks the meshes built so far. -> CheckObjStructure.
 //  - glTF: a non-base64 byte in an embedded buffer leaks the decoded data (not guarded).
-//    Buffers, buffer views and accessors are allocated as declared before they are read (a
-//    44-byte buffer declaring 4e9 bytes). -> GltfStructureProblem (gltf_structure.h).
+//    Declared sizes beyond the data are refused in assimp's terms for a text glTF and
+//    accepted for a GLB's binary chunk. -> GltfStructureProblem (gltf_structure.h) first.
 //  - Binary STL and glTF readers reject short files cleanly. A text file cut at a line
 //    boundary can still load, as an open mesh that ValidateMesh reports.
 

@@ -24,12 +24,12 @@ bool OverlapXY(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
 std::shared_ptr<const geometry::CollisionMesh> PileDistance::Build(
     const std::shared_ptr<const geometry::TriangleMesh>& mesh) {
   if (!mesh) throw std::invalid_argument("PileDistance: null mesh");
-  auto& slot = cache_[mesh.get()];
-  if (!slot) {
-    slot = std::make_shared<const geometry::CollisionMesh>(*mesh);
-    meshes_.push_back(mesh);
-  }
-  return slot;
+  if (const auto it = cache_.find(mesh.get()); it != cache_.end()) return it->second;
+  // Built before it is inserted: a mesh FCL refuses leaves no empty entry behind.
+  auto built = std::make_shared<const geometry::CollisionMesh>(*mesh);
+  cache_.emplace(mesh.get(), built);
+  meshes_.push_back(mesh);
+  return built;
 }
 
 void PileDistance::Add(const std::shared_ptr<const geometry::TriangleMesh>& mesh,
@@ -69,6 +69,14 @@ bool PileDistance::Overlaps(const geometry::TriangleMesh& mesh, const Eigen::Iso
     if (geometry::Collide(item, T, *body.collision, body.T_container_mesh, tolerance_m)) return true;
   }
   return false;
+}
+
+bool PileDistance::ReachableFromAbove(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_from,
+                                      const Eigen::Isometry3d& T_container_mesh, double tolerance_m) const {
+  if (unmodelled_) return false;
+  const double drop = SettleDrop_m(mesh, T_from, 1e-7, 64);
+  const double reached_z = T_from.translation().z() - drop;
+  return reached_z <= T_container_mesh.translation().z() + tolerance_m && !Overlaps(mesh, T_container_mesh);
 }
 
 double PileDistance::SettleDrop_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh,

@@ -46,9 +46,19 @@ class PileDistance {
 
   /// The total drop of repeated DropBound_m steps (each less `margin_m`, so rounding never
   /// turns the contact into an overlap) until a step is below `tolerance_m` or
-  /// `max_steps` were made; 0 with an unmodelled pile. Requires Prepare(mesh).
+  /// `max_steps` were made; 0 with an unmodelled pile. Requires Prepare(mesh). Each step
+  /// closes the vertical gap to a support whose normal is tilted by theta from vertical by
+  /// cos(theta): a few steps on flat or gentle supports, many on steep ones, where the last
+  /// gap can stay above the tolerance.
   double SettleDrop_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh,
-                      double tolerance_m = 2e-5, int max_steps = 4, double margin_m = 1e-6) const;
+                      double tolerance_m = 2e-5, int max_steps = 16, double margin_m = 1e-6) const;
+
+  /// Whether `mesh` comes straight down from `T_from` (a pose known to be clear, e.g. above
+  /// the fine surface) to within `tolerance_m` of T_container_mesh's height (same x, y and
+  /// rotation), proven step by step, and crosses nothing there. False with an unmodelled
+  /// pile. Requires Prepare(mesh).
+  bool ReachableFromAbove(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_from,
+                          const Eigen::Isometry3d& T_container_mesh, double tolerance_m = 5e-5) const;
 
  private:
   struct Body {

@@ -441,11 +441,13 @@ struct Planner::Impl {
       const double clearance = pile->surface->SignedClearance_m(*item.mesh, prior.T_container_item);
       resting = clearance >= -1e-6 && clearance <= 1e-5;
       if (!resting && clearance < 0.0 && options.settle_on_contacts && pile->distance.modelled()) {
-        // Settled below the fine surface onto its exact contacts (Check): it must touch
-        // them and cross nothing.
+        // Settled below the fine surface onto its exact contacts (Check): from where the fine
+        // surface lets it come, it must get down there step by step and cross nothing (an
+        // overhang of the pile above it stops it; floating is the stability check's).
         pile->distance.Prepare(item.mesh);
-        resting = pile->distance.DropBound_m(*item.mesh, prior.T_container_item) <= 5e-5 &&
-                  !pile->distance.Overlaps(*item.mesh, prior.T_container_item);
+        Eigen::Isometry3d T_up = prior.T_container_item;
+        T_up.translation().z() += -clearance + 1e-6;
+        resting = pile->distance.ReachableFromAbove(*item.mesh, T_up, prior.T_container_item);
       }
     }
     if (!resting) {

@@ -159,10 +159,11 @@ struct PlannerOptions {
   /// heightmap resolution.
   double contact_refine_resolution_m = 0.0005;
   /// With contact_refine_resolution_m > 0: after the fine surface, the candidate is lowered
-  /// further by its exact (FCL) distance to the floor and the items below it, in up to four
-  /// steps, until it is within 20 um of its support (pile_distance.h), when its tool path
-  /// and reach still hold there. The fine surface leaves an item over a slope up to a fine
-  /// cell times the slopes above its support. Off with a sensed obstacle (no mesh to measure).
+  /// further by its exact (FCL) distance to the floor and the items below it, in steps (at
+  /// most 16) until a step is under 20 um (pile_distance.h; on a steep support a larger gap
+  /// can remain), when its tool path and reach still hold there. The fine surface leaves an
+  /// item over a slope up to a fine cell times the slopes above its support. Off with a
+  /// sensed obstacle (no mesh to measure).
   bool settle_on_contacts = true;
   /// With ConstraintLevel::kAll: the N candidates checked are the best-ranked ones that the
   /// heightmaps show supported from below (heightmap_support.h, with the stability

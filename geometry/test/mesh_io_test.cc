@@ -241,7 +241,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"truncated_ascii.stl", "expected \"vertex x y z\", found the end of the file"},
         // Found by fuzzing: assimp alone would allocate the 4 GB the JSON chunk declares.
         BadFile{"chunk_4gb.glb", "declares 4294902184 bytes, more than the 856 left"},
-        // assimp alone would allocate what these declare before reading (gigabytes).
+        // Declared sizes beyond the data: assimp refuses the text glTFs in its own terms and
+        // loads the GLB; these name the entry and both sizes.
         BadFile{"buffer_4gb.gltf", "buffer 0 declares 4000000000 bytes but its embedded data holds 168"},
         BadFile{"view_4gb.gltf", "buffer view 0 spans 4000000000 bytes from byte 0 of buffer 0, which has 168"},
         BadFile{"buffer_999.glb", "buffer 0 declares 999 bytes but the GLB's binary chunk holds 168"},

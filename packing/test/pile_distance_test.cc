@@ -45,7 +45,7 @@ TEST(PileDistance, ABallOverAnEdgeSettlesWithinMicrometresWithoutOverlap) {
   const Eigen::Isometry3d start = At(x, 0.05, rest_z + 0.004);
   const double one_step = pile.DropBound_m(*ball, start);
   EXPECT_LT(one_step, 0.0025);
-  const double drop = pile.SettleDrop_m(*ball, start, 2e-5, 8);
+  const double drop = pile.SettleDrop_m(*ball, start);
   EXPECT_GT(drop, one_step);
   Eigen::Isometry3d settled = start;
   settled.translation().z() -= drop;
@@ -58,13 +58,29 @@ TEST(PileDistance, ABallOverAnEdgeSettlesWithinMicrometresWithoutOverlap) {
   EXPECT_LT(geometry::Distance(cball, settled, cblock, At(0.05, 0.05, 0.025)).distance_m, 1e-4);
 }
 
-TEST(PileDistance, OnlyItemsBelowTheItemLimitTheDrop) {
+TEST(PileDistance, ItemsBesideTheItemDoNotLimitTheDrop) {
   PileDistance pile;
   const auto box = Shared(geometry::MakeBox({0.04, 0.04, 0.04}));
   const auto tall = Shared(geometry::MakeBox({0.04, 0.04, 0.2}));
   pile.Add(tall, At(0.061, 0.1, 0.1));  // 1 mm beside the box, far above its bottom
   pile.Prepare(box);
   EXPECT_NEAR(pile.DropBound_m(*box, At(0.02, 0.1, 0.03)), 0.01, 1e-12);
+}
+
+TEST(PileDistance, ADescentIsProvenFromAboveAndAnOverhangStopsIt) {
+  PileDistance pile;
+  const auto box = Shared(geometry::MakeBox({0.04, 0.04, 0.04}));
+  const auto plank = Shared(geometry::MakeBox({0.2, 0.04, 0.01}));
+  pile.Prepare(box);
+  // On the floor, coming from 5 cm up: reachable.
+  EXPECT_TRUE(pile.ReachableFromAbove(*box, At(0.1, 0.1, 0.07), At(0.1, 0.1, 0.02)));
+  // A plank over the floor spot at 5 cm: the box cannot come down through it, although its
+  // pose on the floor touches its support and crosses nothing.
+  pile.Add(plank, At(0.1, 0.1, 0.055));
+  EXPECT_FALSE(pile.ReachableFromAbove(*box, At(0.1, 0.1, 0.1), At(0.1, 0.1, 0.02)));
+  // On the plank it is reachable; sunk into it, it is not.
+  EXPECT_TRUE(pile.ReachableFromAbove(*box, At(0.1, 0.1, 0.1), At(0.1, 0.1, 0.08)));
+  EXPECT_FALSE(pile.ReachableFromAbove(*box, At(0.1, 0.1, 0.1), At(0.1, 0.1, 0.079)));
 }
 
 TEST(PileDistance, AnUnmodelledPileLowersNothingAndUnpreparedMeshesThrow) {
