@@ -47,8 +47,11 @@ const geometry::CollisionMesh& PileDistance::CollisionOf(const geometry::Triangl
 }
 
 double PileDistance::DropBound_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) const {
-  const geometry::CollisionMesh& item = CollisionOf(mesh);
-  const Eigen::AlignedBox3d box = PosedBounds(mesh, T);
+  return DropBoundAt(CollisionOf(mesh), T, PosedBounds(mesh, T));
+}
+
+double PileDistance::DropBoundAt(const geometry::CollisionMesh& item, const Eigen::Isometry3d& T,
+                                 const Eigen::AlignedBox3d& box) const {
   double bound = std::max(0.0, box.min().z());  // the floor
   for (const Body& body : bodies_) {
     if (bound <= 0.0) break;
@@ -82,12 +85,16 @@ bool PileDistance::ReachableFromAbove(const geometry::TriangleMesh& mesh, const 
 double PileDistance::SettleDrop_m(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh,
                                   double tolerance_m, int max_steps, double margin_m) const {
   if (unmodelled_) return 0.0;
+  const geometry::CollisionMesh& item = CollisionOf(mesh);
   Eigen::Isometry3d T = T_container_mesh;
+  // The posed bounds once; each step only moves them down.
+  Eigen::AlignedBox3d box = PosedBounds(mesh, T);
   double total = 0.0;
   for (int step = 0; step < max_steps; ++step) {
-    const double d = DropBound_m(mesh, T) - margin_m;
+    const double d = DropBoundAt(item, T, box) - margin_m;
     if (!(d > tolerance_m)) break;
     T.translation().z() -= d;
+    box.translate(Eigen::Vector3d(0.0, 0.0, -d));
     total += d;
   }
   return total;

@@ -67,6 +67,9 @@ class PileDistance {
     Eigen::AlignedBox3d bounds_m;  // container frame
   };
   const geometry::CollisionMesh& CollisionOf(const geometry::TriangleMesh& mesh) const;
+  // DropBound_m with the item's posed bounds given.
+  double DropBoundAt(const geometry::CollisionMesh& item, const Eigen::Isometry3d& T,
+                     const Eigen::AlignedBox3d& box) const;
   std::shared_ptr<const geometry::CollisionMesh> Build(const std::shared_ptr<const geometry::TriangleMesh>& mesh);
 
   std::vector<Body> bodies_;
