@@ -19,14 +19,27 @@ void RequireOptions(const OrientationOptions& o) {
   if (!(o.resolution_m > 0.0)) throw std::invalid_argument("resolution_m must be > 0");
 }
 
-std::vector<ItemOrientation> Expand(const PackItem& item,
+int YawCount(const OrientationOptions& o) {
+  return std::max(1, static_cast<int>(std::ceil(o.yaw_range_rad / o.yaw_step_rad - 1e-9)));
+}
+
+// The item's bounding box in orientation R exceeds the box of `max_extent_m`.
+bool TooBig(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Matrix3d& R,
+            const Eigen::Vector3d& max_extent_m) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : points_m) box.extend(R * v);
+  return (box.sizes().array() > max_extent_m.array() + 1e-9).any();
+}
+
+std::vector<ItemOrientation> Expand(const PackItem& item, const geometry::ItemHeightmapper& mapper,
                                     const std::vector<std::pair<double, double>>& roll_pitch,
                                     const std::vector<double>& probability,
                                     const OrientationOptions& o) {
-  geometry::HeightmapOptions hopt;
-  hopt.resolution_m = o.resolution_m;
-  const geometry::ItemHeightmapper mapper(*item.mesh, hopt);
-  const int yaws = std::max(1, static_cast<int>(std::ceil(o.yaw_range_rad / o.yaw_step_rad - 1e-9)));
+  if (mapper.options().resolution_m != o.resolution_m) {
+    throw std::invalid_argument("the item heightmapper's resolution (" + std::to_string(mapper.options().resolution_m) +
+                                " m) is not the orientation options' (" + std::to_string(o.resolution_m) + " m)");
+  }
+  const int yaws = YawCount(o);
   std::vector<ItemOrientation> out;
   for (size_t k = 0; k < roll_pitch.size(); ++k) {
     // Maps of the yaws computed so far for this (roll, pitch): a yaw a quarter turn after
@@ -49,15 +62,8 @@ std::vector<ItemOrientation> Expand(const PackItem& item,
       geometry::ItemHeightmaps maps =
           quarter_before ? geometry::RotateQuarterTurn(*quarter_before) : geometry::ItemHeightmaps{};
       if (o.max_extent_m.array().isFinite().any()) {
-        Eigen::Vector3d size;
-        if (quarter_before) {
-          size = maps.bbox_size_m;
-        } else {
-          Eigen::AlignedBox3d box;
-          for (const auto& v : item.mesh->vertices_m) box.extend(R * v);
-          size = box.sizes();
-        }
-        if ((size.array() > o.max_extent_m.array() + 1e-9).any()) {
+        if (quarter_before ? (maps.bbox_size_m.array() > o.max_extent_m.array() + 1e-9).any()
+                           : TooBig(item.mesh->vertices_m, R, o.max_extent_m)) {
           // Too big for the box. Derived maps are kept (cheap) to derive the next quarter
           // turn; otherwise that turn casts its own rays.
           if (quarter_before) {
@@ -89,14 +95,45 @@ std::vector<ItemOrientation> ComputeOrientations(const PackItem& item,
     roll_pitch.emplace_back(poses[k].roll_rad, poses[k].pitch_rad);
     probability.push_back(poses[k].probability);
   }
-  return Expand(item, roll_pitch, probability, options);
+  geometry::HeightmapOptions hopt;
+  hopt.resolution_m = options.resolution_m;
+  return Expand(item, geometry::ItemHeightmapper(*item.mesh, hopt), roll_pitch, probability, options);
 }
 
 std::vector<ItemOrientation> ComputeOrientations(
     const PackItem& item, const std::vector<std::pair<double, double>>& roll_pitch_rad,
     const OrientationOptions& options) {
   RequireOptions(options);
-  return Expand(item, roll_pitch_rad, std::vector<double>(roll_pitch_rad.size(), 0.0), options);
+  geometry::HeightmapOptions hopt;
+  hopt.resolution_m = options.resolution_m;
+  return Expand(item, geometry::ItemHeightmapper(*item.mesh, hopt), roll_pitch_rad,
+                std::vector<double>(roll_pitch_rad.size(), 0.0), options);
+}
+
+std::vector<ItemOrientation> ComputeOrientations(const PackItem& item, const geometry::ItemHeightmapper& mapper,
+                                                 const std::vector<std::pair<double, double>>& roll_pitch_rad,
+                                                 const std::vector<double>& probability,
+                                                 const OrientationOptions& options) {
+  RequireOptions(options);
+  if (!probability.empty() && probability.size() != roll_pitch_rad.size()) {
+    throw std::invalid_argument("ComputeOrientations: " + std::to_string(probability.size()) + " probabilities for " +
+                                std::to_string(roll_pitch_rad.size()) + " (roll, pitch) pairs");
+  }
+  return Expand(item, mapper, roll_pitch_rad,
+                probability.empty() ? std::vector<double>(roll_pitch_rad.size(), 0.0) : probability, options);
+}
+
+bool SomeYawFits(const std::vector<Eigen::Vector3d>& points_m, double roll_rad, double pitch_rad,
+                 const OrientationOptions& options) {
+  RequireOptions(options);
+  const int yaws = YawCount(options);
+  for (int y = 0; y < yaws; ++y) {
+    if (!TooBig(points_m, geometry::RotationFromRollPitchYaw(roll_rad, pitch_rad, y * options.yaw_step_rad),
+                options.max_extent_m)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::vector<Candidate> GenerateCandidates(const geometry::Heightmap& container,

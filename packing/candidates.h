@@ -49,6 +49,21 @@ std::vector<ItemOrientation> ComputeOrientations(
     const PackItem& item, const std::vector<std::pair<double, double>>& roll_pitch_rad,
     const OrientationOptions& options = {});
 
+/// The same, with the item's heightmapper built once by the caller (of the item's mesh, at
+/// options.resolution_m; std::invalid_argument otherwise) and the poses' probabilities
+/// (empty: zeros; else one per pair).
+std::vector<ItemOrientation> ComputeOrientations(const PackItem& item, const geometry::ItemHeightmapper& mapper,
+                                                 const std::vector<std::pair<double, double>>& roll_pitch_rad,
+                                                 const std::vector<double>& probability,
+                                                 const OrientationOptions& options);
+
+/// Whether some yaw of `options` puts the points (an item's vertices, or its convex hull's)
+/// turned by Rz(yaw) Ry(pitch) Rx(roll) inside options.max_extent_m: the test by which
+/// ComputeOrientations skips an orientation (up to rounding), so when this is false it
+/// keeps none of that (roll, pitch)'s orientations. Cheap: no heightmap is computed.
+bool SomeYawFits(const std::vector<Eigen::Vector3d>& points_m, double roll_rad, double pitch_rad,
+                 const OrientationOptions& options);
+
 struct CandidateOptions {
   /// Translation grid step in X and Y (m); rounded to whole heightmap cells.
   double xy_step_m = 0.01;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numbers>
 #include <numeric>
@@ -14,6 +16,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "geometry/convex_hull.h"
 #include "geometry/heightmap.h"
 #include "geometry/pose.h"
 #include "geometry/stable_poses.h"
@@ -170,6 +173,11 @@ struct Product {
   std::unique_ptr<geometry::ItemHeightmapper> mapper;
   // Every orientation that fits the box was dropped for want of a grasp.
   bool all_ungraspable = false;
+  // Why no orientation the planner searches (the stable poses' and, with the fallback, its
+  // tilts) can be placed in this box whatever the pile: none fits the box with a grasp
+  // (empty: some might). `in_any_box`: none has a grasp at all, so no box helps.
+  std::string hopeless;
+  bool hopeless_in_any_box = false;
 };
 
 // The pile while a plan is being built.
@@ -232,22 +240,100 @@ struct Planner::Impl {
     const auto t0 = Clock::now();
     auto product = std::make_shared<Product>();
     const auto poses = geometry::ComputeStablePoses(*item.mesh, item.com_mesh_m);
+    std::vector<double> probability;
     for (int k = 0; k < static_cast<int>(poses.size()) && k < options.orientations.top_stable_poses; ++k) {
       product->stable_roll_pitch.emplace_back(poses[k].roll_rad, poses[k].pitch_rad);
+      probability.push_back(poses[k].probability);
     }
-    product->orientations = ComputeOrientations(item, options.orientations);
     geometry::HeightmapOptions hopt;
     hopt.resolution_m = options.orientations.resolution_m;
     product->mapper = std::make_unique<geometry::ItemHeightmapper>(*item.mesh, hopt);
+    product->orientations =
+        ComputeOrientations(item, *product->mapper, product->stable_roll_pitch, probability, options.orientations);
     if (options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches) {
       product->grasps = ComputeVacuumGrasps(*item.mesh, options.cup);
     }
     const bool any = !product->orientations.empty();
     DropUngraspable(item, *product, &product->orientations);
     product->all_ungraspable = any && product->orientations.empty();
+    if (product->orientations.empty()) FindWhyHopeless(item, product.get());
     times->orientations_s += Seconds(t0);
     std::lock_guard<std::mutex> lock(mutex);
     return products.emplace(item.item_id, std::move(product)).first->second;
+  }
+
+  // The (roll, pitch) pairs the fallback (Alg. 4) searches after the stable poses.
+  std::vector<std::pair<double, double>> FallbackTilts(const Product& product, int a, int b) const {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& [roll, pitch] : product.stable_roll_pitch) {
+      out.emplace_back(roll + a * options.fallback_step_rad, pitch + b * options.fallback_step_rad);
+    }
+    return out;
+  }
+  int FallbackSteps() const {
+    return std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.fallback_step_rad)));
+  }
+  bool FlatGrasps() const {
+    return options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches;
+  }
+  // Flat-patch grasps depend on the cup's tilt and horizontal offset from the centre of mass
+  // only, so on (roll, pitch) and not on yaw or position.
+  bool TiltHasFlatGrasp(const PackItem& item, const Product& product, double roll_rad, double pitch_rad) const {
+    return !CompatibleGrasps(product.grasps,
+                             geometry::MakePose(geometry::RotationFromRollPitchYaw(roll_rad, pitch_rad, 0.0),
+                                                Eigen::Vector3d::Zero()),
+                             item.com_mesh_m, options.grasp_selection)
+                .empty();
+  }
+
+  // Fast failure, for an item none of whose stable-pose orientations is kept: whether any
+  // orientation the fallback would search fits the box (its bounding box, no heightmap) with
+  // a flat-patch grasp. Top-centre grasps need the oriented maps, so a fallback tilt that fits
+  // counts as possible for them.
+  void FindWhyHopeless(const PackItem& item, Product* product) const {
+    const bool flat = FlatGrasps();
+    if (flat && product->grasps.empty()) {
+      char cup[96];
+      std::snprintf(cup, sizeof cup, "%.1f mm cup radius, %.2f mm flatness%s", options.cup.cup_radius_m * 1e3,
+                    options.cup.flatness_tolerance_m * 1e3, options.cup.compliant ? ", compliant" : "");
+      product->hopeless = std::string("the cup holds no flat patch of the item (") + cup + "): no orientation has a grasp";
+      product->hopeless_in_any_box = true;
+      return;
+    }
+    // The stable poses were searched exactly (none kept); they only tell whether any
+    // orientation has a grasp.
+    bool any_grasp = !flat;
+    for (const auto& [roll, pitch] : product->stable_roll_pitch) {
+      any_grasp = any_grasp || TiltHasFlatGrasp(item, *product, roll, pitch);
+    }
+    if (options.fallback) {
+      std::vector<Eigen::Vector3d> hull;  // the bounding box of the hull's vertices is the mesh's
+      const int steps = FallbackSteps();
+      for (int a = 0; a < steps; ++a) {
+        for (int b = 0; b < steps; ++b) {
+          if (a == 0 && b == 0) continue;
+          for (const auto& [roll, pitch] : FallbackTilts(*product, a, b)) {
+            if (flat && !TiltHasFlatGrasp(item, *product, roll, pitch)) continue;
+            any_grasp = true;
+            if (hull.empty()) hull = geometry::ConvexHull(*item.mesh).vertices_m;
+            if (SomeYawFits(hull, roll, pitch, options.orientations)) return;  // the search may place it
+          }
+        }
+      }
+    }
+    const Eigen::Vector3d& box = container.inner_size_m;
+    char size[96];
+    std::snprintf(size, sizeof size, "%.3f x %.3f x %.3f m", box.x(), box.y(), box.z());
+    const std::string searched = options.fallback ? "the stable poses' and the fallback's tilts, each with every yaw"
+                                                  : "the stable poses, each with every yaw; the fallback is off";
+    if (!any_grasp) {
+      product->hopeless = "no orientation searched (" + searched +
+                          ") has a flat-patch grasp within the cup's tilt and centre-of-mass limits";
+      product->hopeless_in_any_box = true;
+    } else {
+      product->hopeless = std::string("no orientation searched (") + searched + ")" + (flat ? " with a grasp" : "") +
+                          " fits the box's inner size of " + size;
+    }
   }
 
   // Drops the orientations in which the gripper has no grasp on `item`, so that the N
@@ -738,9 +824,22 @@ struct Planner::Impl {
     }
     sequence.insert(sequence.end(), rest.begin(), rest.end());
 
+    // Fast failure: an item with no orientation that could be placed in this box (none fits
+    // with a grasp) fails the order before anything is searched.
+    std::map<int, std::string> hopeless;
+    for (int k : sequence) {
+      if (!product[k]->hopeless.empty() && !prior_of.count(items[k].instance_id)) {
+        hopeless.emplace(k, product[k]->hopeless);
+        result.fails_in_any_container = result.fails_in_any_container || product[k]->hopeless_in_any_box;
+      }
+    }
+    result.failed_fast = !hopeless.empty();
+    if (result.failed_fast) {
+      for (int k : sequence) result.rejections[items[k].instance_id];  // all zero: nothing searched
+    }
+
     std::vector<int> physics_spent(items.size(), 0);
-    const bool flat_grasps =
-        options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches;
+    const bool flat_grasps = FlatGrasps();
     // With a physics check, whether a search may place an unverified candidate (the policy's
     // first searches) and whether a second, unrestricted search follows (kDeferThenPlace).
     const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
@@ -750,29 +849,19 @@ struct Planner::Impl {
       if (!options.fallback) return false;
       // No flat patch the cup holds: no orientation can help (fail in milliseconds).
       if (flat_grasps && product[k]->grasps.empty()) return false;
-      const auto& base = product[k]->stable_roll_pitch;
-      const int steps = std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.fallback_step_rad)));
+      const int steps = FallbackSteps();
       for (int a = 0; a < steps; ++a) {
         for (int b = 0; b < steps; ++b) {
           if (a == 0 && b == 0) continue;
           std::vector<std::pair<double, double>> perturbed;
-          for (const auto& [roll, pitch] : base) {
-            const double r = roll + a * options.fallback_step_rad, p = pitch + b * options.fallback_step_rad;
-            // Flat-patch grasps depend on the cup's tilt and horizontal offset from the
-            // centre of mass only, so on (roll, pitch) and not on yaw or position: a tilt
-            // without a grasp is dropped before any heightmap is computed.
-            if (flat_grasps && CompatibleGrasps(product[k]->grasps,
-                                                geometry::MakePose(geometry::RotationFromRollPitchYaw(r, p, 0.0),
-                                                                   Eigen::Vector3d::Zero()),
-                                                items[k].com_mesh_m, options.grasp_selection)
-                                   .empty()) {
-              continue;
-            }
-            perturbed.emplace_back(r, p);
+          for (const auto& [r, p] : FallbackTilts(*product[k], a, b)) {
+            // A tilt without a grasp is dropped before any heightmap is computed.
+            if (!flat_grasps || TiltHasFlatGrasp(items[k], *product[k], r, p)) perturbed.emplace_back(r, p);
           }
           if (perturbed.empty()) continue;
           const auto t0 = Clock::now();
-          auto orientations = ComputeOrientations(items[k], perturbed, options.orientations);
+          auto orientations =
+              ComputeOrientations(items[k], *product[k]->mapper, perturbed, {}, options.orientations);
           DropUngraspable(items[k], *product[k], &orientations);
           result.times.orientations_s += Seconds(t0);
           if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
@@ -808,7 +897,7 @@ struct Planner::Impl {
       return fallback(k, false);
     };
     std::vector<int> unpacked;
-    for (int k : sequence) {
+    for (int k : result.failed_fast ? std::vector<int>{} : sequence) {
       auto& counts = result.rejections[items[k].instance_id];
       bool placed = false;
       if (auto it = prior_of.find(items[k].instance_id); it != prior_of.end()) {
@@ -854,6 +943,16 @@ struct Planner::Impl {
     for (const auto& p : plan.placements) placed_ids.insert(p.item);
     for (int k : sequence) {
       if (placed_ids.count(items[k].instance_id)) continue;
+      if (result.failed_fast) {
+        const auto it = hopeless.find(k);
+        plan.unplaced.push_back(
+            {items[k].instance_id,
+             it != hopeless.end()
+                 ? "cannot be placed in this box: " + it->second
+                 : std::string(kNotAttempted) + ": '" + items[hopeless.begin()->first].instance_id +
+                       "' cannot be placed in this box"});
+        continue;
+      }
       const bool attempted = std::find(failed.begin(), failed.end(), k) != failed.end();
       plan.unplaced.push_back(
           {items[k].instance_id,
@@ -906,7 +1005,7 @@ struct Planner::Impl {
         total_s += result.planning_time_s;
         physics_s += result.times.physics_s;
         physics_calls += result.times.physics_calls;
-        if (result.success || r >= options.failed_first_restarts) break;
+        if (result.success || result.failed_fast || r >= options.failed_first_restarts) break;
         bool promoted = false;
         for (const auto& u : result.plan.unplaced) {
           if (u.reason.rfind(kNotAttempted, 0) == 0) continue;
@@ -918,7 +1017,7 @@ struct Planner::Impl {
         if (!promoted) break;  // a failed item failed at the front already
         ++restarts;
       }
-      if (result.success) break;
+      if (result.success || result.failed_fast) break;
     }
     result.planning_time_s = total_s;
     result.plan.stats["planning_time_s"] = total_s;
@@ -1006,6 +1105,7 @@ ContainerChoice PackSmallestContainer(const std::vector<PackItem>& items,
       choice.container = c;
       break;
     }
+    if (choice.result.fails_in_any_container) break;  // no box helps
   }
   choice.result.planning_time_s = total_s;
   choice.result.plan.stats["planning_time_s"] = total_s;

@@ -257,6 +257,14 @@ struct PlannerResult {
   int fallback_items = 0;
   /// Replans with failed items moved to the front (PlannerOptions::failed_first_restarts).
   int restarts = 0;
+  /// The order failed before any search (fast failure): an item none of whose searched
+  /// orientations (its stable poses and, with the fallback, the fallback's tilts, each with
+  /// every yaw) fits the container with a grasp; `plan.unplaced` says which and why, nothing
+  /// is placed, and no replan is made.
+  bool failed_fast = false;
+  /// Failed fast because an item has no grasp in any searched orientation, whatever the
+  /// container (PackSmallestContainer tries no further containers).
+  bool fails_in_any_container = false;
   /// Robust margin delta used by the returned plan (m).
   double robust_margin_used_m = 0.0;
   StageTimes times;
@@ -282,7 +290,8 @@ class Planner {
 
   /// Alg. 4: packs all `items` (instance ids unique), sequenced by volume or in the given
   /// order. On failure the result lists every item that could not be placed and why; the
-  /// placements made are kept. Throws std::invalid_argument for duplicate instance ids or
+  /// placements made are kept. An item that no searched orientation lets into the box with
+  /// a grasp fails the order at once, before any placement (PlannerResult::failed_fast). Throws std::invalid_argument for duplicate instance ids or
   /// items without meshes.
   PlannerResult Pack(const std::vector<PackItem>& items) const;
 
@@ -313,7 +322,9 @@ class Planner {
 /// Container optimisation (Sec. 2.5.2): tries the containers of `catalog` from the cheapest
 /// up (ContainerSpec::Cost_m) and returns the first one with a plan, with that plan, or the
 /// last failure when none works (`container` then empty). Containers whose inner volume is
-/// smaller than the items' total volume are skipped without planning.
+/// smaller than the items' total volume are skipped without planning, and no further
+/// container is tried once an item has no grasp in any searched orientation
+/// (PlannerResult::fails_in_any_container).
 struct ContainerChoice {
   std::optional<ContainerSpec> container;
   PlannerResult result;

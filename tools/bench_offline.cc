@@ -63,6 +63,8 @@ struct Outcome {
   double time_s = 0.0;
   int items = 0;
   int fallback_items = 0;
+  /// The planner failed before searching (PlannerResult::failed_fast).
+  bool failed_fast = false;
   StageTimes stages;
   std::string container;
 };
@@ -505,6 +507,7 @@ int Run(int argc, char** argv) {
           const ContainerChoice choice = PackSmallestContainer(items, arc, options);
           out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
           out[k].fallback_items = choice.result.fallback_items;
+          out[k].failed_fast = choice.result.failed_fast;
           if (choice.container) {
             const PlanCheckReport check =
                 CheckPlan(choice.result.plan, items, IndependentCheckOptions(options, *choice.container));
@@ -516,6 +519,20 @@ int Run(int argc, char** argv) {
               std::fprintf(stderr, "  small order %d: check failed: %s\n", k,
                            check.violations.empty() ? "?" : check.violations[0].c_str());
             }
+          }
+          if (g_verbose) {
+            std::string tried;
+            for (const auto& [id, skipped] : choice.tried) tried += " " + id + (skipped ? "(volume)" : "");
+            std::vector<Unplaced> unplaced = choice.result.plan.unplaced;
+            std::stable_partition(unplaced.begin(), unplaced.end(),
+                                  [](const Unplaced& u) { return u.reason.rfind("not attempted", 0) != 0; });
+            std::lock_guard<std::mutex> lock(g_print_mutex);
+            std::fprintf(stderr, "  small order %d [%s]: %d items, %s in %.3f s, tried%s%s%s\n", k,
+                         ConstraintLevelName(level), out[k].items,
+                         choice.container ? ("packed in " + choice.container->id).c_str()
+                                          : (choice.result.failed_fast ? "failed fast" : "failed"),
+                         out[k].time_s, tried.c_str(), unplaced.empty() ? "" : "; ",
+                         unplaced.empty() ? "" : (unplaced[0].item + ": " + unplaced[0].reason).c_str());
           }
         } catch (const std::exception& e) {
           out[k].time_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -532,14 +549,16 @@ int Run(int argc, char** argv) {
         ++boxes[out[k].container];
       }
       const int failed_checks = static_cast<int>(std::count(check_failed.begin(), check_failed.end(), 1));
+      const int failed_fast = static_cast<int>(
+          std::count_if(out.begin(), out.end(), [](const Outcome& o) { return o.failed_fast; }));
       const int num_errors = static_cast<int>(
           std::count_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); }));
       std::printf("  %-12s success %5.1f%% of all (%5.1f%% of the %d filtered) %s  %.3f s/order %s  "
-                  "check failed %d, errors %d  boxes:",
+                  "check failed %d, errors %d, failed fast %d  boxes:",
                   ConstraintLevelName(level), row.SuccessPercent(), verified_row.SuccessPercent(),
                   num_verified, level == ConstraintLevel::kAll ? "[seed 99.9%, filtered]" : "",
                   row.MeanTime(), level == ConstraintLevel::kAll ? "[seed 9.54 s]" : "", failed_checks,
-                  num_errors);
+                  num_errors, failed_fast);
       for (const auto& c : arc) std::printf(" %s %d", c.id.c_str(), boxes[c.id]);
       std::printf(" none %d\n", boxes["none"]);
     }

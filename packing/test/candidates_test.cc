@@ -90,6 +90,39 @@ TEST(Candidates, ItemsStackOnThePile) {
   }
 }
 
+TEST(Candidates, SomeYawFitsIsTheTestThatKeepsOrientations) {
+  // The cracker box (about 16 x 6 x 21 cm) against boxes of several sizes: a (roll, pitch)
+  // keeps some orientation exactly when SomeYawFits says some yaw fits, with the caller's
+  // heightmapper and with the item's own.
+  const auto items = LoadOrder(Library(), {"ycb_003_cracker_box"});
+  OrientationOptions o;
+  o.yaw_range_rad = std::numbers::pi;
+  geometry::HeightmapOptions hopt;
+  hopt.resolution_m = o.resolution_m;
+  const geometry::ItemHeightmapper mapper(*items[0].mesh, hopt);
+  const std::vector<std::pair<double, double>> tilts = {
+      {0.0, 0.0}, {std::numbers::pi / 2, 0.0}, {0.0, std::numbers::pi / 2}, {0.3, 0.7}};
+  int kept = 0, skipped = 0;
+  for (const Eigen::Vector3d& size : {Eigen::Vector3d(0.3, 0.3, 0.3), Eigen::Vector3d(0.22, 0.1, 0.3),
+                                     Eigen::Vector3d(0.25, 0.25, 0.08), Eigen::Vector3d(0.1, 0.1, 0.1)}) {
+    o.max_extent_m = size;
+    for (const auto& [roll, pitch] : tilts) {
+      const auto with_mapper = ComputeOrientations(items[0], mapper, {{roll, pitch}}, {}, o);
+      EXPECT_EQ(with_mapper.size(), ComputeOrientations(items[0], {{roll, pitch}}, o).size());
+      const bool fits = SomeYawFits(items[0].mesh->vertices_m, roll, pitch, o);
+      EXPECT_EQ(fits, !with_mapper.empty()) << size.transpose() << " roll " << roll << " pitch " << pitch;
+      (fits ? kept : skipped)++;
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(skipped, 0);
+  // The caller's mapper must be of the options' resolution.
+  o.resolution_m = 0.004;
+  EXPECT_THROW(ComputeOrientations(items[0], mapper, tilts, {}, o), std::invalid_argument);
+  o.resolution_m = hopt.resolution_m;
+  EXPECT_THROW(ComputeOrientations(items[0], mapper, tilts, {0.5}, o), std::invalid_argument);
+}
+
 TEST(Candidates, RejectsBadOptions) {
   const auto items = LoadOrder(Library(), {"ycb_062_dice"});
   OrientationOptions bad;

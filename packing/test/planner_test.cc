@@ -103,24 +103,70 @@ TEST(Planner, NonOverlapOnlyNeedsNoGrasps) {
 }
 
 TEST(Planner, FailureSaysWhichConstraintKilledTheCandidates) {
-  // A ball has no flat patch for the vacuum cup; a huge box does not fit at all.
-  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1),
-                                 MakePackItem("huge", geometry::MakeBox({0.5, 0.5, 0.5}), 1.0),
+  // The slab covers the floor; the brick fits the box alone but not on the slab.
+  std::vector<PackItem> items = {MakePackItem("slab", geometry::MakeBox({0.19, 0.19, 0.06}), 1.0),
                                  MakePackItem("brick", geometry::MakeBox({0.12, 0.06, 0.05}), 0.2)};
   PlannerOptions o = Fast();
   o.fallback_step_rad = std::numbers::pi;  // a short fallback keeps the test fast
   const Planner planner(Box("b", {0.2, 0.2, 0.1}), o);
   const PlannerResult r = planner.Pack(items);
   EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.failed_fast);  // searched: each item alone has a place
   ASSERT_EQ(r.plan.placements.size(), 1u);  // what could be placed is kept
-  EXPECT_EQ(r.plan.placements[0].item, "brick");
-  ASSERT_EQ(r.plan.unplaced.size(), 2u);
+  EXPECT_EQ(r.plan.placements[0].item, "slab");
+  ASSERT_EQ(r.plan.unplaced.size(), 1u);
+  EXPECT_EQ(r.plan.unplaced[0].item, "brick");
+  EXPECT_NE(r.plan.unplaced[0].reason.find("outside the box"), std::string::npos) << r.plan.unplaced[0].reason;
+  EXPECT_GT(r.rejections.at("brick").containment, 0);
+}
+
+TEST(Planner, AnItemThatCanNeverBePlacedFailsTheOrderBeforeAnySearch) {
+  // A ball has no flat patch for the strict vacuum cup in any orientation; the 50 cm rod fits
+  // the box in none. The brick alone would fit, but the order cannot succeed.
+  std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1),
+                                 MakePackItem("huge", geometry::MakeBox({0.5, 0.04, 0.04}), 1.0),
+                                 MakePackItem("brick", geometry::MakeBox({0.12, 0.06, 0.05}), 0.2)};
+  PlannerOptions o = Fast();
+  o.failed_first_restarts = 2;
+  const Planner planner(Box("b", {0.2, 0.2, 0.1}), o);
+  const PlannerResult r = planner.Pack(items);
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.failed_fast);
+  EXPECT_TRUE(r.fails_in_any_container);  // the ball: no box helps
+  EXPECT_EQ(r.restarts, 0);
+  EXPECT_TRUE(r.plan.placements.empty());
+  ASSERT_EQ(r.plan.unplaced.size(), 3u);
   std::map<std::string, std::string> reason;
   for (const auto& u : r.plan.unplaced) reason[u.item] = u.reason;
-  EXPECT_NE(reason["ball"].find("no grasp"), std::string::npos) << reason["ball"];
-  EXPECT_NE(reason["huge"].find("outside the box"), std::string::npos) << reason["huge"];
-  EXPECT_GT(r.rejections.at("ball").no_grasp, 0);
-  EXPECT_EQ(r.rejections.at("ball").unstable, 0);
+  EXPECT_NE(reason["ball"].find("no flat patch"), std::string::npos) << reason["ball"];
+  EXPECT_NE(reason["huge"].find("fits the box's inner size of 0.200 x 0.200 x 0.100 m"), std::string::npos)
+      << reason["huge"];
+  EXPECT_EQ(reason["brick"].rfind("not attempted", 0), 0u) << reason["brick"];
+  EXPECT_EQ(r.rejections.at("brick").positions, 0);  // nothing was searched
+
+  // Without the ball only the box is at fault: a bigger container might do.
+  const PlannerResult huge = planner.Pack({items[1], items[2]});
+  EXPECT_TRUE(huge.failed_fast);
+  EXPECT_FALSE(huge.fails_in_any_container);
+
+  // Only a tilt of the fallback fits: lying flat (its most probable pose) the 25 cm strip is
+  // wider than the box at every yaw; stood on its end it fits. So the search runs, and
+  // without the fallback the order fails fast.
+  const std::vector<PackItem> strip = {MakePackItem("strip", geometry::MakeBox({0.25, 0.05, 0.02}), 0.2)};
+  PlannerOptions flat_only = Fast(ConstraintLevel::kNonOverlap);
+  flat_only.orientations.top_stable_poses = 1;
+  flat_only.fallback_step_rad = std::numbers::pi / 2;
+  const Planner tall(Box("tall", {0.2, 0.2, 0.3}), flat_only);
+  const PlannerResult stood = tall.Pack(strip);
+  EXPECT_TRUE(stood.success);
+  EXPECT_FALSE(stood.failed_fast);
+  EXPECT_EQ(stood.fallback_items, 1);
+  flat_only.fallback = false;
+  const PlannerResult no_fallback = Planner(Box("tall", {0.2, 0.2, 0.3}), flat_only).Pack(strip);
+  EXPECT_TRUE(no_fallback.failed_fast);
+  ASSERT_EQ(no_fallback.plan.unplaced.size(), 1u);
+  EXPECT_NE(no_fallback.plan.unplaced[0].reason.find("the fallback is off"), std::string::npos)
+      << no_fallback.plan.unplaced[0].reason;
 }
 
 TEST(Planner, StabilityRejectsAPlateOnABall) {
@@ -381,11 +427,28 @@ TEST(Planner, ContainerOptimisationPicksTheCheapestBoxThatWorks) {
   ASSERT_TRUE(choice.container.has_value());
   EXPECT_EQ(choice.container->id, "A1");
   EXPECT_TRUE(choice.result.success);
-  // Something that fits no box: every box tried, the last failure returned.
+  // Something larger than every box: every box skipped by volume.
   const std::vector<PackItem> huge = {MakePackItem("huge", geometry::MakeBox({0.6, 0.6, 0.6}), 1.0)};
   const auto none = PackSmallestContainer(huge, Catalog(), Fast());
   EXPECT_FALSE(none.container.has_value());
-  EXPECT_EQ(none.tried.size(), Catalog().size());
+  ASSERT_EQ(none.tried.size(), Catalog().size());
+  for (const auto& [id, skipped] : none.tried) EXPECT_TRUE(skipped) << id;
+  // A 70 cm rod fits no box in any orientation searched: every box tried, each failing fast.
+  const std::vector<PackItem> rod = {MakePackItem("rod", geometry::MakeBox({0.7, 0.04, 0.04}), 0.5)};
+  PlannerOptions top_centre = Fast();
+  top_centre.grasp_mode = GraspMode::kTopCentre;  // no flat patches to compute for every box
+  const auto too_long = PackSmallestContainer(rod, Catalog(), top_centre);
+  EXPECT_FALSE(too_long.container.has_value());
+  ASSERT_EQ(too_long.tried.size(), Catalog().size());
+  for (const auto& [id, skipped] : too_long.tried) EXPECT_FALSE(skipped) << id;
+  EXPECT_TRUE(too_long.result.failed_fast);
+  EXPECT_FALSE(too_long.result.fails_in_any_container);
+  // An item with no grasp in any orientation: no box helps, so only the first is tried.
+  const std::vector<PackItem> ball = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1)};
+  const auto no_grasp = PackSmallestContainer(ball, Catalog(), Fast());
+  EXPECT_FALSE(no_grasp.container.has_value());
+  EXPECT_TRUE(no_grasp.result.fails_in_any_container);
+  EXPECT_EQ(no_grasp.tried.size(), 1u);
 }
 
 TEST(Planner, RejectsBadInput) {
