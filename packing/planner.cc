@@ -330,6 +330,9 @@ struct Planner::Impl {
       product->hopeless = "no orientation searched (" + searched +
                           ") has a flat-patch grasp within the cup's tilt and centre-of-mass limits";
       product->hopeless_in_any_box = true;
+    } else if (!flat && product->all_ungraspable && !options.fallback) {
+      product->hopeless = "the stable poses' orientations that fit the box's inner size of " + std::string(size) +
+                          " have no top-centre grasp (each with every yaw; the fallback is off)";
     } else {
       product->hopeless = std::string("no orientation searched (") + searched + ")" + (flat ? " with a grasp" : "") +
                           " fits the box's inner size of " + size;
@@ -836,6 +839,15 @@ struct Planner::Impl {
     result.failed_fast = !hopeless.empty();
     if (result.failed_fast) {
       for (int k : sequence) result.rejections[items[k].instance_id];  // all zero: nothing searched
+      if (options.progress) {
+        for (const auto& [k, why] : hopeless) {
+          ItemProgress p;
+          p.item = items[k].instance_id;
+          p.rejections = why;
+          p.elapsed_s = Seconds(start);
+          options.progress(p);
+        }
+      }
     }
 
     std::vector<int> physics_spent(items.size(), 0);

@@ -259,8 +259,9 @@ struct PlannerResult {
   int restarts = 0;
   /// The order failed before any search (fast failure): an item none of whose searched
   /// orientations (its stable poses and, with the fallback, the fallback's tilts, each with
-  /// every yaw) fits the container with a grasp; `plan.unplaced` says which and why, nothing
-  /// is placed, and no replan is made.
+  /// every yaw) fits the container with a grasp; `plan.unplaced` says which and why, no item
+  /// is placed beyond the fixed ones, and no replan is made. PlannerOptions::progress is
+  /// called once per such item (not placed, its reason as `rejections`).
   bool failed_fast = false;
   /// Failed fast because an item has no grasp in any searched orientation, whatever the
   /// container (PackSmallestContainer tries no further containers).

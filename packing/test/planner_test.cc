@@ -167,6 +167,18 @@ TEST(Planner, AnItemThatCanNeverBePlacedFailsTheOrderBeforeAnySearch) {
   ASSERT_EQ(no_fallback.plan.unplaced.size(), 1u);
   EXPECT_NE(no_fallback.plan.unplaced[0].reason.find("the fallback is off"), std::string::npos)
       << no_fallback.plan.unplaced[0].reason;
+  // An item with a prior pose is not judged by its searched orientations: the strip lying
+  // diagonally (a yaw the planner does not search) fits a 22 cm box and is placed there.
+  const Planner low(Box("low", {0.22, 0.22, 0.03}), flat_only);
+  EXPECT_TRUE(low.Pack(strip).failed_fast);
+  PlannerOptions eighths = flat_only;
+  eighths.orientations.yaw_step_rad = std::numbers::pi / 4;
+  const PlannerResult diagonal = Planner(Box("low", {0.22, 0.22, 0.03}), eighths).Pack(strip);
+  ASSERT_TRUE(diagonal.success);
+  const Placement& p = diagonal.plan.placements[0];
+  const PlannerResult kept = low.OfflinePack(strip, {}, {{p.item, p.T_container_item, p.T_item_gripper}}, {});
+  EXPECT_FALSE(kept.failed_fast);
+  EXPECT_TRUE(kept.success) << (kept.plan.unplaced.empty() ? "" : kept.plan.unplaced[0].reason);
 }
 
 TEST(Planner, StabilityRejectsAPlateOnABall) {
@@ -214,15 +226,18 @@ TEST(Planner, FailedItemsFirstRestartFindsThePlateOnTheFloor) {
   EXPECT_EQ(r.plan.stats.at("restarts"), 1.0);
   EXPECT_EQ(r.plan.placements[0].item, "plate");
   ExpectValid(r, items, o, planner);
-  // An item that fails at the front too ends the restarts.
-  std::vector<PackItem> hopeless = items;
-  hopeless.push_back(MakePackItem("big", geometry::MakeBox({0.5, 0.1, 0.1}), 0.3));
-  const PlannerResult h = planner.Pack(hopeless);
+  // Items that fail at the front too end the restarts: with the arm's base 5 m away nothing
+  // is reachable (both fail, both go to the front, both fail again).
+  PlannerOptions far = o;
+  far.arm = std::make_shared<robot::StaubliTx90>();
+  far.default_cell_layout = false;
+  far.reach.T_base_container = geometry::MakePose(Eigen::Matrix3d::Identity(), Vector3d(5.0, 0.0, 0.0));
+  const PlannerResult h = Planner(box, far).Pack(items);
   EXPECT_FALSE(h.success);
-  EXPECT_LE(h.restarts, 2);
-  bool big_unplaced = false;
-  for (const auto& u : h.plan.unplaced) big_unplaced |= u.item == "big";
-  EXPECT_TRUE(big_unplaced);
+  EXPECT_FALSE(h.failed_fast);
+  EXPECT_EQ(h.restarts, 1);
+  ASSERT_EQ(h.plan.unplaced.size(), 2u);  // the first at the front fails; the second then is not attempted
+  EXPECT_NE(h.plan.unplaced[0].reason.find("no IK"), std::string::npos) << h.plan.unplaced[0].reason;
   o.failed_first_restarts = -1;
   EXPECT_THROW(Planner(box, o), std::invalid_argument);
 }
