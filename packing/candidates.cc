@@ -31,6 +31,13 @@ bool TooBig(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Matrix3d&
   return (box.sizes().array() > max_extent_m.array() + 1e-9).any();
 }
 
+// The item's heightmapper at the options' resolution, for the overloads without one.
+geometry::ItemHeightmapper OwnMapper(const PackItem& item, const OrientationOptions& o) {
+  geometry::HeightmapOptions hopt;
+  hopt.resolution_m = o.resolution_m;
+  return geometry::ItemHeightmapper(*item.mesh, hopt);
+}
+
 std::vector<ItemOrientation> Expand(const PackItem& item, const geometry::ItemHeightmapper& mapper,
                                     const std::vector<std::pair<double, double>>& roll_pitch,
                                     const std::vector<double>& probability,
@@ -95,19 +102,14 @@ std::vector<ItemOrientation> ComputeOrientations(const PackItem& item,
     roll_pitch.emplace_back(poses[k].roll_rad, poses[k].pitch_rad);
     probability.push_back(poses[k].probability);
   }
-  geometry::HeightmapOptions hopt;
-  hopt.resolution_m = options.resolution_m;
-  return Expand(item, geometry::ItemHeightmapper(*item.mesh, hopt), roll_pitch, probability, options);
+  return ComputeOrientations(item, OwnMapper(item, options), roll_pitch, probability, options);
 }
 
 std::vector<ItemOrientation> ComputeOrientations(
     const PackItem& item, const std::vector<std::pair<double, double>>& roll_pitch_rad,
     const OrientationOptions& options) {
   RequireOptions(options);
-  geometry::HeightmapOptions hopt;
-  hopt.resolution_m = options.resolution_m;
-  return Expand(item, geometry::ItemHeightmapper(*item.mesh, hopt), roll_pitch_rad,
-                std::vector<double>(roll_pitch_rad.size(), 0.0), options);
+  return ComputeOrientations(item, OwnMapper(item, options), roll_pitch_rad, {}, options);
 }
 
 std::vector<ItemOrientation> ComputeOrientations(const PackItem& item, const geometry::ItemHeightmapper& mapper,
