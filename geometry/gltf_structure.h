@@ -27,8 +27,12 @@ struct GltfDataSources {
 inline constexpr std::uint64_t kMaxGltfZeroAccessorBytes = 256ull << 20;
 
 /// The first problem of `json` (a glTF 2.0 document) in the terms of the file, e.g. "buffer
-/// 0 declares 4000000000 bytes but its embedded data holds 44", or none. A document that is
-/// not JSON, or whose fields have unexpected types, is left to assimp (none).
+/// 0 declares 4000000000 bytes but its embedded data holds 44", or none. JSON that does not
+/// parse (nlohmann's parser, which also refuses ill-formed UTF-8), that is not an object, or
+/// whose "asset" does not declare version 2 is a problem too: assimp would hand such a file to
+/// its other importers, some of which crash on arbitrary bytes (geometry/fuzz/corpus). So are
+/// indexed primitives assimp 5.2.5 misreads: line loops, and strips and fans of fewer indices
+/// than one line or triangle needs. Fields of unexpected types are left to assimp (none).
 std::optional<std::string> GltfStructureProblem(std::string_view json, const GltfDataSources& sources);
 
 }  // namespace packbot::geometry

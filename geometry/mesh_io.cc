@@ -50,9 +50,19 @@
 //  - OBJ: a "v" line with other than 3, 4 or 6 numbers (".5" does not count as one) is
 //    skipped, renumbering every later vertex; an out-of-range index is an error, but in the
 //    second or a later object it leaks the meshes built so far. -> CheckObjStructure.
-//  - glTF: a non-base64 byte in an embedded buffer leaks the decoded data (not guarded).
-//    Declared sizes beyond the data are refused in assimp's terms for a text glTF and
-//    accepted for a GLB's binary chunk. -> GltfStructureProblem (gltf_structure.h) first.
+//  - glTF: a non-base64 byte in an embedded buffer decodes as 0, a base64 payload whose
+//    length is not a multiple of 4 is read past its end, and a data URI header of 127
+//    characters or more is read before the string. Declared sizes beyond the data are
+//    refused in assimp's terms for a text glTF and accepted for a GLB's binary chunk. An
+//    indexed line loop is read past its faces (SEGV); an indexed strip or fan of 0 or 1
+//    indices allocates 2^64 - 2 faces. -> GltfStructureProblem (gltf_structure.h) first.
+//  - Any file the glTF importers refuse while sniffing (not JSON, no glTF 2.0 "asset", no
+//    "glTF" magic, a chunk it cannot read) is handed to every other importer, even with the
+//    hint "gltf" or "glb"; several crash, hang or allocate gigabytes on such bytes (found by
+//    fuzzing). The glTF 1.0 reader loads the whole file while sniffing and falls back on any
+//    error. Its JSON parser (rapidjson) recurses, takes the first of a repeated key and does
+//    not check UTF-8. -> CheckGlbStructure and GltfStructureProblem refuse everything the
+//    glTF 2.0 reader would not take, glTF 1.0, repeated keys and deep nesting.
 //  - Binary STL and glTF readers reject short files cleanly. A text file cut at a line
 //    boundary can still load, as an open mesh that ValidateMesh reports.
 
@@ -694,46 +704,65 @@ std::string StlDiagnosis(std::string_view head, std::uintmax_t size) {
          " bytes: it is truncated or not an STL file.";
 }
 
-// Whether CheckStructure has work for a file that starts with `head` (its first 84 bytes or
-// all of it if shorter) and has `size` bytes.
-// A binary glTF's header and chunk lengths must fit in the file: assimp allocates what they
-// declare before reading (a damaged 876-byte GLB from fuzzing asked for 4 GB).
+// A binary glTF is read the way assimp 5.2.5 reads it, and every size it declares must fit in
+// the file: assimp allocates what they declare before reading (a damaged 876-byte GLB from
+// fuzzing asked for 4 GB). A file that is not a GLB at all is refused here: when assimp's
+// glTF importers refuse a file, assimp hands it to every other importer, and some of those
+// crash on arbitrary bytes (found by fuzzing: geometry/fuzz/corpus/glb).
 void CheckGlbStructure(std::string_view bytes, const std::string& directory, const std::string& source) {
   auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
     return v;
   };
-  if (bytes.size() < 12 || bytes.substr(0, 4) != "glTF") return;  // assimp says what is wrong
+  if (bytes.substr(0, 4) != "glTF") {
+    const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+    const bool text = start != std::string_view::npos && bytes[start] == '{';
+    Fail(source, std::string("it is not a binary glTF (GLB) file: it does not start with the 4 bytes \"glTF\"") +
+                     (text ? " (it looks like a text glTF: read it as gltf, a .gltf file)" : ""));
+  }
+  if (bytes.size() < 12) {
+    Fail(source, "it ends inside its 12-byte GLB header, after " + std::to_string(bytes.size()) +
+                     " bytes (the file is truncated; re-export it)");
+  }
+  const std::uint64_t size = bytes.size();
   const std::uint32_t version = u32(4), length = u32(8);
   const std::string damaged = " (the file is truncated or damaged; re-export it)";
-  if (length > bytes.size()) {
-    Fail(source, "its GLB header declares " + std::to_string(length) + " bytes but it has " +
-                     std::to_string(bytes.size()) + damaged);
-  }
   if (version == 1) {
-    if (length < 20 || u32(12) > length - 20) {
-      Fail(source, "its GLB (version 1) content length exceeds the file" + damaged);
-    }
-    return;
+    Fail(source, "it is a binary glTF 1.0 file, which is not read (assimp's glTF 1.0 reader falls back to "
+                 "other formats on any error); convert it to glTF 2.0 (e.g. with gltf-pipeline)");
   }
-  std::optional<std::string_view> json;
+  if (version != 2) {
+    Fail(source, "its GLB header declares version " + std::to_string(version) + "; GLB version 2 is read");
+  }
+  if (length > size) {
+    Fail(source, "its GLB header declares " + std::to_string(length) + " bytes but it has " + std::to_string(size) +
+                     damaged);
+  }
   GltfDataSources sources;
   sources.directory = directory;
-  for (std::size_t at = 12; at + 8 <= length;) {
-    const std::uint32_t chunk = u32(at);
-    if (chunk > length - at - 8) {
-      Fail(source, "GLB chunk at byte " + std::to_string(at) + " declares " + std::to_string(chunk) +
-                       " bytes, more than the " + std::to_string(length - at - 8) + " left" + damaged);
+  // The JSON chunk at byte 12, read whatever the header's length says; then, if that length
+  // reaches past the (4-byte padded) JSON chunk and one more chunk header, the BIN chunk.
+  auto chunk_at = [&](std::uint64_t at, std::uint32_t type, const char* name) {
+    if (at + 8 > size) {
+      Fail(source, "it ends inside the header of its " + std::string(name) + " chunk at byte " + std::to_string(at) +
+                       damaged);
     }
-    const std::uint32_t type = u32(at + 4);
-    if (type == 0x4E4F534Au && !json) json = bytes.substr(at + 8, chunk);                     // "JSON"
-    if (type == 0x004E4942u && !sources.bin_chunk_bytes) sources.bin_chunk_bytes = chunk;  // "BIN"
-    at += 8 + static_cast<std::size_t>(chunk);
-  }
-  if (json) {
-    if (const auto problem = GltfStructureProblem(*json, sources)) Fail(source, *problem);
-  }
+    if (u32(at + 4) != type) {
+      Fail(source, "its chunk at byte " + std::to_string(at) + " is not the " + name + " chunk a GLB has there" +
+                       damaged);
+    }
+    const std::uint64_t chunk = u32(at);
+    if (chunk > size - at - 8) {
+      Fail(source, "GLB chunk at byte " + std::to_string(at) + " declares " + std::to_string(chunk) +
+                       " bytes, more than the " + std::to_string(size - at - 8) + " left" + damaged);
+    }
+    return chunk;
+  };
+  const std::uint64_t json_bytes = chunk_at(12, 0x4E4F534Au, "JSON");  // "JSON"
+  const std::uint64_t bin_at = 20 + ((json_bytes + 3) & ~std::uint64_t{3});
+  if (length >= bin_at + 8) sources.bin_chunk_bytes = chunk_at(bin_at, 0x004E4942u, "BIN");  // "BIN\0"
+  if (const auto problem = GltfStructureProblem(bytes.substr(20, json_bytes), sources)) Fail(source, *problem);
 }
 
 // A text glTF: what its JSON declares must fit in the data it has (gltf_structure.h).
@@ -743,6 +772,8 @@ void CheckGltfStructure(std::string_view bytes, const std::string& directory, co
   if (const auto problem = GltfStructureProblem(bytes, sources)) Fail(source, *problem);
 }
 
+// Whether CheckStructure has work for a file that starts with `head` (its first 84 bytes or
+// all of it if shorter) and has `size` bytes.
 bool NeedsStructureCheck(std::string_view format, std::string_view head, std::uintmax_t size) {
   if (format == "obj" || format == "ply" || format == "off" || format == "glb" || format == "gltf") return true;
   // A binary STL needs no check; for any other STL, IsAsciiStl decides on the whole text.

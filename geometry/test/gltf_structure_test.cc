@@ -32,9 +32,102 @@ TEST(GltfStructure, AcceptsAConsistentDocument) {
   EXPECT_EQ(ProblemOf(Doc(kBuffer, kViews, kAccessors)), "");
 }
 
-TEST(GltfStructure, LeavesWhatIsNotAGltfToAssimp) {
-  EXPECT_EQ(ProblemOf("not json {"), "");
-  EXPECT_EQ(ProblemOf("[1, 2]"), "");
+// assimp hands what its glTF 2.0 reader refuses to every other importer: all of it is a
+// problem here.
+TEST(GltfStructure, RefusesWhatIsNotAGltf2Document) {
+  EXPECT_NE(ProblemOf("quick3do0blender").find("its JSON does not start with '{'"), std::string::npos);
+  EXPECT_NE(ProblemOf("").find("does not start with '{'"), std::string::npos);
+  EXPECT_NE(ProblemOf("[1, 2]").find("does not start with '{'"), std::string::npos);
+  EXPECT_NE(ProblemOf("\xEF\xBB\xBF{}").find("byte order mark"), std::string::npos);
+  EXPECT_NE(ProblemOf(R"({"asset": )").find("its JSON does not parse (parse error at line 1"),
+            std::string::npos);
+  // Ill-formed UTF-8 (rapidjson in assimp reads it; found by fuzzing with a buffer that then
+  // overflowed).
+  EXPECT_NE(ProblemOf("{\"asset\": {\"version\": \"2.0\"}, \"na\x92me\": 1}").find("does not parse"),
+            std::string::npos);
+  EXPECT_NE(ProblemOf("glTF\x02").find("it looks like a binary glTF"), std::string::npos);
+  // nlohmann reports an out-of-range number as another exception type; rapidjson refuses it too.
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": "2.0"}, "x": 1e400})").find("its JSON does not parse (number overflow"),
+            std::string::npos);
+  // The error names no raw byte of the input.
+  EXPECT_EQ(ProblemOf("{\"asset\": \x92}").find('\x92'), std::string::npos);
+  // rapidjson (assimp) finds the first of a repeated key, nlohmann keeps the last: the checks
+  // would see other data than assimp reads.
+  EXPECT_NE(ProblemOf(R"({"asset": 1, "asset": {"version": "2.0"}})").find("repeats the key \"asset\" in one object"),
+            std::string::npos);
+  EXPECT_EQ(ProblemOf(R"({"asset": {"version": "2.0"}, "a": {"x": 1}, "b": {"x": 1}})"), "") << "per object";
+  // rapidjson parses recursively: deep nesting overflows assimp's stack.
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": "2.0"}, "x": )" + std::string(200, '[') + std::string(200, ']') + "}")
+                .find("nests arrays and objects more than 128 deep"),
+            std::string::npos);
+  EXPECT_EQ(ProblemOf(R"({"asset": {"version": "2.0"}, "x": )" + std::string(100, '[') + std::string(100, ']') + "}"), "");
+  EXPECT_NE(ProblemOf(R"({"buffers": []})").find("no \"asset\" object"), std::string::npos);
+  EXPECT_NE(ProblemOf(R"({"asset": {}})").find("declares no version"), std::string::npos);
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": 2}})").find("declares version 2;"), std::string::npos);
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": "3.0"}})").find("declares version 3.0;"), std::string::npos);
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": "1.0"}})").find("glTF 1.0 file, which is not read"),
+            std::string::npos);
+}
+
+// assimp 5.2.5 crashes on an indexed line loop (found by fuzzing) and asks for 2^64 - 2 faces
+// for a strip or fan of fewer than 2 indices; without indices it reads all of them.
+TEST(GltfStructure, RefusesIndexedPrimitivesAssimpMisreads) {
+  const auto with_mesh = [](const std::string& primitive) {
+    std::string doc = Doc(kBuffer, kViews, kAccessors);
+    doc.pop_back();
+    return doc + R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, )" + primitive + "]}]}";
+  };
+  EXPECT_EQ(ProblemOf(with_mesh(R"({"attributes": {"POSITION": 0}, "indices": 1})")), "");
+  for (const int mode : {0, 1, 3, 4, 5, 6}) {
+    EXPECT_EQ(ProblemOf(with_mesh(R"({"attributes": {"POSITION": 0}, "indices": 1, "mode": )" + std::to_string(mode) +
+                                  "}")),
+              "")
+        << "mode " << mode << " of 3 indices";
+  }
+  EXPECT_EQ(ProblemOf(with_mesh(R"({"attributes": {"POSITION": 0}, "mode": 2})")), "") << "not indexed";
+  EXPECT_NE(ProblemOf(with_mesh(R"({"attributes": {"POSITION": 0}, "indices": 1, "mode": 2})"))
+                .find("mesh 0's primitive 1 is an indexed line loop (mode 2)"),
+            std::string::npos);
+  const std::string one_index = R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+       {"bufferView": 1, "componentType": 5123, "count": 1, "type": "SCALAR"})";
+  std::string doc = Doc(kBuffer, kViews, one_index);
+  doc.pop_back();
+  doc += R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 6}]}]})";
+  EXPECT_NE(ProblemOf(doc).find("mesh 0's primitive 0 is a triangle fan (mode 6) of 1 indices (accessor 1), fewer "
+                                "than the 3 one triangle needs"),
+            std::string::npos);
+}
+
+TEST(GltfStructure, EmbeddedDataMustBeWholeBase64) {
+  // assimp decodes a non-base64 character as 0 and reads past a payload whose length is not
+  // a multiple of 4 (found by fuzzing).
+  const std::string prefix = R"({"byteLength": 3, "uri": "data:application/octet-stream;base64,)";
+  EXPECT_EQ(ProblemOf(Doc(prefix + R"(AAAA"})", "", "")), "");
+  EXPECT_EQ(ProblemOf(Doc(R"({"byteLength": 2, "uri": "data:application/octet-stream;base64,AAA="})", "", "")), "");
+  EXPECT_NE(ProblemOf(Doc(prefix + R"(AA@A"})", "", ""))
+                .find("buffer 0's data URI holds a character that is not base64 (byte 64 at character 2"),
+            std::string::npos);
+  EXPECT_NE(ProblemOf(Doc(prefix + R"(A=AA"})", "", "")).find("not base64"), std::string::npos);
+  EXPECT_NE(ProblemOf(Doc(prefix + R"(AAAAA"})", "", "")).find("holds 5 base64 characters, not a multiple of 4"),
+            std::string::npos);
+  // assimp keeps offsets into a data URI in a signed char.
+  const std::string long_header = R"({"byteLength": 3, "uri": "data:application/)" + std::string(120, 'x') +
+                                  R"(;base64,AAAA"})";
+  EXPECT_NE(ProblemOf(Doc(long_header, "", "")).find("buffer 0's data URI has a header (before the ',') of 144 characters"),
+            std::string::npos);
+  const std::string image = R"({"asset": {"version": "2.0"}, "images": [{"uri": "data:image/png;base64,AB\nC"}]})";
+  EXPECT_NE(ProblemOf(image).find("image 0's data URI holds a character that is not base64 (byte 10"),
+            std::string::npos);
+}
+
+TEST(GltfStructure, ReadsTheJsonUpToANulAsAssimpDoes) {
+  // Some exporters pad a GLB's JSON chunk with NUL bytes; assimp stops reading there.
+  EXPECT_EQ(ProblemOf(Doc(kBuffer, kViews, kAccessors) + std::string("\0\0\0", 3)), "");
+  EXPECT_NE(ProblemOf(std::string(R"({"asset": {"version": "2.0"})") + '\0' + "}").find("does not parse"),
+            std::string::npos);
+}
+
+TEST(GltfStructure, LeavesFieldsOfUnexpectedTypesToAssimp) {
   EXPECT_EQ(ProblemOf(Doc(R"({"byteLength": "many"})", "", "")), "");
 }
 

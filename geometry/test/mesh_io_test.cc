@@ -272,6 +272,20 @@ TEST(LoadMeshFromMemoryTest, RejectsWhatAssimpWouldMisread) {
       {"ply", ply_header + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "holds 2 values but the header"},
       // assimp fails on a form feed between words, and leaks.
       {"stl", "solid a\nfacet\fnormal 0 0 1\n", "control character 12"},
+      // Bytes the glTF readers refuse go to assimp's other importers, several of which crash
+      // on them (found by fuzzing).
+      {"glb", "geometrynode JSON{\"as", "does not start with the 4 bytes \"glTF\""},
+      {"glb", " {\"asset\": {\"version\": \"2.0\"}}", "it looks like a text glTF: read it as gltf"},
+      {"glb", "glTF\x02", "it ends inside its 12-byte GLB header, after 5 bytes"},
+      {"glb", std::string("glTF\1\0\0\0\x0c\0\0\0", 12), "binary glTF 1.0"},
+      {"glb", std::string("glTF\3\0\0\0\x0c\0\0\0", 12), "declares version 3; GLB version 2 is read"},
+      // The header's length does not stop assimp from reading (and allocating) the JSON chunk.
+      {"glb", std::string("glTF\2\0\0\0\0\0\0\0\xff\xff\xff\x7fJSON{}", 22),
+       "GLB chunk at byte 12 declares 2147483647 bytes, more than the 2 left"},
+      {"glb", std::string("glTF\2\0\0\0\x0e\0\0\0\0\0", 14), "ends inside the header of its JSON chunk"},
+      {"glb", std::string("glTF\2\0\0\0\x16\0\0\0\2\0\0\0BIN\0{}", 22), "is not the JSON chunk"},
+      {"gltf", "scal{vertexarray (attrib", "its JSON does not start with '{'"},
+      {"gltf", R"({"asset": {"version": "1.0"}, "meshes": {}})", "glTF 1.0 file, which is not read"},
   };
   for (const Case& c : cases) {
     const std::string message = MeshIoErrorOf([&] { LoadMeshFromMemory(c.bytes, c.format); });
