@@ -53,6 +53,20 @@ const char* UnverifiedPolicyName(UnverifiedPolicy policy) {
   return "place";
 }
 
+VerifyScope VerifyScopeByName(const std::string& name) {
+  if (name == "every-step") return VerifyScope::kEveryStep;
+  if (name == "fallback") return VerifyScope::kFallbackOnly;
+  throw std::invalid_argument("unknown physics-check scope '" + name + "'; use every-step or fallback");
+}
+
+const char* VerifyScopeName(VerifyScope scope) {
+  switch (scope) {
+    case VerifyScope::kEveryStep: return "every-step";
+    case VerifyScope::kFallbackOnly: return "fallback";
+  }
+  return "every-step";
+}
+
 GraspMode GraspModeByName(const std::string& name) {
   if (name == "flat") return GraspMode::kFlatPatches;
   if (name == "top-centre") return GraspMode::kTopCentre;
@@ -553,11 +567,12 @@ struct Planner::Impl {
 
   // Alg. 3 over `orientations`: true when placed.
   // `physics_spent`: verifications already spent on this item (all its PackOne calls share
-  // PlannerOptions::verify_item_budget).
+  // PlannerOptions::verify_item_budget). `fallback_set`: `orientations` is one of the 5D
+  // fallback's sets (PlannerOptions::verify_scope).
   bool PackOne(Pile* pile, const PackItem& item, const Product& product,
                const std::vector<ItemOrientation>& orientations, double robust_delta_m,
                RejectionCounts* counts, StageTimes* times, int* physics_spent,
-               bool require_verified) const {
+               bool require_verified, bool fallback_set) const {
     if (orientations.empty()) {
       // No searched orientation fits the box's inner size, or none can be grasped.
       ++counts->positions;
@@ -667,7 +682,8 @@ struct Planner::Impl {
     times->scoring_s += Seconds(t0);
 
     counts->not_checked += not_checked;
-    const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll;
+    const bool physics = options.verifier && options.constraints == ConstraintLevel::kAll &&
+                         (options.verify_scope == VerifyScope::kEveryStep || fallback_set);
     int verified = 0;
     // The least severe candidate the verifier rejected: (rank, pose, grasp, verdict).
     std::optional<std::tuple<int, Eigen::Isometry3d, std::optional<Eigen::Isometry3d>, PlacementVerdict>>
@@ -878,7 +894,7 @@ struct Planner::Impl {
           result.times.orientations_s += Seconds(t0);
           if (PackOne(&pile, items[k], *product[k], orientations, robust_delta_m,
                       &result.rejections[items[k].instance_id], &result.times, &physics_spent[k],
-                      require_verified)) {
+                      require_verified, /*fallback_set=*/true)) {
             ++result.fallback_items;
             return true;
           }
@@ -903,7 +919,7 @@ struct Planner::Impl {
     auto place_unverified = [&](int k) {
       auto& counts = result.rejections[items[k].instance_id];
       if (PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
-                  &result.times, &physics_spent[k], false)) {
+                  &result.times, &physics_spent[k], false, false)) {
         return true;
       }
       return fallback(k, false);
@@ -917,7 +933,7 @@ struct Planner::Impl {
       }
       if (!placed) {
         placed = PackOne(&pile, items[k], *product[k], product[k]->orientations, robust_delta_m, &counts,
-                         &result.times, &physics_spent[k], require_first);
+                         &result.times, &physics_spent[k], require_first, false);
       }
       // Items that must come next keep their place in the order, so they fall back at once.
       bool by_fallback = false;
@@ -991,6 +1007,7 @@ struct Planner::Impl {
       stats["time_physics_s"] = result.times.physics_s;
       stats["physics_calls"] = result.times.physics_calls;
       stats["physics_unverified_items"] = unverified;
+      stats["physics_fallback_only"] = options.verify_scope == VerifyScope::kFallbackOnly ? 1.0 : 0.0;
     }
     return result;
   }

@@ -100,6 +100,23 @@ enum class UnverifiedPolicy {
 UnverifiedPolicy UnverifiedPolicyByName(const std::string& name);
 const char* UnverifiedPolicyName(UnverifiedPolicy policy);
 
+/// Which searches the physics check (PlannerOptions::verifier) takes part in.
+enum class VerifyScope {
+  /// Every step: the planar-stable search and each orientation set of the 5D fallback.
+  kEveryStep,
+  /// Only the 5D fallback's orientation sets: items placed in a planar-stable orientation
+  /// are placed on the static checks alone, whatever the UnverifiedPolicy (kRequire then
+  /// requires verified placements of fallback items only). Tilted placements are where plans
+  /// that pass every static check fail in simulation most often (README, the 200-order run
+  /// without physics in the loop), and they are few, so the check costs a fraction of
+  /// kEveryStep's time.
+  kFallbackOnly,
+};
+
+/// "every-step" or "fallback"; throws std::invalid_argument listing them.
+VerifyScope VerifyScopeByName(const std::string& name);
+const char* VerifyScopeName(VerifyScope scope);
+
 struct PlannerOptions {
   Heuristic heuristic = Heuristic::kHm;
   HeuristicOptions heuristic_options;
@@ -188,12 +205,14 @@ struct PlannerOptions {
   /// to an item none of whose candidates is accepted is `unverified_policy`'s choice. Once
   /// `verify_item_budget` verifications have been spent on an item (a count, not seconds,
   /// so that plans do not depend on the machine's speed), its remaining candidates are not
-  /// simulated. Prior poses (OfflinePack) are not verified. Shared so that options can be
-  /// copied.
+  /// simulated. Prior poses (OfflinePack) are not verified. `verify_scope` says which
+  /// searches verify (with kFallbackOnly the policy applies to the fallback's searches).
+  /// Shared so that options can be copied.
   std::shared_ptr<const PlacementVerifier> verifier;
   int verify_candidates = 8;
   int verify_item_budget = 16;
   UnverifiedPolicy unverified_policy = UnverifiedPolicy::kPlaceLeastSevere;
+  VerifyScope verify_scope = VerifyScope::kEveryStep;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;
   /// Called at the start of every Pack and OfflinePack call when set (from the calling

@@ -419,7 +419,7 @@ int Run(int argc, char** argv) {
                       : ("at scale " + std::to_string(contact_scale).substr(0, 5)).c_str(),
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps, min_clearance * 1e3,
       prefer_supported ? "on" : "off", restarts, physics ? ("on (" + std::to_string(physics_flags.candidates) + " candidates per step, " +
-                 std::to_string(physics_flags.budget) + " per item, unverified: " + physics_flags.unverified +
+                 std::to_string(physics_flags.budget) + " per item, unverified: " + physics_flags.unverified + ", scope: " + physics_flags.scope +
                  ", offsets " + std::to_string(physics_flags.offset_m * 1e3).substr(0, 4) + " mm)")
                     .c_str()
               : "off",

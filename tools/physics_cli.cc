@@ -23,6 +23,10 @@ void AddPhysicsFlags(CLI::App& app, PhysicsFlags* flags, bool with_budget) {
                  "with --physics: an item no candidate of which passes is placed at once "
                  "(place), after the others (defer), or never (require)")
       ->capture_default_str();
+  app.add_option("--physics-scope", flags->scope,
+                 "with --physics: simulate candidates at every step (every-step) or only those of "
+                 "the 5D fallback's tilted orientations (fallback)")
+      ->capture_default_str();
 }
 
 void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::PhysicsVerifierOptions verifier_options,
@@ -32,6 +36,7 @@ void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::Phy
   }
   verifier_options.release_offsets_m = packing::DiagonalReleaseOffsets(flags.offset_m);
   options->unverified_policy = packing::UnverifiedPolicyByName(flags.unverified);
+  options->verify_scope = packing::VerifyScopeByName(flags.scope);
   options->verifier = std::make_shared<packing::PhysicsVerifier>(verifier_options, cache_dir);
   options->verify_candidates = flags.candidates;
   if (with_budget) options->verify_item_budget = flags.budget;

@@ -18,17 +18,18 @@ struct PhysicsFlags {
   int budget = 16;
   double offset_m = 0.0;
   std::string unverified = "place";
+  std::string scope = "every-step";
 };
 
-/// Adds --physics-candidates, --physics-offset, --physics-unverified and, with `with_budget`,
-/// --physics-budget.
+/// Adds --physics-candidates, --physics-offset, --physics-unverified, --physics-scope and,
+/// with `with_budget`, --physics-budget.
 void AddPhysicsFlags(CLI::App& app, PhysicsFlags* flags, bool with_budget);
 
 /// Gives `options` a PhysicsVerifier (`verifier_options` with the flags' release offsets,
 /// decompositions cached in `cache_dir`), the candidates per step, the policy and, with
 /// `with_budget`, the budget per item. Throws std::invalid_argument for a negative or
-/// non-finite --physics-offset or an unknown --physics-unverified (the counts are checked by
-/// ValidatePlannerOptions).
+/// non-finite --physics-offset or an unknown --physics-unverified or --physics-scope (the
+/// counts are checked by ValidatePlannerOptions).
 void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::PhysicsVerifierOptions verifier_options,
                        const std::filesystem::path& cache_dir, packing::PlannerOptions* options);
 

@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -284,6 +286,59 @@ TEST(PlannerWithVerifier, DeferredItemsWaitForThePileAndPlaceUnverifiedOnlyAsALa
   EXPECT_EQ(UnverifiedPolicyByName("defer"), UnverifiedPolicy::kDeferThenPlace);
   EXPECT_STREQ(UnverifiedPolicyName(UnverifiedPolicy::kRequire), "require");
   EXPECT_THROW(UnverifiedPolicyByName("maybe"), std::invalid_argument);
+}
+
+// Accepts everything and records which items it was asked about.
+class Recorder : public PlacementVerifier {
+ public:
+  PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>&,
+                          const VerifiedBody& next) const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seen_.insert(next.item->instance_id);
+    PlacementVerdict v;
+    v.accepted = true;
+    return v;
+  }
+  std::set<std::string> Seen() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return seen_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::set<std::string> seen_;
+};
+
+TEST(PlannerWithVerifier, WithTheFallbackScopeOnlyTiltedPlacementsAreSimulated) {
+  // In a 15 x 15 cm box the 20 cm stick fits only standing on end, which is not among its
+  // searched stable poses (Fast: the most likely one, lying): the 5D fallback places it.
+  ContainerSpec narrow;
+  narrow.id = "narrow";
+  narrow.inner_size_m = {0.15, 0.15, 0.3};
+  const std::vector<PackItem> items = {MakePackItem("stick", geometry::MakeBox({0.2, 0.1, 0.1}), 0.3),
+                                       MakePackItem("cube", geometry::MakeBox({0.05, 0.05, 0.05}), 0.1)};
+  PlannerOptions o = Fast();
+  o.fallback = true;
+  o.fallback_step_rad = std::numbers::pi / 2;
+  auto recorder = std::make_shared<Recorder>();
+  o.verifier = recorder;
+  EXPECT_EQ(o.verify_scope, VerifyScope::kEveryStep) << "the default";
+  o.verify_scope = VerifyScope::kFallbackOnly;
+  const PlannerResult fallback_only = Planner(narrow, o).Pack(items);
+  ASSERT_TRUE(fallback_only.success) << fallback_only.plan.unplaced.at(0).reason;
+  EXPECT_EQ(fallback_only.fallback_items, 1);
+  EXPECT_EQ(recorder->Seen(), std::set<std::string>{"stick"});
+
+  recorder = std::make_shared<Recorder>();
+  o.verifier = recorder;
+  o.verify_scope = VerifyScope::kEveryStep;
+  const PlannerResult every_step = Planner(narrow, o).Pack(items);
+  ASSERT_TRUE(every_step.success);
+  EXPECT_EQ(recorder->Seen(), (std::set<std::string>{"cube", "stick"}));
+
+  EXPECT_EQ(VerifyScopeByName("fallback"), VerifyScope::kFallbackOnly);
+  EXPECT_STREQ(VerifyScopeName(VerifyScope::kEveryStep), "every-step");
+  EXPECT_THROW(VerifyScopeByName("tilted"), std::invalid_argument);
 }
 
 TEST(PlannerWithVerifier, TheItemBudgetCapsTheDrops) {
