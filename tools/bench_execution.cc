@@ -118,9 +118,10 @@ int Run(int argc, char** argv) {
   std::string items_path, containers_path, items_text = "10", container_id, grasp, only, save_dir;
   bool optimize = false, verbose = false, warm_cache = false;
   int orders = 20, threads = 1, candidates = 100, max_faces = 0;
-  // The "all constraints" planner of the closing run: supports from geometry scaled 1.005
-  // (not 1.03), the placed item must resist a push of 0.1 x its weight, and placements keep
-  // 5 mm from their neighbours where they can.
+  // The "all constraints" planner of the closing run: supports where surfaces come within
+  // 0.3 mm (on 200 orders more plans, more successes and no check rejections against the
+  // geometry scaled 1.005: README), the placed item must resist a push of 0.1 x its weight,
+  // and placements keep 5 mm from their neighbours where they can.
   double disturbance = 0.1, contact_scale = 1.005;
   double robust_margin = 0.005, robust_weight = 1.0;
   int robust_steps = 1;
@@ -130,7 +131,7 @@ int Run(int argc, char** argv) {
   double min_clearance = 0.0;
   bool prefer_supported = false;
   int restarts = 0;
-  double check_contact_gap = 0.0005, contact_gap = 0.0, toppling_margin = 0.0;
+  double check_contact_gap = 0.0005, contact_gap = 0.0003, toppling_margin = 0.0;
   std::uint64_t seed = 1;
   app.add_option("--items-json", items_path,
                  "items.json of the item library (default: the shipped one)");
@@ -152,8 +153,8 @@ int Run(int argc, char** argv) {
                  "fraction of its weight (StabilityOptions::disturbance_fraction)")
       ->capture_default_str();
   app.add_option("--contact-scale", contact_scale,
-                 "all constraints: geometry scale that finds stability contacts "
-                 "(StabilityOptions::contact_scale)")
+                 "all constraints: geometry scale that finds stability contacts when "
+                 "--contact-gap is 0 (StabilityOptions::contact_scale)")
       ->capture_default_str();
   app.add_option("--robust-margin", robust_margin,
                  "all constraints: robust margin delta of eq. 5.6 (m; 0: off), keeping items "

@@ -101,8 +101,9 @@ int Run(int argc, char** argv) {
                  "0.005 is what bench_execution uses)")
       ->capture_default_str();
   app.add_option("--contact-scale", contact_scale,
-                 "stability contacts from geometry scaled by this (1.005 for plans that survive "
-                 "execution: fewer plans, but no items resting on near-misses)")
+                 "stability contacts from geometry scaled by this, where --contact-gap is 0 "
+                 "(plans for execution find fewer contacts at 1.005 than at the default, so no "
+                 "item rests on a near-miss)")
       ->capture_default_str();
   app.add_option("--contact-gap", contact_gap,
                  "stability contacts where surfaces come within this gap (m, e.g. 0.001) "
@@ -124,8 +125,8 @@ int Run(int argc, char** argv) {
   app.add_option("--cache-dir", cache_dir,
                  "with --physics: convex decomposition cache (default: ~/.cache/packbot/hulls)");
   app.add_flag("--for-execution", for_execution,
-               "plans meant for a robot: contacts at scale 1.005, push 0.1, robust margin 5 mm "
-               "with C = 1 (what bench_execution uses), unless given explicitly; --demo "
+               "plans meant for a robot: contacts within a 0.3 mm gap, push 0.1, robust margin "
+               "5 mm with C = 1 (what bench_execution uses), unless given explicitly; --demo "
                "implies it");
   tools::MeshRepairFlags repair_flags;
   tools::AddMeshRepairFlags(app, &repair_flags);
@@ -143,7 +144,7 @@ int Run(int argc, char** argv) {
     for_execution = true;
   }
   if (for_execution) {
-    if (app.count("--contact-scale") == 0) contact_scale = 1.005;
+    if (app.count("--contact-scale") == 0 && app.count("--contact-gap") == 0) contact_gap = 0.0003;
     if (app.count("--disturbance") == 0) disturbance = 0.1;
     if (app.count("--robust-margin") == 0) robust_m = 0.005;
     if (app.count("--robust-weight") == 0) robust_weight = 1.0;

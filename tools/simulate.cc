@@ -36,8 +36,8 @@ last 5 cm at 0.1 m/s), released 1 cm above it (earlier if the guarded move feels
 (uniform density), friction 0.7, rolling friction 0.005 and PyBullet's damping (0.04); the
 --friction, --rolling-friction, --spinning-friction and --*-damping flags change them.
 
-Plans from `pack --contact-scale 1.005 --robust-margin 0.005 --robust-weight 1
---disturbance 0.1` rest on real supports, keep a few
+Plans from `pack --for-execution` (contacts within 0.3 mm, --robust-margin 0.005
+--robust-weight 1 --disturbance 0.1) rest on real supports, keep a few
 millimetres from their neighbours and reject placements a small knock would topple; they
 execute far more often than plans that are only statically stable (see bench_execution).
 
