@@ -109,6 +109,13 @@ std::string PercentDecoded(const std::string& uri) {
 // below would see other data than assimp) and nesting deeper than kMaxDepth (rapidjson
 // parses recursively and overflows the stack); with nlohmann's own errors (syntax,
 // ill-formed UTF-8, a number out of range).
+// At most `most` characters of `text`, control characters and bytes beyond ASCII as '?'.
+std::string Printable(const std::string& text, std::size_t most = 40) {
+  std::string out;
+  for (const char c : text.substr(0, most)) out += c >= 0x20 && c < 0x7f ? c : '?';
+  return out + (text.size() > most ? "..." : "");
+}
+
 class JsonShapeCheck : public nlohmann::json_sax<Json> {
  public:
   static constexpr std::size_t kMaxDepth = 128;
@@ -150,7 +157,7 @@ class JsonShapeCheck : public nlohmann::json_sax<Json> {
     std::string what = e.what();
     if (const std::size_t at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
     if (const std::size_t at = what.find("; last read"); at != std::string::npos) what = what.substr(0, at);
-    problem = "its JSON does not parse (" + what + ")";
+    problem = "its JSON does not parse (" + Printable(what, 160) + ")";  // a number's digits may be many
     return false;
   }
 
@@ -159,12 +166,6 @@ class JsonShapeCheck : public nlohmann::json_sax<Json> {
     if (keys_.size() <= kMaxDepth) return true;
     problem = "its JSON nests arrays and objects more than " + std::to_string(kMaxDepth) + " deep";
     return false;
-  }
-  // At most 40 characters, control characters and bytes beyond ASCII as '?'.
-  static std::string Printable(const std::string& text) {
-    std::string out;
-    for (const char c : text.substr(0, 40)) out += c >= 0x20 && c < 0x7f ? c : '?';
-    return out + (text.size() > 40 ? "..." : "");
   }
   // Per open object its keys; none for an array.
   std::vector<std::optional<std::set<std::string>>> keys_;
@@ -198,9 +199,8 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
                        "version)") + fix;
   }
   const auto version = asset->find("version");
-  std::string declared =
-      version == asset->end() ? "" : version->is_string() ? version->get<std::string>() : version->dump();
-  if (declared.size() > 20) declared = declared.substr(0, 20) + "...";
+  const std::string declared = Printable(
+      version == asset->end() ? "" : version->is_string() ? version->get<std::string>() : version->dump(), 20);
   if (version == asset->end() || !version->is_string() || declared.empty() || declared[0] != '2') {
     if (!declared.empty() && declared[0] == '1') {
       return "it is a glTF " + declared + " file, which is not read (assimp's glTF 1.0 reader falls back to other "
@@ -208,6 +208,10 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
     }
     return "its \"asset\" declares " + (declared.empty() ? std::string("no version") : "version " + declared) +
            "; glTF 2.0 files (\"version\": \"2.0\") are read" + fix;
+  }
+  // assimp reads "profile" while sniffing and refuses the file when it is there but not an object.
+  if (const auto profile = asset->find("profile"); profile != asset->end() && !profile->is_object()) {
+    return "it is not a glTF file: its \"asset\" has a \"profile\" that is not an object" + fix;
   }
 
   // Buffers: what each declares, and that it is not more than its data holds.
@@ -348,8 +352,10 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
   }
 
   // Indexed primitives that assimp 5.2.5 misreads: a line loop (it closes the loop through a
-  // face it has not written: a crash), and strips and fans of too few indices (it allocates
-  // count - 2 faces, so 0 or 1 index asks for 2^64 - 2 of them). Without indices it reads them.
+  // face it has not written: a crash, found by fuzzing), and strips and fans of too few
+  // indices (it allocates count - 1 or count - 2 faces, so no index asks for 2^64 - 1 of
+  // them). Without indices it reads them all (checked under valgrind with no positions and
+  // with 0, 1 and 2 of them in every mode).
   if (const auto it = doc.find("meshes"); it != doc.end() && it->is_array()) {
     for (std::size_t m = 0; m < it->size(); ++m) {
       const Json& mesh = (*it)[m];

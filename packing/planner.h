@@ -106,7 +106,8 @@ enum class VerifyScope {
   kEveryStep,
   /// Only the 5D fallback's orientation sets: items placed in a planar-stable orientation
   /// are placed on the static checks alone, whatever the UnverifiedPolicy (kRequire then
-  /// requires verified placements of fallback items only). Tilted placements are where plans
+  /// requires verified placements of fallback items only), and are not counted as
+  /// unverified (RejectionCounts::unverified, stats "physics_unverified_items"). Tilted placements are where plans
   /// that pass every static check fail in simulation most often (README, the 200-order run
   /// without physics in the loop), and they are few, so the check costs a fraction of
   /// kEveryStep's time.

@@ -57,7 +57,8 @@ struct StabilityOptions {
   /// supports: with 1.005 the share of 10-item all-constraint plans that execute in the
   /// simulator went from 0 % to 17 % (8 orders, `bench_execution --contact-scale`), but
   /// fewer orders get a plan (Table 2.1, HM all constraints: 88 % instead of 95 %). Plans
-  /// meant for execution: 1.005 (what bench_execution uses).
+  /// meant for execution (bench_execution, pack --for-execution) now use the gap mode below
+  /// at 0.3 mm, and 1.005 when it is off.
   double contact_scale = 1.03;
   /// When > 0 (metres, at most 0.01), the gap mode replaces the scale (see the file comment):
   /// surfaces within about this distance touch. 0.001 is typical; `contact_scale` is then

@@ -102,8 +102,8 @@ int Run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--contact-scale", contact_scale,
                  "stability contacts from geometry scaled by this, where --contact-gap is 0 "
-                 "(plans for execution find fewer contacts at 1.005 than at the default, so no "
-                 "item rests on a near-miss)")
+                 "(with --for-execution 1.005 unless given: fewer contacts than the default, so "
+                 "no item rests on a near-miss)")
       ->capture_default_str();
   app.add_option("--contact-gap", contact_gap,
                  "stability contacts where surfaces come within this gap (m, e.g. 0.001) "
@@ -125,9 +125,9 @@ int Run(int argc, char** argv) {
   app.add_option("--cache-dir", cache_dir,
                  "with --physics: convex decomposition cache (default: ~/.cache/packbot/hulls)");
   app.add_flag("--for-execution", for_execution,
-               "plans meant for a robot: contacts within a 0.3 mm gap, push 0.1, robust margin "
-               "5 mm with C = 1 (what bench_execution uses), unless given explicitly; --demo "
-               "implies it");
+               "plans meant for a robot: contacts within a 0.3 mm gap (at scale 1.005 with "
+               "--contact-gap 0), push 0.1, robust margin 5 mm with C = 1 (what bench_execution "
+               "uses), unless given explicitly; --demo implies it");
   tools::MeshRepairFlags repair_flags;
   tools::AddMeshRepairFlags(app, &repair_flags);
   app.add_flag("--check", check, "re-check the plan step by step with the independent checker");
@@ -144,6 +144,7 @@ int Run(int argc, char** argv) {
     for_execution = true;
   }
   if (for_execution) {
+    if (app.count("--contact-scale") == 0) contact_scale = 1.005;  // used with --contact-gap 0
     if (app.count("--contact-scale") == 0 && app.count("--contact-gap") == 0) contact_gap = 0.0003;
     if (app.count("--disturbance") == 0) disturbance = 0.1;
     if (app.count("--robust-margin") == 0) robust_m = 0.005;

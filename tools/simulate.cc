@@ -64,7 +64,7 @@ per axis, in the gripper frame), drawn with --seed.
 bench_robustness): grasp errors of --error-scale x epsilon_place (1.02 cm, 0.41 rad RMS; a
 slip in the cup plane and a turn about the tool, drawn with --seed), and with V3/V4 the
 overhead camera before every placement, replans when the next item's footprint collides with
-the sensed pile, and pushes of items over a wall. Replans use the plans-for-execution
+the sensed pile, and pushes of items over a wall. Replans use bench_robustness's planner
 settings (contacts at 1.005, push 0.1, 4 mm clearance, supported candidates first; V4 with
 the 1 cm robust margin) and --grasp's mode. The verdict then gives all three criteria.
 

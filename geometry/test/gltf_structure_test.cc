@@ -67,6 +67,14 @@ TEST(GltfStructure, RefusesWhatIsNotAGltf2Document) {
   EXPECT_NE(ProblemOf(R"({"asset": {"version": "3.0"}})").find("declares version 3.0;"), std::string::npos);
   EXPECT_NE(ProblemOf(R"({"asset": {"version": "1.0"}})").find("glTF 1.0 file, which is not read"),
             std::string::npos);
+  // assimp's sniffing reads "profile" and refuses the file when it is not an object.
+  EXPECT_NE(ProblemOf(R"({"asset": {"version": "2.0", "profile": 1}})").find("a \"profile\" that is not an object"),
+            std::string::npos);
+  EXPECT_EQ(ProblemOf(R"({"asset": {"version": "2.0", "profile": {"api": "WebGL"}}})"), "");
+  // What the file declares is shown printable and short.
+  const std::string odd_version = ProblemOf(R"({"asset": {"version": "\u001b[31m3.0 and then a lot more text"}})");
+  EXPECT_NE(odd_version.find("declares version ?[31m3.0 and then a ...;"), std::string::npos) << odd_version;
+  EXPECT_LT(ProblemOf(R"({"asset": {"version": "2.0"}, "x": 1)" + std::string(5000, '0') + "e400}").size(), 400u);
 }
 
 // assimp 5.2.5 crashes on an indexed line loop (found by fuzzing) and asks for 2^64 - 2 faces
