@@ -311,12 +311,17 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
       const Json& accessor = (*it)[a];
       if (!accessor.is_object()) continue;
       const auto count = Count(accessor, "count", kUnknown);
-      if (count) accessor_counts[a] = *count;
+      if (!count || *count == kUnknown) {
+        // assimp would read 0 elements (and allocate 2^32 - 1 faces for a strip of them).
+        return "accessor " + N(a) + " declares no element count (\"count\", a non-negative integer, is required)" +
+               fix;
+      }
+      accessor_counts[a] = *count;
       const auto offset = Count(accessor, "byteOffset", 0);
       const auto component_type = Count(accessor, "componentType", kUnknown);
       const auto view = Count(accessor, "bufferView", kUnknown);
       const auto type = accessor.find("type");
-      if (!count || !offset || !component_type || !view || *count == kUnknown || type == accessor.end() ||
+      if (!offset || !component_type || !view || type == accessor.end() ||
           !type->is_string()) {
         continue;
       }
@@ -351,11 +356,10 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
     }
   }
 
-  // Indexed primitives that assimp 5.2.5 misreads: a line loop (it closes the loop through a
+  // Primitives that assimp 5.2.5 misreads: an indexed line loop (it closes the loop through a
   // face it has not written: a crash, found by fuzzing), and strips and fans of too few
-  // indices (it allocates count - 1 or count - 2 faces, so no index asks for 2^64 - 1 of
-  // them). Without indices it reads them all (checked under valgrind with no positions and
-  // with 0, 1 and 2 of them in every mode).
+  // indices or, without indices, positions (it allocates count - 1 or count - 2 faces in
+  // unsigned arithmetic: 2^32 - 1 of them, 64 GB, for no positions, 2^64 - 1 for no index).
   if (const auto it = doc.find("meshes"); it != doc.end() && it->is_array()) {
     for (std::size_t m = 0; m < it->size(); ++m) {
       const Json& mesh = (*it)[m];
@@ -367,18 +371,35 @@ std::optional<std::string> GltfStructureProblem(std::string_view json, const Glt
         if (!primitive.is_object()) continue;
         const auto mode = Count(primitive, "mode", 4);
         const auto indices = Count(primitive, "indices", kUnknown);
-        if (!mode || !indices || *indices == kUnknown) continue;
+        if (!mode || !indices) continue;
+        const bool indexed = *indices != kUnknown;
         const std::string which = "mesh " + N(m) + "'s primitive " + N(p);
-        if (*mode == 2) {
+        if (*mode == 2 && indexed) {
           return which + " is an indexed line loop (mode 2), which assimp 5.2 reads past its end; make it a line "
                  "strip (mode 3) with its first index repeated at the end, or remove it (lines carry no surface)";
         }
         const std::uint64_t least = *mode == 3 ? 2 : *mode == 5 || *mode == 6 ? 3 : 0;
-        if (*indices < accessor_counts.size() && accessor_counts[*indices] != kUnknown &&
-            accessor_counts[*indices] < least) {
+        if (least == 0) continue;
+        // What assimp counts: the index accessor's elements, or else the POSITION accessor's
+        // (none without one).
+        std::optional<std::uint64_t> accessor = indices;
+        if (!indexed) {
+          accessor = kUnknown;
+          const auto attributes = primitive.find("attributes");
+          if (attributes != primitive.end() && attributes->is_object()) accessor = Count(*attributes, "POSITION", kUnknown);
+          if (!accessor) continue;
+        }
+        std::uint64_t count = 0;
+        if (*accessor != kUnknown) {
+          if (*accessor >= accessor_counts.size() || accessor_counts[*accessor] == kUnknown) continue;  // assimp's
+          count = accessor_counts[*accessor];
+        }
+        if (count < least) {
+          const std::string what = indexed ? " indices" : " positions";
           return which + " is a " + (*mode == 3 ? "line strip" : *mode == 5 ? "triangle strip" : "triangle fan") +
-                 " (mode " + N(*mode) + ") of " + N(accessor_counts[*indices]) + " indices (accessor " + N(*indices) +
-                 "), fewer than the " + N(least) + " one " + (*mode == 3 ? "line" : "triangle") +
+                 " (mode " + N(*mode) + ") of " + N(count) + what +
+                 (*accessor != kUnknown ? " (accessor " + N(*accessor) + ")" : std::string(" (it has no POSITION)")) +
+                 ", fewer than the " + N(least) + " one " + (*mode == 3 ? "line" : "triangle") +
                  " needs, which assimp 5.2 misreads; remove the primitive";
         }
       }

@@ -31,8 +31,9 @@ inline constexpr std::uint64_t kMaxGltfZeroAccessorBytes = 256ull << 20;
 /// parse (nlohmann's parser, which also refuses ill-formed UTF-8), that is not an object, or
 /// whose "asset" does not declare version 2 is a problem too: assimp would hand such a file to
 /// its other importers, some of which crash on arbitrary bytes (geometry/fuzz/corpus). So are
-/// indexed primitives assimp 5.2.5 misreads: line loops, and strips and fans of fewer indices
-/// than one line or triangle needs. Fields of unexpected types are left to assimp (none).
+/// primitives assimp 5.2.5 misreads: indexed line loops, and strips and fans of fewer indices
+/// (without indices, positions) than one line or triangle needs, and accessors without a
+/// count. Fields of unexpected types are left to assimp (none).
 std::optional<std::string> GltfStructureProblem(std::string_view json, const GltfDataSources& sources);
 
 }  // namespace packbot::geometry

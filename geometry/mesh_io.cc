@@ -54,8 +54,9 @@
 //    length is not a multiple of 4 is read past its end, and a data URI header of 127
 //    characters or more is read before the string. Declared sizes beyond the data are
 //    refused in assimp's terms for a text glTF and accepted for a GLB's binary chunk. An
-//    indexed line loop is read past its faces (SEGV); an indexed strip or fan of 0 or 1
-//    indices allocates 2^64 - 2 faces. -> GltfStructureProblem (gltf_structure.h) first.
+//    indexed line loop is read past its faces (SEGV); a strip or fan of 0 or 1 indices (or,
+//    without indices, positions) allocates 2^64 - 1 (2^32 - 1) faces. -> GltfStructureProblem
+//    (gltf_structure.h) first.
 //  - Any file the glTF importers refuse while sniffing (not JSON, no glTF 2.0 "asset", no
 //    "glTF" magic, a chunk it cannot read) is handed to every other importer, even with the
 //    hint "gltf" or "glb"; several crash, hang or allocate gigabytes on such bytes (found by

@@ -104,6 +104,24 @@ TEST(GltfStructure, RefusesIndexedPrimitivesAssimpMisreads) {
   EXPECT_NE(ProblemOf(doc).find("mesh 0's primitive 0 is a triangle fan (mode 6) of 1 indices (accessor 1), fewer "
                                 "than the 3 one triangle needs"),
             std::string::npos);
+  // Without indices assimp counts the positions, in unsigned 32-bit arithmetic (found by
+  // fuzzing: allocations of 64 GB).
+  EXPECT_NE(ProblemOf(with_mesh(R"({"attributes": {"NORMAL": 0}, "mode": 3})"))
+                .find("mesh 0's primitive 1 is a line strip (mode 3) of 0 positions (it has no POSITION), fewer than "
+                      "the 2 one line needs"),
+            std::string::npos);
+  std::string one_position = Doc(kBuffer, kViews, R"({"bufferView": 0, "componentType": 5126, "count": 1, "type": "VEC3"})");
+  one_position.pop_back();
+  EXPECT_NE((ProblemOf(one_position + R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 5}]}]})"))
+                .find("is a triangle strip (mode 5) of 1 positions (accessor 0)"),
+            std::string::npos);
+  EXPECT_EQ(ProblemOf(one_position + R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 0}]}]})"),
+            "")
+      << "one point";
+  // The count is required (assimp would read 0).
+  EXPECT_NE(ProblemOf(Doc(kBuffer, kViews, R"({"bufferView": 0, "componentType": 5126, "type": "VEC3"})"))
+                .find("accessor 0 declares no element count"),
+            std::string::npos);
 }
 
 TEST(GltfStructure, EmbeddedDataMustBeWholeBase64) {
