@@ -36,7 +36,11 @@
 // How the Debian build of assimp 5.2.5 treats bad input, and what this file does about it:
 //  - PLY: a header without "end_header" (any truncation inside the header) makes the reader
 //    loop forever; missing values read as 0 and missing faces as the last one; unknown
-//    header lines are ignored. -> CheckPlyStructure rejects all of these first.
+//    header lines are ignored; the count of an element whose name it does not know is read
+//    from where the name starts (0 for "camera", 5555 for "5555face"). -> CheckPlyStructure
+//    rejects all of these first (unknown elements only where they would shift what follows).
+//  - Every text reader ends a line at a lone '\r' as well as at '\n'. ->
+//    CheckNoControlCharacters refuses a '\r' not followed by '\n'.
 //  - OFF: out-of-range vertex indices are clamped to the last vertex, faces with 0 or more
 //    than 9 corners are dropped, and a short file is read with face lines taken as vertices.
 //    -> CheckOffStructure rejects all of these first.
@@ -231,6 +235,13 @@ void CheckNoControlCharacters(std::string_view text, const char* format,
                        " text is control character " + std::to_string(c) +
                        "; the file is corrupt (or binary)");
     }
+    // assimp ends a line at a lone '\r' too; the checks here split lines at '\n' (found by
+    // fuzzing: an OFF comment hiding its counts line from them).
+    if (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+      Fail(source, "byte " + std::to_string(i) + " of this " + format +
+                       " text is a carriage return that does not end a line (old Mac line endings?); "
+                       "convert its line endings to \\n or \\r\\n");
+    }
   }
 }
 
@@ -247,6 +258,7 @@ struct PlyElement {
   std::string name;
   std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
+  bool known = true;  // a name assimp knows (vertex, face, tristrips, edge, material)
 };
 
 // Size in bytes of a PLY scalar type, 0 if unknown.
@@ -387,7 +399,23 @@ void CheckPlyStructure(std::string_view bytes, const std::string& source) {
       if (t.size() != 3 || !ParseUnsigned(t[2], count)) {
         Fail(source, where + "is not \"element <name> <count>\"");
       }
-      elements.push_back({std::string(t[1]), count, {}});
+      // assimp 5.2.5 parses the count of an element it has no name for from where the name
+      // begins: "element camera 1" has 0 elements for it, "element 5555face 8" 5555 (found by
+      // fuzzing: a 91 GB allocation).
+      const bool known = t[1] == "vertex" || t[1] == "face" || t[1] == "tristrips" || t[1] == "edge" ||
+                         t[1] == "material";
+      if (!known && std::isdigit(static_cast<unsigned char>(t[1].front()))) {
+        Fail(source, where + "names an element that starts with a digit, which assimp 5.2 reads as its count; "
+                             "rename the element");
+      }
+      for (const PlyElement& before : elements) {
+        if (count > 0 && !before.known && before.count > 0 && !before.properties.empty()) {
+          Fail(source, where + "follows " + std::to_string(before.count) + " '" + before.name +
+                           "' elements, whose count assimp 5.2 reads as 0 (it does not know the name), so it "
+                           "would misread what follows; move that element to the end of the header or remove it");
+        }
+      }
+      elements.push_back({std::string(t[1]), count, {}, known});
     } else if (t[0] == "property") {
       if (elements.empty()) Fail(source, where + "comes before any element");
       PlyProperty property;
@@ -422,6 +450,7 @@ void CheckPlyStructure(std::string_view bytes, const std::string& source) {
     CheckNoControlCharacters(bytes, "ASCII PLY", source);
     CheckPlyAsciiBody(lines, elements, source);
   } else {
+    CheckNoControlCharacters(bytes.substr(0, lines.position()), "PLY header", source);
     CheckPlyBinaryBody(bytes.substr(lines.position()), *format == "binary_big_endian", elements,
                        source);
   }

@@ -268,6 +268,15 @@ TEST(LoadMeshFromMemoryTest, RejectsWhatAssimpWouldMisread) {
       {"off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n10 0 1 2 0 1 2 0 1 2 0\n", "has 10 corners"},
       // assimp ignores unknown PLY header lines.
       {"ply", "ply\nformat ascii 1.0\nelement vertex 3\nbogus\n", "is not a PLY header line"},
+      // assimp reads the count of an element it has no name for from the name (found by
+      // fuzzing: "element 5555face 8" allocated 91 GB); elements it skips that way misread
+      // the rest.
+      {"ply", "ply\nformat ascii 1.0\nelement 5555face 8\n", "names an element that starts with a digit"},
+      {"ply",
+       "ply\nformat ascii 1.0\nelement camera 1\nproperty float view_px\nelement vertex 3\n",
+       "follows 1 'camera' elements, whose count assimp 5.2 reads as 0"},
+      // assimp ends a line at a lone carriage return, the checks do not (found by fuzzing).
+      {"off", "OFF\n#s\r3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "is a carriage return that does not end a line"},
       // assimp reads a missing ASCII PLY value as 0.
       {"ply", ply_header + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "holds 2 values but the header"},
       // assimp fails on a form feed between words, and leaks.
