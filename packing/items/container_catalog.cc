@@ -24,7 +24,10 @@ std::vector<ContainerSpec> ParseContainerCatalog(const std::string& json_text,
   auto fail = [&](const std::string& where, const std::string& what) {
     internal::ThrowFieldError(source_name, where, what);
   };
-  if (!j.is_object() || j.value("format", "") != "packbot-containers/1") {
+  // (json::value would throw its own type_error for a "format" that is not a string: found by
+  // fuzzing.)
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "packbot-containers/1") {
     fail("format", "must be \"packbot-containers/1\"");
   }
   if (!j.contains("containers") || !j["containers"].is_array() || j["containers"].empty()) {
