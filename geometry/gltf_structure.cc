@@ -104,11 +104,6 @@ std::string PercentDecoded(const std::string& uri) {
   return out;
 }
 
-// What of a JSON text assimp's rapidjson would read differently or not survive: a key
-// repeated in one object (rapidjson finds the first, nlohmann keeps the last, so the checks
-// below would see other data than assimp) and nesting deeper than kMaxDepth (rapidjson
-// parses recursively and overflows the stack); with nlohmann's own errors (syntax,
-// ill-formed UTF-8, a number out of range).
 // At most `most` characters of `text`, control characters and bytes beyond ASCII as '?'.
 std::string Printable(const std::string& text, std::size_t most = 40) {
   std::string out;
@@ -116,6 +111,11 @@ std::string Printable(const std::string& text, std::size_t most = 40) {
   return out + (text.size() > most ? "..." : "");
 }
 
+// What of a JSON text assimp's rapidjson would read differently or not survive: a key
+// repeated in one object (rapidjson finds the first, nlohmann keeps the last, so the checks
+// below would see other data than assimp) and nesting deeper than kMaxDepth (rapidjson
+// parses recursively and overflows the stack); with nlohmann's own errors (syntax,
+// ill-formed UTF-8, a number out of range).
 class JsonShapeCheck : public nlohmann::json_sax<Json> {
  public:
   static constexpr std::size_t kMaxDepth = 128;
