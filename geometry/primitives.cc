@@ -151,6 +151,27 @@ TriangleMesh MakeSphere(double radius_m, int segments, int rings) {
   return MakeLathe(profile, segments);
 }
 
+TriangleMesh MakeCapsule(double radius_m, double length_m, int segments, int cap_rings) {
+  RequirePositive(radius_m, "capsule radius");
+  if (!(std::isfinite(length_m) && length_m >= 0.0)) {
+    throw std::invalid_argument("capsule length must be finite and >= 0");
+  }
+  if (cap_rings < 1) throw std::invalid_argument("capsule needs at least 1 ring per cap");
+  // Profile from the south pole up: the lower cap's quarter circle, then the upper one's
+  // (the cylinder is the straight piece between the two equators).
+  std::vector<ProfilePoint> profile;
+  const double half = 0.5 * length_m;
+  for (int k = 0; k <= cap_rings; ++k) {
+    const double polar = 0.5 * std::numbers::pi * k / cap_rings;
+    profile.push_back({k == 0 ? 0.0 : radius_m * std::sin(polar), -half - radius_m * std::cos(polar)});
+  }
+  for (int k = length_m > 0.0 ? 0 : 1; k <= cap_rings; ++k) {
+    const double polar = 0.5 * std::numbers::pi * (1.0 + static_cast<double>(k) / cap_rings);
+    profile.push_back({k == cap_rings ? 0.0 : radius_m * std::sin(polar), half - radius_m * std::cos(polar)});
+  }
+  return MakeLathe(profile, segments);
+}
+
 TriangleMesh MakeBowl(double radius_m, double wall_m, double foot_radius_m, int segments,
                       int rings) {
   RequirePositive(radius_m, "bowl radius");

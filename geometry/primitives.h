@@ -36,6 +36,12 @@ TriangleMesh MakeCone(double radius_m, double height_m, int segments = 64);
 /// UV sphere of `radius_m` centred at the origin (`rings` >= 2 latitude bands).
 TriangleMesh MakeSphere(double radius_m, int segments = 64, int rings = 32);
 
+/// Capsule (a cylinder of `length_m` capped by hemispheres of `radius_m`: the points within
+/// `radius_m` of a segment) along the z axis, centred at the origin; its full height is
+/// length_m + 2 radius_m. `length_m` may be 0 (a sphere). Throws std::invalid_argument for a
+/// non-positive radius, a negative length, segments < 3 or cap_rings < 1.
+TriangleMesh MakeCapsule(double radius_m, double length_m, int segments = 24, int cap_rings = 6);
+
 /// Hemispherical bowl standing on z = 0: outer radius `radius_m`, wall and floor `wall_m`
 /// thick, open at the top (a solid shell), with a flat foot of radius `foot_radius_m`.
 /// Its height is `radius_m`; the inner surface is a hemisphere of radius R - wall whose

@@ -41,6 +41,27 @@ pb_cc_library(
 )
 
 pb_cc_binary(
+    name = "inhandgen",
+    srcs = ["inhandgen.cc"],
+    data = [
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:atomic_file",
+        "//packing:pack_item",
+        "//packing/benchmark:parallel_for",
+        "//packing/items:item_library",
+        "//perception/synthetic:inhand_dataset",
+        "//perception/synthetic:inhand_recording",
+        "//perception/synthetic:inhand_sequence",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
     name = "meshinfo",
     srcs = ["meshinfo.cc"],
     visibility = ["//tools:__subpackages__"],

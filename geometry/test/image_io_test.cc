@@ -43,5 +43,44 @@ TEST(ImageIo, ErrorsNameThePath) {
   EXPECT_THROW(RenderHeightmap(Heightmap{}), std::invalid_argument);
 }
 
+TEST(ImageIo, PngsReadBackExactly) {
+  Image8 rgb(7, 5, 3);
+  Image8 grey(7, 5, 1);
+  Image16 depth(7, 5);
+  for (size_t i = 0; i < rgb.pixels.size(); ++i) rgb.pixels[i] = static_cast<std::uint8_t>(i * 37);
+  for (size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = static_cast<std::uint8_t>(i * 11);
+  for (size_t i = 0; i < depth.pixels.size(); ++i) depth.pixels[i] = static_cast<std::uint16_t>(i * 1871 + 3);
+  WritePng(rgb, TmpDir() + "/rgb.png");
+  WritePng(grey, TmpDir() + "/grey.png");
+  WritePng16(depth, TmpDir() + "/depth.png");
+  const Image8 rgb_back = ReadPng(TmpDir() + "/rgb.png");
+  EXPECT_EQ(rgb_back.channels, 3);
+  EXPECT_EQ(rgb_back.width, 7);
+  EXPECT_EQ(rgb_back.pixels, rgb.pixels);
+  const Image8 grey_back = ReadPng(TmpDir() + "/grey.png");
+  EXPECT_EQ(grey_back.channels, 1);
+  EXPECT_EQ(grey_back.pixels, grey.pixels);
+  const Image16 depth_back = ReadPng16(TmpDir() + "/depth.png");
+  EXPECT_EQ(depth_back.height, 5);
+  EXPECT_EQ(depth_back.pixels, depth.pixels);
+  // The wrong kind, a missing file, a file that is not a PNG and a truncated PNG.
+  EXPECT_THROW(ReadPng16(TmpDir() + "/rgb.png"), std::runtime_error);
+  EXPECT_THROW(ReadPng(TmpDir() + "/depth.png"), std::runtime_error);
+  EXPECT_THROW(ReadPng(TmpDir() + "/missing.png"), std::runtime_error);
+  {
+    std::ofstream(TmpDir() + "/text.png") << "not a png at all";
+  }
+  EXPECT_THROW(ReadPng(TmpDir() + "/text.png"), std::runtime_error);
+  std::ifstream in(TmpDir() + "/rgb.png", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(TmpDir() + "/cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    ReadPng(TmpDir() + "/cut.png");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.png"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace packbot::geometry

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -13,7 +14,7 @@ namespace {
 TEST(MeshValidation, PrimitivesAreClosedManifolds) {
   for (const TriangleMesh& mesh :
        {MakeBox({0.1, 0.2, 0.3}), MakeCylinder(0.05, 0.2), MakeCone(0.05, 0.1),
-        MakeSphere(0.04), MakeBowl(0.08, 0.005, 0.03)}) {
+        MakeSphere(0.04), MakeBowl(0.08, 0.005, 0.03), MakeCapsule(0.01, 0.05), MakeCapsule(0.02, 0.0)}) {
     const MeshValidationReport report = ValidateMesh(mesh);
     EXPECT_TRUE(report.IsClosedManifold()) << report.ToString();
     EXPECT_TRUE(report.Problems().empty());
@@ -124,7 +125,23 @@ TEST(Mesh, BoundsAreaAndTransform) {
   EXPECT_THROW(box.FaceNormalTimesTwoArea(99), std::logic_error);
 }
 
+TEST(Primitives, CapsuleSpansItsSegmentPlusRadius) {
+  const TriangleMesh capsule = MakeCapsule(0.01, 0.05, 32, 8);
+  const Eigen::AlignedBox3d b = capsule.Bounds();
+  EXPECT_NEAR(b.min().z(), -0.035, 1e-12);
+  EXPECT_NEAR(b.max().z(), 0.035, 1e-12);
+  EXPECT_NEAR(b.max().x(), 0.01, 1e-12);
+  // Every vertex lies on the surface: at the radius from the segment z in [-0.025, 0.025].
+  for (const Eigen::Vector3d& p : capsule.vertices_m) {
+    const double z = std::clamp(p.z(), -0.025, 0.025);
+    EXPECT_NEAR((p - Eigen::Vector3d(0, 0, z)).norm(), 0.01, 1e-12);
+  }
+}
+
 TEST(Primitives, RejectBadParameters) {
+  EXPECT_THROW(MakeCapsule(0.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(MakeCapsule(0.01, -0.1), std::invalid_argument);
+  EXPECT_THROW(MakeCapsule(0.01, 0.1, 24, 0), std::invalid_argument);
   EXPECT_THROW(MakeBox({-1, 1, 1}), std::invalid_argument);
   EXPECT_THROW(MakeBox({std::nan(""), 1, 1}), std::invalid_argument);
   EXPECT_THROW(MakeCylinder(0.0, 1.0), std::invalid_argument);

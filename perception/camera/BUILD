@@ -46,3 +46,25 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_library(
+    name = "colour_noise",
+    srcs = ["colour_noise.cc"],
+    hdrs = ["colour_noise.h"],
+    visibility = CAMERA_USERS,
+    deps = ["//geometry:image_io"],
+)
+
+pb_cc_library(
+    name = "frame_directory",
+    srcs = ["frame_directory.cc"],
+    hdrs = ["frame_directory.h"],
+    visibility = CAMERA_USERS,
+    deps = [
+        ":depth_image",
+        ":pinhole_camera",
+        "//geometry:atomic_file",
+        "//geometry:image_io",
+        "//third_party/nlohmann_json",
+    ],
+)

@@ -1,5 +1,6 @@
 #include "perception/camera/depth_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -57,6 +58,40 @@ DepthImage ApplyDepthNoise(const DepthImage& clean, const DepthNoiseModel& m, st
       } else {
         out(u, v) = static_cast<float>(noisy);
       }
+    }
+  }
+  return out;
+}
+
+void ValidateSurfaceDropout(const SurfaceDropoutModel& m) {
+  for (auto [p, name] : {std::pair{m.grazing_cos, "grazing_cos"}, std::pair{m.dark_albedo, "dark_albedo"},
+                         std::pair{m.dark_dropout_probability, "dark_dropout_probability"}}) {
+    if (!(p >= 0.0 && p <= 1.0)) {
+      throw std::invalid_argument(std::string("SurfaceDropoutModel: ") + name + " must be in [0, 1]");
+    }
+  }
+}
+
+DepthImage ApplySurfaceDropout(const DepthImage& depth, const std::vector<float>& incidence_cos,
+                               const std::vector<float>& albedo_luma, const SurfaceDropoutModel& m,
+                               std::uint64_t seed) {
+  ValidateSurfaceDropout(m);
+  const size_t n = static_cast<size_t>(depth.width_px()) * depth.height_px();
+  if (incidence_cos.size() != n || albedo_luma.size() != n) {
+    throw std::invalid_argument("ApplySurfaceDropout: incidence and albedo need one value per pixel (" +
+                                std::to_string(n) + "), got " + std::to_string(incidence_cos.size()) + " and " +
+                                std::to_string(albedo_luma.size()));
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  DepthImage out = depth;
+  for (int v = 0; v < depth.height_px(); ++v) {
+    for (int u = 0; u < depth.width_px(); ++u) {
+      const size_t i = static_cast<size_t>(v) * depth.width_px() + u;
+      const double graze = unit(rng), dark = unit(rng);  // every pixel draws both
+      if (!depth.Valid(u, v)) continue;
+      const double p_graze = m.grazing_cos > 0.0 ? std::clamp(1.0 - incidence_cos[i] / m.grazing_cos, 0.0, 1.0) : 0.0;
+      if (graze < p_graze || (albedo_luma[i] < m.dark_albedo && dark < m.dark_dropout_probability)) out(u, v) = 0.0f;
     }
   }
   return out;

@@ -41,4 +41,15 @@ Eigen::Vector3d PixelRay(const PinholeIntrinsics& k, double u, double v) {
   return Eigen::Vector3d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
 }
 
+PinholeIntrinsics Sr300LikeIntrinsics() {
+  PinholeIntrinsics k;
+  k.width_px = 640;
+  k.height_px = 480;
+  k.fx_px = 615.0;
+  k.fy_px = 615.0;
+  k.cx_px = 319.5;
+  k.cy_px = 239.5;
+  return k;
+}
+
 }  // namespace packbot::perception

@@ -27,6 +27,11 @@ void ValidateIntrinsics(const PinholeIntrinsics& intrinsics);
 /// std::invalid_argument for a size < 1 or a field of view outside (0, pi).
 PinholeIntrinsics IntrinsicsFromFieldOfView(int width_px, int height_px, double horizontal_fov_rad);
 
+/// An Intel RealSense SR300-like colour camera at 640 x 480 (about 55 degrees horizontal
+/// field of view; fx = fy = 615 px, principal point at the image centre), the camera of the
+/// dissertation's in-hand dataset and picking area.
+PinholeIntrinsics Sr300LikeIntrinsics();
+
 /// Pixel coordinates of a point in the camera frame; nullopt when it is not in front of the
 /// camera (z <= 0). The pixel may lie outside the image.
 std::optional<Eigen::Vector2d> Project(const PinholeIntrinsics& intrinsics,

@@ -130,3 +130,11 @@ sh_test(
         "//tools:simulate",
     ],
 )
+
+sh_test(
+    name = "inhandgen_cli_test",
+    size = "medium",
+    srcs = ["inhandgen_cli_test.sh"],
+    args = ["$(location //tools:inhandgen)"],
+    data = ["//tools:inhandgen"],
+)

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "perception/camera/colour_noise.h"
 #include "perception/camera/depth_image.h"
 #include "perception/camera/depth_noise.h"
 #include "perception/camera/pinhole_camera.h"
@@ -116,6 +117,51 @@ TEST(PointCloud, BackprojectsReturnsIntoTheGivenFrame) {
   for (const auto& p : world) EXPECT_NEAR(p.z(), 0.0, 1e-12);
   EXPECT_THROW(BackprojectDepth(DepthImage(10, 10), k, Eigen::Isometry3d::Identity()), std::invalid_argument);
   EXPECT_THROW(BackprojectDepth(d, k, Eigen::Isometry3d::Identity(), 0), std::invalid_argument);
+}
+
+TEST(SurfaceDropout, GrazingAndDarkSurfacesLoseReturns) {
+  const DepthImage d(20, 10, 1.0f);
+  const size_t n = 200;
+  SurfaceDropoutModel m;
+  m.dark_dropout_probability = 1.0;
+  // Frontal and bright: nothing lost. Edge-on: everything. Dark: everything (p = 1).
+  EXPECT_EQ(ApplySurfaceDropout(d, std::vector<float>(n, 1.0f), std::vector<float>(n, 0.5f), m, 1).NumValid(), 200);
+  EXPECT_EQ(ApplySurfaceDropout(d, std::vector<float>(n, 0.0f), std::vector<float>(n, 0.5f), m, 1).NumValid(), 0);
+  EXPECT_EQ(ApplySurfaceDropout(d, std::vector<float>(n, 1.0f), std::vector<float>(n, 0.05f), m, 1).NumValid(), 0);
+  // Half-way to grazing: about half lost, the same half for the same seed.
+  const DepthImage half = ApplySurfaceDropout(d, std::vector<float>(n, 0.125f), std::vector<float>(n, 0.5f), m, 2);
+  EXPECT_GT(half.NumValid(), 60);
+  EXPECT_LT(half.NumValid(), 140);
+  EXPECT_EQ(half.values(),
+            ApplySurfaceDropout(d, std::vector<float>(n, 0.125f), std::vector<float>(n, 0.5f), m, 2).values());
+  EXPECT_THROW(ApplySurfaceDropout(d, std::vector<float>(3, 1.0f), std::vector<float>(n, 0.5f), m, 1),
+               std::invalid_argument);
+  m.grazing_cos = 1.5;
+  EXPECT_THROW(ValidateSurfaceDropout(m), std::invalid_argument);
+}
+
+TEST(ColourNoise, SeededZeroMeanAndClamped) {
+  const geometry::Image8 grey(50, 40, 3, 128);
+  const geometry::Image8 a = ApplyColourNoise(grey, 0.02, 9);
+  EXPECT_EQ(a.pixels, ApplyColourNoise(grey, 0.02, 9).pixels);
+  EXPECT_NE(a.pixels, ApplyColourNoise(grey, 0.02, 10).pixels);
+  double sum = 0, sum2 = 0;
+  for (std::uint8_t v : a.pixels) sum += v - 128.0, sum2 += (v - 128.0) * (v - 128.0);
+  const double count = static_cast<double>(a.pixels.size());
+  EXPECT_NEAR(sum / count, 0.0, 0.2);
+  EXPECT_NEAR(std::sqrt(sum2 / count), 0.02 * 255, 0.3);
+  EXPECT_EQ(ApplyColourNoise(grey, 0.0, 1).pixels, grey.pixels);
+  const geometry::Image8 white(10, 10, 1, 255);
+  for (std::uint8_t v : ApplyColourNoise(white, 0.1, 3).pixels) EXPECT_LE(v, 255);
+  EXPECT_THROW(ApplyColourNoise(grey, -1.0, 1), std::invalid_argument);
+}
+
+TEST(PinholeCamera, Sr300LikeIntrinsics) {
+  const PinholeIntrinsics k = Sr300LikeIntrinsics();
+  EXPECT_EQ(k.width_px, 640);
+  EXPECT_EQ(k.height_px, 480);
+  EXPECT_NO_THROW(ValidateIntrinsics(k));
+  EXPECT_NEAR(2.0 * std::atan(0.5 * k.width_px / k.fx_px), 55.0 * std::numbers::pi / 180.0, 0.02);
 }
 
 }  // namespace

@@ -12,3 +12,27 @@ pb_cc_test(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_test(
+    name = "rgbd_renderer_test",
+    srcs = ["rgbd_renderer_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//perception/synthetic:depth_renderer",
+        "//perception/synthetic:surface_texture",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_test(
+    name = "inhand_sequence_test",
+    srcs = ["inhand_sequence_test.cc"],
+    size = "medium",
+    deps = [
+        "//geometry:primitives",
+        "//perception/camera:pinhole_camera",
+        "//perception/synthetic:hand_model",
+        "//perception/synthetic:inhand_sequence",
+        "//third_party/eigen",
+    ],
+)
