@@ -41,6 +41,28 @@ pb_cc_library(
 )
 
 pb_cc_binary(
+    name = "bench_scanning",
+    srcs = ["bench_scanning.cc"],
+    data = [
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:atomic_file",
+        "//geometry:image_io",
+        "//packing:pack_item",
+        "//packing/benchmark:line_plot",
+        "//packing/benchmark:parallel_for",
+        "//packing/items:item_library",
+        "//perception/backflow:segmentation_study",
+        "//perception/synthetic:inhand_dataset",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
     name = "inhandgen",
     srcs = ["inhandgen.cc"],
     data = [

@@ -77,3 +77,30 @@ pb_cc_library(
         "//third_party/opencv:imgproc",
     ],
 )
+
+pb_cc_library(
+    name = "baselines",
+    srcs = ["baselines.cc"],
+    hdrs = ["baselines.h"],
+    visibility = BACKFLOW_USERS,
+    deps = [
+        ":backflow",
+        ":colour_gmm",
+        "//geometry:image_io",
+        "//perception/camera:depth_image",
+        "//third_party/eigen",
+        "//third_party/opencv:imgproc",
+    ],
+)
+
+pb_cc_library(
+    name = "segmentation_study",
+    srcs = ["segmentation_study.cc"],
+    hdrs = ["segmentation_study.h"],
+    visibility = BACKFLOW_USERS,
+    deps = [
+        ":baselines",
+        ":segmentation_metrics",
+        "//perception/synthetic:inhand_sequence",
+    ],
+)

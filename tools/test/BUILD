@@ -138,3 +138,11 @@ sh_test(
     args = ["$(location //tools:inhandgen)"],
     data = ["//tools:inhandgen"],
 )
+
+sh_test(
+    name = "bench_scanning_cli_test",
+    size = "medium",
+    srcs = ["bench_scanning_cli_test.sh"],
+    args = ["$(location //tools:bench_scanning)"],
+    data = ["//tools:bench_scanning"],
+)

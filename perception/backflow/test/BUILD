@@ -28,3 +28,16 @@ pb_cc_test(
         "//perception/synthetic:inhand_sequence",
     ],
 )
+
+pb_cc_test(
+    name = "study_test",
+    size = "medium",
+    srcs = ["study_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//perception/backflow:baselines",
+        "//perception/backflow:segmentation_study",
+        "//perception/camera:pinhole_camera",
+        "//perception/synthetic:inhand_sequence",
+    ],
+)

@@ -1,0 +1,68 @@
+#include "perception/backflow/segmentation_study.h"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+namespace packbot::perception {
+
+std::vector<int> SubsequenceStarts(int num_frames, int length) {
+  if (length < 2) throw std::invalid_argument("SubsequenceStarts: length must be >= 2");
+  std::vector<int> starts;
+  for (int f = 0; f + length <= num_frames; f += length) starts.push_back(f);
+  return starts;
+}
+
+std::vector<SubsequenceScore> ScoreSubsequence(const InHandSequence& sequence, int first_frame, int length,
+                                               const std::vector<SegmenterKind>& kinds,
+                                               const BaselineOptions& options, const SegmenterFactory& make) {
+  if (length < 2 || first_frame < 0 || first_frame + length > sequence.num_frames()) {
+    throw std::invalid_argument("ScoreSubsequence: frames [" + std::to_string(first_frame) + ", " +
+                                std::to_string(first_frame + length) + ") are not within the sequence's " +
+                                std::to_string(sequence.num_frames()));
+  }
+  using Clock = std::chrono::steady_clock;
+  std::vector<SubsequenceScore> scores(kinds.size());
+  std::vector<std::unique_ptr<FrameSegmenter>> segmenters(kinds.size());
+  const InHandFrame first = sequence.Render(first_frame);
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    scores[k].kind = kinds[k];
+    scores[k].first_frame = first_frame;
+    scores[k].frames_scored = length - 1;
+    const Clock::time_point t = Clock::now();
+    try {
+      segmenters[k] = make ? make(kinds[k]) : MakeSegmenter(kinds[k], options);
+      segmenters[k]->Start(first.colour, first.depth, first.ItemMask());
+    } catch (const std::exception& e) {
+      scores[k].error = std::string("start: ") + e.what();
+      segmenters[k].reset();
+    }
+    scores[k].segment_seconds += std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  for (int f = first_frame + 1; f < first_frame + length; ++f) {
+    const InHandFrame frame = sequence.Render(f);
+    const std::vector<std::uint8_t> truth = frame.ItemMask();
+    for (size_t k = 0; k < kinds.size(); ++k) {
+      SubsequenceScore& s = scores[k];
+      if (!segmenters[k]) {
+        s.false_negative_sum += 1.0;  // a failed segmenter scores IoU 0 on every frame
+        continue;
+      }
+      const Clock::time_point t = Clock::now();
+      try {
+        const MaskScore m = ScoreMask(segmenters[k]->Segment(frame.colour, frame.depth), truth);
+        s.iou_sum += m.iou;
+        s.false_positive_sum += m.false_positive;
+        s.false_negative_sum += m.false_negative;
+      } catch (const std::exception& e) {
+        s.error = "frame " + std::to_string(f) + ": " + e.what();
+        segmenters[k].reset();
+        s.false_negative_sum += 1.0;
+      }
+      s.segment_seconds += std::chrono::duration<double>(Clock::now() - t).count();
+    }
+  }
+  return scores;
+}
+
+}  // namespace packbot::perception

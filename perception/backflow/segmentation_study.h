@@ -1,0 +1,45 @@
+#pragma once
+// Table 4.1's protocol on a synthetic in-hand sequence: the sequence is cut into
+// sub-sequences of 100 frames; each segmenter gets the ground-truth mask of a sub-sequence's
+// first frame and is scored (IoU, false positives and false negatives over the union) on the
+// other 99. Every segmenter sees the same rendered frames. A segmenter that throws fails its
+// sub-sequence: every frame of it counts as IoU 0 (FN 1), with the cause kept.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "perception/backflow/baselines.h"
+#include "perception/backflow/segmentation_metrics.h"
+#include "perception/synthetic/inhand_sequence.h"
+
+namespace packbot::perception {
+
+struct SubsequenceScore {
+  SegmenterKind kind = SegmenterKind::kBackFlow;
+  int first_frame = 0;
+  /// Frames scored (the sub-sequence's length minus its annotated first frame).
+  int frames_scored = 0;
+  /// Sums over the scored frames (divide by frames_scored for the means).
+  double iou_sum = 0.0;
+  double false_positive_sum = 0.0;
+  double false_negative_sum = 0.0;
+  /// Wall time of Start and Segment calls (seconds), not of rendering.
+  double segment_seconds = 0.0;
+  /// Empty, or why the segmenter failed on this sub-sequence.
+  std::string error;
+};
+
+/// Scores every kind on frames [first_frame, first_frame + length) of `sequence` (length >= 2,
+/// within the sequence; std::invalid_argument otherwise).
+/// `make` builds each kind's segmenter (default: MakeSegmenter with `options`).
+using SegmenterFactory = std::function<std::unique_ptr<FrameSegmenter>(SegmenterKind)>;
+std::vector<SubsequenceScore> ScoreSubsequence(const InHandSequence& sequence, int first_frame, int length,
+                                               const std::vector<SegmenterKind>& kinds,
+                                               const BaselineOptions& options = {}, const SegmenterFactory& make = {});
+
+/// The first frames of the full sub-sequences of `length` frames (a shorter tail is dropped).
+std::vector<int> SubsequenceStarts(int num_frames, int length);
+
+}  // namespace packbot::perception

@@ -1,0 +1,260 @@
+// bench_scanning: Table 4.1's segmentation protocol on our synthetic in-hand sequences:
+// BackFlow and the baselines on the same frames, per sequence and overall, with frames per
+// second and a per-sequence IoU plot.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "geometry/atomic_file.h"
+#include "geometry/image_io.h"
+#include "packing/benchmark/line_plot.h"
+#include "packing/benchmark/parallel_for.h"
+#include "packing/items/item_library.h"
+#include "packing/pack_item.h"
+#include "perception/backflow/segmentation_study.h"
+#include "perception/synthetic/inhand_dataset.h"
+#include "tools/cli_util.h"
+
+namespace {
+
+using namespace packbot;
+
+constexpr char kDescription[] = R"(bench_scanning [options]
+
+Table 4.1's protocol on our synthetic in-hand sequences (inhandgen's): each sequence is cut
+into sub-sequences of --length frames; every method gets the true mask of a sub-sequence's
+first frame and is scored on the others (IoU, false positives and false negatives over the
+union; means over all scored frames). Every method sees the same frames. A method that
+throws fails its sub-sequence (IoU 0 on each of its frames, the cause printed).
+
+Methods: backflow (Sec. 4.3.1 with our changes, perception/backflow/backflow.h),
+colour_gmm (per-pixel colour GMMs from the first frame within the depth cut-off: our
+stand-in for the seed's skin-pixel segmentation), grabcut (OpenCV GrabCut on each frame
+from the previous mask).
+
+Exit status: 0 ok (whatever the scores), 1 the bench could not run, 2 bad arguments.)";
+
+struct Job {
+  size_t sequence = 0;
+  int first_frame = 0;
+};
+
+int Run(int argc, char** argv) {
+  CLI::App app{kDescription, "bench_scanning"};
+  std::string sequences_flag, methods_flag = "backflow,colour_gmm,grabcut", png, library_path;
+  int width = 640, length = 100, max_subsequences = 0, threads = 2;
+  app.add_option("--sequences", sequences_flag, "item ids of the default sequences to run (default: all 13)");
+  app.add_option("--methods", methods_flag, "comma-separated methods")->capture_default_str();
+  app.add_option("--width", width, "image width (height 3/4 of it; 640 is the SR300's)")->capture_default_str();
+  app.add_option("--length", length, "frames per sub-sequence")->capture_default_str();
+  app.add_option("--max-subsequences", max_subsequences, "at most this many sub-sequences per sequence (0: all)");
+  app.add_option("--threads", threads, "sub-sequences scored in parallel")->capture_default_str();
+  app.add_option("--png", png, "write the per-sequence IoU plot here");
+  app.add_option("--library", library_path, "items.json (default: the shipped library)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  std::vector<perception::SegmenterKind> kinds;
+  for (const std::string& name : tools::SplitIds(methods_flag)) {
+    bool found = false;
+    for (auto k : {perception::SegmenterKind::kBackFlow, perception::SegmenterKind::kColourGmm,
+                   perception::SegmenterKind::kGrabCut}) {
+      if (name == perception::SegmenterName(k)) kinds.push_back(k), found = true;
+    }
+    if (!found) {
+      std::cerr << "bench_scanning: unknown method '" << name << "' (backflow, colour_gmm, grabcut)\n";
+      return 2;
+    }
+  }
+  if (kinds.empty() || width < 64 || width > 4096 || width % 4 != 0 || length < 2 || threads < 1) {
+    std::cerr << "bench_scanning: need methods, --width a multiple of 4 in [64, 4096], --length >= 2, --threads >= 1\n";
+    return 2;
+  }
+  std::vector<perception::InHandSequenceSpec> specs = perception::DefaultInHandSequences();
+  if (!sequences_flag.empty()) {
+    std::vector<perception::InHandSequenceSpec> chosen;
+    for (const std::string& id : tools::SplitIds(sequences_flag)) {
+      bool found = false;
+      for (const auto& s : specs) {
+        if (s.item_id == id) chosen.push_back(s), found = true;
+      }
+      if (!found) {
+        std::cerr << "bench_scanning: '" << id << "' is not a default sequence (inhandgen --list)\n";
+        return 2;
+      }
+    }
+    specs = chosen;
+  }
+  if (!png.empty()) {
+    try {
+      geometry::CheckFileWritable(tools::ResolveUserPath(png), "plot (--png)");
+    } catch (const std::exception& e) {
+      std::cerr << "bench_scanning: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::vector<perception::InHandSequence> sequences;
+  try {
+    const packing::ItemLibrary library = packing::LoadItemLibrary(
+        library_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(library_path));
+    for (const auto& spec : specs) {
+      const packing::PackItem item = packing::LoadOrder(library, {spec.item_id}).front();
+      perception::InHandSequenceOptions o;
+      o.num_frames = spec.num_frames;
+      o.seed = spec.seed;
+      o.intrinsics = perception::Sr300LikeIntrinsics();
+      const double scale = width / 640.0;
+      o.intrinsics.width_px = width;
+      o.intrinsics.height_px = width * 3 / 4;
+      o.intrinsics.fx_px *= scale;
+      o.intrinsics.fy_px *= scale;
+      o.intrinsics.cx_px = 0.5 * (width - 1);
+      o.intrinsics.cy_px = 0.5 * (o.intrinsics.height_px - 1);
+      sequences.emplace_back(*item.mesh, spec.texture, o);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bench_scanning: " << e.what() << "\n";
+    return 1;
+  }
+  std::vector<Job> jobs;
+  for (size_t s = 0; s < sequences.size(); ++s) {
+    std::vector<int> starts = perception::SubsequenceStarts(sequences[s].num_frames(), length);
+    if (max_subsequences > 0 && static_cast<int>(starts.size()) > max_subsequences) starts.resize(max_subsequences);
+    for (int f : starts) jobs.push_back({s, f});
+  }
+  std::vector<std::vector<perception::SubsequenceScore>> results(jobs.size());
+  std::mutex print;
+  int done = 0;
+  std::fprintf(stderr, "%zu sequences, %zu sub-sequences of %d frames at %d x %d, %zu methods, %d threads\n",
+               sequences.size(), jobs.size(), length, width, width * 3 / 4, kinds.size(), threads);
+  packing::ParallelFor(static_cast<int>(jobs.size()), threads, [&](int j) {
+    const Job& job = jobs[static_cast<size_t>(j)];
+    std::vector<perception::SubsequenceScore> scores;
+    try {
+      scores = perception::ScoreSubsequence(sequences[job.sequence], job.first_frame, length, kinds);
+    } catch (const std::exception& e) {
+      // The frames themselves could not be made: every method fails this sub-sequence.
+      for (auto k : kinds) {
+        perception::SubsequenceScore s;
+        s.kind = k;
+        s.first_frame = job.first_frame;
+        s.frames_scored = length - 1;
+        s.false_negative_sum = length - 1;
+        s.error = e.what();
+        scores.push_back(s);
+      }
+    }
+    std::lock_guard<std::mutex> lock(print);
+    results[static_cast<size_t>(j)] = scores;
+    std::string line;
+    for (const auto& s : scores) {
+      char buffer[96];
+      std::snprintf(buffer, sizeof(buffer), "  %s %.1f%%%s", perception::SegmenterName(s.kind),
+                    100.0 * s.iou_sum / s.frames_scored, s.error.empty() ? "" : " FAILED");
+      line += buffer;
+    }
+    std::fprintf(stderr, "[%d/%zu] %s frames %d-%d%s\n", ++done, jobs.size(), specs[job.sequence].item_id.c_str(),
+                 job.first_frame, job.first_frame + length - 1, line.c_str());
+  });
+  // Tables: per sequence and overall, means over scored frames.
+  struct Sum {
+    double iou = 0, fp = 0, fn = 0, seconds = 0;
+    int frames = 0, segments = 0, failed = 0;
+  };
+  std::vector<std::map<int, Sum>> per_sequence(sequences.size());
+  std::map<int, Sum> overall;
+  std::vector<std::string> errors;
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    for (const auto& s : results[j]) {
+      for (Sum* sum : {&per_sequence[jobs[j].sequence][static_cast<int>(s.kind)], &overall[static_cast<int>(s.kind)]}) {
+        sum->iou += s.iou_sum;
+        sum->fp += s.false_positive_sum;
+        sum->fn += s.false_negative_sum;
+        sum->seconds += s.segment_seconds;
+        sum->frames += s.frames_scored;
+        sum->segments += 1;
+        sum->failed += !s.error.empty();
+      }
+      if (!s.error.empty()) {
+        errors.push_back(specs[jobs[j].sequence].item_id + " from frame " + std::to_string(s.first_frame) + ", " +
+                         perception::SegmenterName(s.kind) + ": " + s.error);
+      }
+    }
+  }
+  std::printf("Table 4.1 protocol: %zu sequences, %zu sub-sequences of %d frames (first annotated), %d x %d\n",
+              sequences.size(), jobs.size(), length, width, width * 3 / 4);
+  std::printf("%-26s", "sequence");
+  for (auto k : kinds) std::printf(" %21s", perception::SegmenterName(k));
+  std::printf("\n%-26s", "");
+  for (size_t k = 0; k < kinds.size(); ++k) std::printf(" %7s %6s %6s", "IoU %", "FP %", "FN %");
+  std::printf("\n");
+  auto row = [&](const std::string& name, std::map<int, Sum>& sums) {
+    std::printf("%-26s", name.c_str());
+    for (auto k : kinds) {
+      const Sum& s = sums[static_cast<int>(k)];
+      const double n = std::max(1, s.frames);
+      std::printf(" %7.1f %6.1f %6.1f", 100 * s.iou / n, 100 * s.fp / n, 100 * s.fn / n);
+    }
+    std::printf("\n");
+  };
+  for (size_t s = 0; s < sequences.size(); ++s) row(specs[s].item_id, per_sequence[s]);
+  row("overall (all frames)", overall);
+  std::printf("%-26s", "mean of sequences");
+  for (auto k : kinds) {
+    double iou = 0;
+    for (auto& p : per_sequence) iou += p[static_cast<int>(k)].iou / std::max(1, p[static_cast<int>(k)].frames);
+    std::printf(" %7.1f %13s", 100 * iou / std::max<size_t>(1, sequences.size()), "");
+  }
+  std::printf("\n\nframes per second (segmentation only, one thread each):");
+  for (auto k : kinds) {
+    const Sum& s = overall[static_cast<int>(k)];
+    std::printf("  %s %.2f", perception::SegmenterName(k), s.seconds > 0 ? s.frames / s.seconds : 0.0);
+  }
+  std::printf("\nfailed sub-sequences:");
+  for (auto k : kinds) std::printf("  %s %d of %d", perception::SegmenterName(k), overall[static_cast<int>(k)].failed,
+                                   overall[static_cast<int>(k)].segments);
+  std::printf("\n");
+  for (const std::string& e : errors) std::printf("  %s\n", e.c_str());
+  if (!png.empty()) {
+    std::vector<packing::PlotSeries> series;
+    const std::array<std::array<std::uint8_t, 3>, 3> colours = {{{200, 30, 30}, {30, 120, 200}, {40, 160, 60}}};
+    for (size_t k = 0; k < kinds.size(); ++k) {
+      packing::PlotSeries line;
+      line.rgb = colours[k % 3];
+      for (size_t s = 0; s < sequences.size(); ++s) {
+        const Sum& sum = per_sequence[s][static_cast<int>(kinds[k])];
+        line.x.push_back(static_cast<double>(s));
+        line.y.push_back(100.0 * sum.iou / std::max(1, sum.frames));
+      }
+      series.push_back(line);
+    }
+    packing::PlotOptions po;
+    po.x_min = 0;
+    po.x_max = std::max<double>(1, sequences.size() - 1);
+    po.x_tick = 1;
+    po.y_min = 0;
+    po.y_max = 100;
+    try {
+      geometry::WritePng(packing::RenderLinePlot(series, po), tools::ResolveUserPath(png));
+      std::printf("plot: %s (x: sequences in table order; y: IoU 0-100 %%; red %s", png.c_str(),
+                  perception::SegmenterName(kinds[0]));
+      if (kinds.size() > 1) std::printf(", blue %s", perception::SegmenterName(kinds[1]));
+      if (kinds.size() > 2) std::printf(", green %s", perception::SegmenterName(kinds[2]));
+      std::printf(")\n");
+    } catch (const std::exception& e) {
+      std::cerr << "bench_scanning: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }
