@@ -29,7 +29,8 @@ Table 4.1's protocol on our synthetic in-hand sequences (inhandgen's): each sequ
 into sub-sequences of --length frames; every method gets the true mask of a sub-sequence's
 first frame and is scored on the others (IoU, false positives and false negatives over the
 union; means over all scored frames). Every method sees the same frames. A method that
-throws fails its sub-sequence (IoU 0 on each of its frames, the cause printed).
+throws fails its whole sub-sequence (IoU 0 on each of its frames, also those before the
+failure; the cause printed).
 
 Methods: backflow (Sec. 4.3.1 with our changes, perception/backflow/backflow.h),
 colour_gmm (per-pixel colour GMMs from the first frame within the depth cut-off: our
@@ -128,6 +129,15 @@ int Run(int argc, char** argv) {
     if (max_subsequences > 0 && static_cast<int>(starts.size()) > max_subsequences) starts.resize(max_subsequences);
     for (int f : starts) jobs.push_back({s, f});
   }
+  for (size_t s = 0; s < sequences.size(); ++s) {
+    bool any = false;
+    for (const Job& job : jobs) any |= job.sequence == s;
+    if (!any) {
+      std::cerr << "bench_scanning: " << specs[s].item_id << " has " << sequences[s].num_frames()
+                << " frames, fewer than one sub-sequence of --length " << length << "\n";
+      return 2;
+    }
+  }
   std::vector<std::vector<perception::SubsequenceScore>> results(jobs.size());
   std::mutex print;
   int done = 0;
@@ -165,7 +175,7 @@ int Run(int argc, char** argv) {
   // Tables: per sequence and overall, means over scored frames.
   struct Sum {
     double iou = 0, fp = 0, fn = 0, seconds = 0;
-    int frames = 0, segments = 0, failed = 0;
+    int frames = 0, segmented = 0, segments = 0, failed = 0;
   };
   std::vector<std::map<int, Sum>> per_sequence(sequences.size());
   std::map<int, Sum> overall;
@@ -178,6 +188,7 @@ int Run(int argc, char** argv) {
         sum->fn += s.false_negative_sum;
         sum->seconds += s.segment_seconds;
         sum->frames += s.frames_scored;
+        sum->segmented += s.frames_segmented;
         sum->segments += 1;
         sum->failed += !s.error.empty();
       }
@@ -198,8 +209,11 @@ int Run(int argc, char** argv) {
     std::printf("%-26s", name.c_str());
     for (auto k : kinds) {
       const Sum& s = sums[static_cast<int>(k)];
-      const double n = std::max(1, s.frames);
-      std::printf(" %7.1f %6.1f %6.1f", 100 * s.iou / n, 100 * s.fp / n, 100 * s.fn / n);
+      if (s.frames == 0) {
+        std::printf(" %7s %6s %6s", "n/a", "", "");  // no full sub-sequence
+        continue;
+      }
+      std::printf(" %7.1f %6.1f %6.1f", 100 * s.iou / s.frames, 100 * s.fp / s.frames, 100 * s.fn / s.frames);
     }
     std::printf("\n");
   };
@@ -208,13 +222,17 @@ int Run(int argc, char** argv) {
   std::printf("%-26s", "mean of sequences");
   for (auto k : kinds) {
     double iou = 0;
-    for (auto& p : per_sequence) iou += p[static_cast<int>(k)].iou / std::max(1, p[static_cast<int>(k)].frames);
-    std::printf(" %7.1f %13s", 100 * iou / std::max<size_t>(1, sequences.size()), "");
+    int counted = 0;
+    for (auto& p : per_sequence) {
+      const Sum& s = p[static_cast<int>(k)];
+      if (s.frames > 0) iou += s.iou / s.frames, ++counted;
+    }
+    std::printf(" %7.1f %13s", 100 * iou / std::max(1, counted), "");
   }
-  std::printf("\n\nframes per second (segmentation only, one thread each):");
+  std::printf("\n\nframes per second (wall time of the frames segmented; %d workers, OpenCV may add threads):", threads);
   for (auto k : kinds) {
     const Sum& s = overall[static_cast<int>(k)];
-    std::printf("  %s %.2f", perception::SegmenterName(k), s.seconds > 0 ? s.frames / s.seconds : 0.0);
+    std::printf("  %s %.2f", perception::SegmenterName(k), s.seconds > 0 ? s.segmented / s.seconds : 0.0);
   }
   std::printf("\nfailed sub-sequences:");
   for (auto k : kinds) std::printf("  %s %d of %d", perception::SegmenterName(k), overall[static_cast<int>(k)].failed,

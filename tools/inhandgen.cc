@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <string>
@@ -29,7 +30,7 @@ fingers over it, a person, a table with distractors (skin-coloured and item-colo
 and a wall behind; depth noise growing with range, dropout at edges, grazing angles and dark
 surfaces, colour noise. Deterministic: the same item, frames and seed give the same files.
 
-  inhandgen --out DIR [--item ID] [--library items.json] [--frames N] [--seed S]
+  inhandgen --out DIR [--item ID] [--library items.json] [--frames N] [--seed S] [--force]
   inhandgen --list          the default sequences (the dissertation's 13 YCB food items)
 
 Without --item, writes the default sequence of ycb_005_tomato_soup_can. A default item keeps
@@ -48,12 +49,13 @@ int Run(int argc, char** argv) {
   std::string out_dir, item_id, library_path;
   int frames = 0, threads = 2, width = 640;
   std::uint64_t seed = 0;
-  bool list = false;
-  app.add_option("--out", out_dir, "recording directory to write");
+  bool list = false, force = false;
+  app.add_option("--out", out_dir, "recording directory to write (must not hold a recording)");
+  app.add_flag("--force", force, "replace a recording already in --out (its frames, masks and files)");
   app.add_option("--item", item_id, "library item id (default ycb_005_tomato_soup_can)");
   app.add_option("--library", library_path, "items.json (default: the shipped library)");
-  app.add_option("--frames", frames, "number of frames (default: the sequence's own)");
-  app.add_option("--seed", seed, "motion, scene and noise seed (default: the sequence's own)");
+  CLI::Option* frames_flag = app.add_option("--frames", frames, "number of frames (default: the sequence's own)");
+  CLI::Option* seed_flag = app.add_option("--seed", seed, "motion, scene and noise seed (default: the sequence's own)");
   app.add_option("--width", width, "image width in pixels (the height is 3/4 of it; 640 is the SR300's)")
       ->capture_default_str();
   app.add_option("--threads", threads, "frames rendered in parallel")->capture_default_str();
@@ -80,6 +82,10 @@ int Run(int argc, char** argv) {
     std::cerr << "inhandgen: --width must be a multiple of 4 in [16, 4096]\n";
     return 2;
   }
+  if (frames_flag->count() > 0 && frames < 2) {
+    std::cerr << "inhandgen: --frames must be >= 2\n";
+    return 2;
+  }
   if (item_id.empty()) item_id = "ycb_005_tomato_soup_can";
   const std::string dir = tools::ResolveUserPath(out_dir);
   perception::InHandSequenceSpec spec;
@@ -94,8 +100,20 @@ int Run(int argc, char** argv) {
     for (const auto& d : defaults) {
       if (d.item_id == item_id) spec = d;
     }
-    if (frames > 0) spec.num_frames = frames;
-    if (seed > 0) spec.seed = seed;
+    if (frames_flag->count() > 0) spec.num_frames = frames;
+    if (seed_flag->count() > 0) spec.seed = seed;
+    // An old recording's frames past the new one's end would be read as part of it.
+    const std::filesystem::path out(dir);
+    const bool holds_recording = std::filesystem::exists(out / "camera.json") || std::filesystem::exists(out / "colour");
+    if (holds_recording && !force) {
+      std::cerr << "inhandgen: " << dir << " already holds a recording; choose another --out or pass --force to replace it\n";
+      return 2;
+    }
+    if (holds_recording) {
+      for (const char* entry : {"colour", "depth", "mask", "camera.json", "ground_truth.json"}) {
+        std::filesystem::remove_all(out / entry);
+      }
+    }
     geometry::PrepareOutputDirectory(dir, "recording directory (--out)");
   } catch (const std::exception& e) {
     std::cerr << "inhandgen: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "perception/backflow/backflow.h"
 #include "perception/backflow/colour_gmm.h"
@@ -20,6 +21,14 @@ void CheckFirst(const geometry::Image8& colour, const DepthImage& depth, const s
   }
   if (std::none_of(mask.begin(), mask.end(), [](std::uint8_t m) { return m != 0; })) {
     throw std::invalid_argument("baseline segmenter: the first frame's mask is empty");
+  }
+}
+
+void CheckFrame(const geometry::Image8& colour, const DepthImage& depth, int width, int height) {
+  if (colour.width != width || colour.height != height || colour.channels != 3 || depth.width_px() != width ||
+      depth.height_px() != height) {
+    throw std::invalid_argument("baseline segmenter: a frame is not a " + std::to_string(width) + " x " +
+                                std::to_string(height) + " RGB-D frame like the first");
   }
 }
 
@@ -83,6 +92,7 @@ class ColourGmmSegmenter final : public FrameSegmenter {
   }
   std::vector<std::uint8_t> Segment(const geometry::Image8& colour, const DepthImage& depth) override {
     if (!item_.fitted()) throw std::logic_error("colour GMM segmenter: Segment before Start");
+    CheckFrame(colour, depth, width_, height_);
     std::vector<std::uint8_t> mask(static_cast<size_t>(width_) * height_, 0);
     for (size_t i = 0; i < mask.size(); ++i) {
       if (depth.values()[i] > options_.depth_cutoff_m) continue;
@@ -109,6 +119,7 @@ class GrabCutSegmenter final : public FrameSegmenter {
   }
   std::vector<std::uint8_t> Segment(const geometry::Image8& colour, const DepthImage& depth) override {
     if (previous_.empty()) throw std::logic_error("GrabCut segmenter: Segment before Start");
+    CheckFrame(colour, depth, width_, height_);
     cv::Mat prev(height_, width_, CV_8UC1, previous_.data());
     cv::Mat band;
     const int r = options_.grabcut_band_px;
@@ -135,7 +146,7 @@ class GrabCutSegmenter final : public FrameSegmenter {
       cv::Mat bgr;
       cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
       cv::Mat bgd_model, fgd_model;
-      cv::theRNG().state = options_.seed;
+      cv::theRNG() = cv::RNG(options_.seed);  // seeded; cv::RNG maps 0 to a valid state
       cv::grabCut(bgr, gc, cv::Rect(), bgd_model, fgd_model, options_.grabcut_iterations, cv::GC_INIT_WITH_MASK);
       for (int y = 0; y < height_; ++y) {
         for (int x = 0; x < width_; ++x) {

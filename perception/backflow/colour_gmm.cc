@@ -25,7 +25,9 @@ void ColourGmm::Fit(const std::vector<Eigen::Vector3f>& samples, int num_compone
     for (int c = 0; c < 3; ++c) data.at<float>(i, c) = samples[static_cast<size_t>(i)][c];
   }
   cv::Mat labels, centres;
-  cv::theRNG().state = seed;  // OpenCV's thread-local generator: k-means++ is seeded
+  // OpenCV's thread-local generator, seeded (cv::RNG maps 0 to a valid state; a raw state of 0
+  // would return 0 for ever).
+  cv::theRNG() = cv::RNG(seed);
   cv::kmeans(data, k, labels, cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, 10, 0.5), 1,
              cv::KMEANS_PP_CENTERS, centres);
   std::vector<int> assignment(static_cast<size_t>(n));

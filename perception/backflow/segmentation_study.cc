@@ -29,7 +29,6 @@ std::vector<SubsequenceScore> ScoreSubsequence(const InHandSequence& sequence, i
     scores[k].kind = kinds[k];
     scores[k].first_frame = first_frame;
     scores[k].frames_scored = length - 1;
-    const Clock::time_point t = Clock::now();
     try {
       segmenters[k] = make ? make(kinds[k]) : MakeSegmenter(kinds[k], options);
       segmenters[k]->Start(first.colour, first.depth, first.ItemMask());
@@ -37,30 +36,34 @@ std::vector<SubsequenceScore> ScoreSubsequence(const InHandSequence& sequence, i
       scores[k].error = std::string("start: ") + e.what();
       segmenters[k].reset();
     }
-    scores[k].segment_seconds += std::chrono::duration<double>(Clock::now() - t).count();
   }
   for (int f = first_frame + 1; f < first_frame + length; ++f) {
     const InHandFrame frame = sequence.Render(f);
     const std::vector<std::uint8_t> truth = frame.ItemMask();
     for (size_t k = 0; k < kinds.size(); ++k) {
       SubsequenceScore& s = scores[k];
-      if (!segmenters[k]) {
-        s.false_negative_sum += 1.0;  // a failed segmenter scores IoU 0 on every frame
-        continue;
-      }
+      if (!segmenters[k]) continue;
       const Clock::time_point t = Clock::now();
       try {
         const MaskScore m = ScoreMask(segmenters[k]->Segment(frame.colour, frame.depth), truth);
         s.iou_sum += m.iou;
         s.false_positive_sum += m.false_positive;
         s.false_negative_sum += m.false_negative;
+        ++s.frames_segmented;
       } catch (const std::exception& e) {
         s.error = "frame " + std::to_string(f) + ": " + e.what();
         segmenters[k].reset();
-        s.false_negative_sum += 1.0;
       }
       s.segment_seconds += std::chrono::duration<double>(Clock::now() - t).count();
     }
+  }
+  // A failed segmenter scores IoU 0 on every frame of the sub-sequence, also the frames it
+  // segmented before failing.
+  for (SubsequenceScore& s : scores) {
+    if (s.error.empty()) continue;
+    s.iou_sum = 0.0;
+    s.false_positive_sum = 0.0;
+    s.false_negative_sum = s.frames_scored;
   }
   return scores;
 }

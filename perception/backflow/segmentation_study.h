@@ -3,7 +3,8 @@
 // sub-sequences of 100 frames; each segmenter gets the ground-truth mask of a sub-sequence's
 // first frame and is scored (IoU, false positives and false negatives over the union) on the
 // other 99. Every segmenter sees the same rendered frames. A segmenter that throws fails its
-// sub-sequence: every frame of it counts as IoU 0 (FN 1), with the cause kept.
+// whole sub-sequence: every scored frame counts as IoU 0 (FN 1), also those before the
+// failure, with the cause kept.
 
 #include <functional>
 #include <memory>
@@ -25,7 +26,9 @@ struct SubsequenceScore {
   double iou_sum = 0.0;
   double false_positive_sum = 0.0;
   double false_negative_sum = 0.0;
-  /// Wall time of Start and Segment calls (seconds), not of rendering.
+  /// Frames the segmenter actually segmented, and the wall time of its Segment calls
+  /// (seconds; Start and rendering excluded).
+  int frames_segmented = 0;
   double segment_seconds = 0.0;
   /// Empty, or why the segmenter failed on this sub-sequence.
   std::string error;

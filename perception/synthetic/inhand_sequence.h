@@ -9,7 +9,8 @@
 // Ground truth per frame: the item's exact mask and pose, and every pixel's scene label.
 //
 // Frames are rendered on demand and deterministically: frame i of a sequence is the same
-// image on every call and machine (seeded per frame), so nothing large is stored.
+// image on every call (seeded per frame; the same build gives the same bytes, another
+// standard library or CPU may differ in the noise), so nothing large is stored.
 //
 // Frames: camera frame as in pinhole_camera.h (x right, y down, z forward); the person faces
 // the camera about 0.85 m away and holds the item about options.item_distance_m away.

@@ -39,6 +39,12 @@ expect_exit() {
   grep -qF -- "$needle" "$out/err.txt" || fail "$*: message lacks '$needle': $(cat "$out/err.txt")"
 }
 expect_exit 2 "give --out" "$inhandgen"
+expect_exit 2 "already holds a recording" "$inhandgen" --out "$out/a" --frames 200 --width 64
+# --force replaces it: a shorter recording leaves no frame of the old one behind.
+"$inhandgen" --out "$out/a" --frames 190 --width 64 --force > /dev/null 2>&1 || fail "--force exited $?"
+[ "$(ls "$out/a/colour" | wc -l)" -eq 190 ] || fail "--force left old frames behind"
+[ ! -e "$out/a/mask/000195.png" ] || fail "--force left an old mask behind"
+expect_exit 2 "--frames must be >= 2" "$inhandgen" --out "$out/d" --frames 0
 expect_exit 2 "ycb_005_tomato_soup" "$inhandgen" --out "$out/c" --item ycb_005_tomato_soup
 expect_exit 2 "at least 30 frames" "$inhandgen" --out "$out/c" --frames 50 --width 64
 expect_exit 2 "multiple of 4" "$inhandgen" --out "$out/c" --width 30

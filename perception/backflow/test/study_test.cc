@@ -46,11 +46,14 @@ TEST(SegmentationStudy, AThrowingSegmenterFailsItsSubsequenceWithTheCause) {
   EXPECT_EQ(scores[0].frames_scored, 5);
   EXPECT_TRUE(scores[0].error.empty());
   EXPECT_GT(scores[0].iou_sum, 0.0);
-  // Two frames scored, then the failure: the failing frame and the two after it are IoU 0.
+  EXPECT_EQ(scores[0].frames_segmented, 5);
+  // Two frames segmented well, then the failure: the whole sub-sequence scores IoU 0.
   EXPECT_NE(scores[1].error.find("scripted failure"), std::string::npos);
   EXPECT_NE(scores[1].error.find("frame 3"), std::string::npos);
-  EXPECT_GE(scores[1].false_negative_sum, 3.0);
-  EXPECT_LE(scores[1].iou_sum, 2.0);
+  EXPECT_EQ(scores[1].frames_segmented, 2);
+  EXPECT_EQ(scores[1].iou_sum, 0.0);
+  EXPECT_EQ(scores[1].false_positive_sum, 0.0);
+  EXPECT_EQ(scores[1].false_negative_sum, 5.0);
   EXPECT_THROW(ScoreSubsequence(scan, 295, 10, {SegmenterKind::kGrabCut}), std::invalid_argument);
   EXPECT_EQ(SubsequenceStarts(350, 100), (std::vector<int>{0, 100, 200}));
 }
@@ -67,6 +70,11 @@ TEST(Baselines, BothTrackTheItemOverAFewFrames) {
   EXPECT_THROW(gmm->Segment(f.colour, f.depth), std::logic_error);
   EXPECT_THROW(gmm->Start(f.colour, f.depth, std::vector<std::uint8_t>(f.labels.size(), 0)), std::invalid_argument);
   EXPECT_STREQ(SegmenterName(SegmenterKind::kBackFlow), "backflow");
+  for (auto kind : {SegmenterKind::kColourGmm, SegmenterKind::kGrabCut}) {
+    auto segmenter = MakeSegmenter(kind);
+    segmenter->Start(f.colour, f.depth, f.ItemMask());
+    EXPECT_THROW(segmenter->Segment(geometry::Image8(8, 8, 3), DepthImage(8, 8)), std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -151,8 +151,14 @@ TEST(ColourNoise, SeededZeroMeanAndClamped) {
   EXPECT_NEAR(sum / count, 0.0, 0.2);
   EXPECT_NEAR(std::sqrt(sum2 / count), 0.02 * 255, 0.3);
   EXPECT_EQ(ApplyColourNoise(grey, 0.0, 1).pixels, grey.pixels);
+  // Noise on white clamps at 255 instead of wrapping round to dark values.
   const geometry::Image8 white(10, 10, 1, 255);
-  for (std::uint8_t v : ApplyColourNoise(white, 0.1, 3).pixels) EXPECT_LE(v, 255);
+  int saturated = 0;
+  for (std::uint8_t v : ApplyColourNoise(white, 0.1, 3).pixels) {
+    EXPECT_GT(v, 150);
+    saturated += v == 255;
+  }
+  EXPECT_GT(saturated, 30);
   EXPECT_THROW(ApplyColourNoise(grey, -1.0, 1), std::invalid_argument);
 }
 
