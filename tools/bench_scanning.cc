@@ -17,6 +17,7 @@
 #include "packing/pack_item.h"
 #include "perception/backflow/segmentation_study.h"
 #include "perception/synthetic/inhand_dataset.h"
+#include "perception/camera/pinhole_camera.h"
 #include "tools/cli_util.h"
 
 namespace {
@@ -109,14 +110,7 @@ int Run(int argc, char** argv) {
       perception::InHandSequenceOptions o;
       o.num_frames = spec.num_frames;
       o.seed = spec.seed;
-      o.intrinsics = perception::Sr300LikeIntrinsics();
-      const double scale = width / 640.0;
-      o.intrinsics.width_px = width;
-      o.intrinsics.height_px = width * 3 / 4;
-      o.intrinsics.fx_px *= scale;
-      o.intrinsics.fy_px *= scale;
-      o.intrinsics.cx_px = 0.5 * (width - 1);
-      o.intrinsics.cy_px = 0.5 * (o.intrinsics.height_px - 1);
+      o.intrinsics = perception::Sr300LikeIntrinsics(width);
       sequences.emplace_back(*item.mesh, spec.texture, o);
     }
   } catch (const std::exception& e) {

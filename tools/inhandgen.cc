@@ -16,6 +16,7 @@
 #include "perception/synthetic/inhand_dataset.h"
 #include "perception/synthetic/inhand_recording.h"
 #include "perception/synthetic/inhand_sequence.h"
+#include "perception/camera/pinhole_camera.h"
 #include "tools/cli_util.h"
 
 namespace {
@@ -123,16 +124,7 @@ int Run(int argc, char** argv) {
     perception::InHandSequenceOptions options;
     options.num_frames = spec.num_frames;
     options.seed = spec.seed;
-    if (width != 640) {
-      options.intrinsics = perception::Sr300LikeIntrinsics();
-      const double s = width / 640.0;
-      options.intrinsics.width_px = width;
-      options.intrinsics.height_px = width * 3 / 4;
-      options.intrinsics.fx_px *= s;
-      options.intrinsics.fy_px *= s;
-      options.intrinsics.cx_px = 0.5 * (width - 1);
-      options.intrinsics.cy_px = 0.5 * (options.intrinsics.height_px - 1);
-    }
+    options.intrinsics = perception::Sr300LikeIntrinsics(width);
     const perception::InHandSequence sequence(*item.mesh, spec.texture, options);
     perception::WriteInHandGroundTruth(dir, sequence, item_id);
     std::atomic<int> done{0};

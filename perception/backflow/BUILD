@@ -55,6 +55,14 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "mask_components",
+    srcs = ["mask_components.cc"],
+    hdrs = ["mask_components.h"],
+    visibility = BACKFLOW_USERS,
+    deps = ["//third_party/opencv:imgproc"],
+)
+
+pb_cc_library(
     name = "segmentation_metrics",
     srcs = ["segmentation_metrics.cc"],
     hdrs = ["segmentation_metrics.h"],
@@ -69,6 +77,7 @@ pb_cc_library(
     deps = [
         ":colour_gmm",
         ":grid_cut",
+        ":mask_components",
         ":optical_flow",
         ":superpixels",
         "//geometry:image_io",
@@ -86,6 +95,7 @@ pb_cc_library(
     deps = [
         ":backflow",
         ":colour_gmm",
+        ":mask_components",
         "//geometry:image_io",
         "//perception/camera:depth_image",
         "//third_party/eigen",

@@ -10,6 +10,7 @@
 
 #include "perception/backflow/colour_gmm.h"
 #include "perception/backflow/grid_cut.h"
+#include "perception/backflow/mask_components.h"
 #include "perception/backflow/optical_flow.h"
 #include "perception/backflow/superpixels.h"
 
@@ -44,28 +45,6 @@ std::vector<T> Sample(std::vector<T> from, size_t count, std::mt19937_64& rng) {
   }
   from.resize(count);
   return from;
-}
-
-// The largest 8-connected component of a mask, and every other at least `fraction` of its
-// area (fraction 1: the largest alone).
-std::vector<std::uint8_t> LargestComponents(const std::vector<std::uint8_t>& mask, int w, int h, double fraction) {
-  cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(mask.data()));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(m, labels, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> out(mask.size(), 0);
-  int best_area = 0;
-  for (int c = 1; c < n; ++c) best_area = std::max(best_area, stats.at<int>(c, cv::CC_STAT_AREA));
-  if (best_area == 0) return out;
-  std::vector<std::uint8_t> keep(static_cast<size_t>(n), 0);
-  for (int c = 1; c < n; ++c) {
-    const int area = stats.at<int>(c, cv::CC_STAT_AREA);
-    keep[static_cast<size_t>(c)] = area == best_area || area >= fraction * best_area;
-  }
-  for (int y = 0; y < h; ++y) {
-    const int* row = labels.ptr<int>(y);
-    for (int x = 0; x < w; ++x) out[static_cast<size_t>(y) * w + x] = keep[static_cast<size_t>(row[x])];
-  }
-  return out;
 }
 
 // GrabCut's beta: 1 / (2 <|a - b|^2>) over right and down neighbours.

@@ -9,6 +9,7 @@
 
 #include "perception/backflow/backflow.h"
 #include "perception/backflow/colour_gmm.h"
+#include "perception/backflow/mask_components.h"
 
 namespace packbot::perception {
 namespace {
@@ -30,22 +31,6 @@ void CheckFrame(const geometry::Image8& colour, const DepthImage& depth, int wid
     throw std::invalid_argument("baseline segmenter: a frame is not a " + std::to_string(width) + " x " +
                                 std::to_string(height) + " RGB-D frame like the first");
   }
-}
-
-std::vector<std::uint8_t> Largest(const std::vector<std::uint8_t>& mask, int w, int h) {
-  cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(mask.data()));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(m, labels, stats, centroids, 8, CV_32S);
-  int best = 0, area = 0;
-  for (int c = 1; c < n; ++c) {
-    if (stats.at<int>(c, cv::CC_STAT_AREA) > area) area = stats.at<int>(c, cv::CC_STAT_AREA), best = c;
-  }
-  std::vector<std::uint8_t> out(mask.size(), 0);
-  if (best == 0) return out;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) out[static_cast<size_t>(y) * w + x] = labels.at<int>(y, x) == best;
-  }
-  return out;
 }
 
 Eigen::Vector3f Rgb(const geometry::Image8& image, size_t i) {
@@ -99,7 +84,7 @@ class ColourGmmSegmenter final : public FrameSegmenter {
       const Eigen::Vector3f z = Rgb(colour, i);
       mask[i] = item_.Penalty(z) < rest_.Penalty(z);
     }
-    return Largest(mask, width_, height_);
+    return LargestComponents(mask, width_, height_, 1.0);
   }
 
  private:
@@ -154,7 +139,7 @@ class GrabCutSegmenter final : public FrameSegmenter {
           mask[static_cast<size_t>(y) * width_ + x] = l == cv::GC_FGD || l == cv::GC_PR_FGD;
         }
       }
-      mask = Largest(mask, width_, height_);
+      mask = LargestComponents(mask, width_, height_, 1.0);
     }
     previous_ = mask;
     return mask;

@@ -52,4 +52,20 @@ PinholeIntrinsics Sr300LikeIntrinsics() {
   return k;
 }
 
+PinholeIntrinsics Sr300LikeIntrinsics(int width_px) {
+  if (width_px < 4 || width_px % 4 != 0) {
+    throw std::invalid_argument("Sr300LikeIntrinsics: the width must be a positive multiple of 4, got " +
+                                std::to_string(width_px));
+  }
+  PinholeIntrinsics k = Sr300LikeIntrinsics();
+  const double scale = width_px / 640.0;
+  k.width_px = width_px;
+  k.height_px = width_px * 3 / 4;
+  k.fx_px *= scale;
+  k.fy_px *= scale;
+  k.cx_px = 0.5 * (k.width_px - 1);
+  k.cy_px = 0.5 * (k.height_px - 1);
+  return k;
+}
+
 }  // namespace packbot::perception

@@ -31,6 +31,10 @@ PinholeIntrinsics IntrinsicsFromFieldOfView(int width_px, int height_px, double 
 /// field of view; fx = fy = 615 px, principal point at the image centre), the camera of the
 /// dissertation's in-hand dataset and picking area.
 PinholeIntrinsics Sr300LikeIntrinsics();
+/// The same camera at `width_px` x 3/4 of it (focal lengths scaled, principal point at the
+/// centre), for faster runs at lower resolution. Throws std::invalid_argument unless
+/// width_px is a positive multiple of 4.
+PinholeIntrinsics Sr300LikeIntrinsics(int width_px);
 
 /// Pixel coordinates of a point in the camera frame; nullopt when it is not in front of the
 /// camera (z <= 0). The pixel may lie outside the image.

@@ -9,6 +9,7 @@ pb_cc_test(
         "//geometry:image_io",
         "//perception/backflow:colour_gmm",
         "//perception/backflow:grid_cut",
+        "//perception/backflow:mask_components",
         "//perception/backflow:optical_flow",
         "//perception/backflow:segmentation_metrics",
         "//perception/backflow:superpixels",

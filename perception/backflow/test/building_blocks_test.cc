@@ -8,6 +8,7 @@
 
 #include "perception/backflow/colour_gmm.h"
 #include "perception/backflow/grid_cut.h"
+#include "perception/backflow/mask_components.h"
 #include "perception/backflow/optical_flow.h"
 #include "perception/backflow/segmentation_metrics.h"
 #include "perception/backflow/superpixels.h"
@@ -190,6 +191,22 @@ TEST(Superpixels, FollowColourEdgesAndKnowTheirNeighbours) {
   }
   EXPECT_EQ(area, 80 * 60);
   EXPECT_THROW(ComputeSuperpixels(geometry::Image8(10, 10, 1), 4), std::invalid_argument);
+}
+
+TEST(MaskComponents, KeepsTheLargestAndThoseNearlyAsLarge) {
+  // Three blobs in a 10 x 3 mask: 6 pixels, 3 pixels, 1 pixel.
+  const std::vector<std::uint8_t> mask = {1, 1, 0, 1, 0, 0, 0, 0, 0, 1,  //
+                                          1, 1, 0, 1, 0, 0, 0, 0, 0, 0,  //
+                                          1, 1, 0, 1, 0, 0, 0, 0, 0, 0};
+  std::vector<std::uint8_t> largest(30, 0);
+  for (int y = 0; y < 3; ++y) largest[static_cast<size_t>(y) * 10] = largest[static_cast<size_t>(y) * 10 + 1] = 1;
+  EXPECT_EQ(LargestComponents(mask, 10, 3, 1.0), largest);
+  std::vector<std::uint8_t> two = largest;
+  for (int y = 0; y < 3; ++y) two[static_cast<size_t>(y) * 10 + 3] = 1;
+  EXPECT_EQ(LargestComponents(mask, 10, 3, 0.5), two);
+  EXPECT_EQ(LargestComponents(std::vector<std::uint8_t>(30, 0), 10, 3, 1.0), std::vector<std::uint8_t>(30, 0));
+  EXPECT_THROW(LargestComponents(mask, 5, 3, 1.0), std::invalid_argument);
+  EXPECT_THROW(LargestComponents(mask, 10, 3, 0.0), std::invalid_argument);
 }
 
 TEST(SegmentationMetrics, IouAndErrorAreas) {

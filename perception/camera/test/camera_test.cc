@@ -168,6 +168,11 @@ TEST(PinholeCamera, Sr300LikeIntrinsics) {
   EXPECT_EQ(k.height_px, 480);
   EXPECT_NO_THROW(ValidateIntrinsics(k));
   EXPECT_NEAR(2.0 * std::atan(0.5 * k.width_px / k.fx_px), 55.0 * std::numbers::pi / 180.0, 0.02);
+  const PinholeIntrinsics half = Sr300LikeIntrinsics(320);
+  EXPECT_EQ(half.height_px, 240);
+  EXPECT_DOUBLE_EQ(half.fx_px, k.fx_px / 2);
+  EXPECT_DOUBLE_EQ(half.cx_px, 159.5);
+  EXPECT_THROW(Sr300LikeIntrinsics(30), std::invalid_argument);
 }
 
 }  // namespace
