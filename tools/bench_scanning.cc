@@ -139,21 +139,8 @@ int Run(int argc, char** argv) {
                sequences.size(), jobs.size(), length, width, width * 3 / 4, kinds.size(), threads);
   packing::ParallelFor(static_cast<int>(jobs.size()), threads, [&](int j) {
     const Job& job = jobs[static_cast<size_t>(j)];
-    std::vector<perception::SubsequenceScore> scores;
-    try {
-      scores = perception::ScoreSubsequence(sequences[job.sequence], job.first_frame, length, kinds);
-    } catch (const std::exception& e) {
-      // The frames themselves could not be made: every method fails this sub-sequence.
-      for (auto k : kinds) {
-        perception::SubsequenceScore s;
-        s.kind = k;
-        s.first_frame = job.first_frame;
-        s.frames_scored = length - 1;
-        s.false_negative_sum = length - 1;
-        s.error = e.what();
-        scores.push_back(s);
-      }
-    }
+    const std::vector<perception::SubsequenceScore> scores =
+        perception::ScoreSubsequence(sequences[job.sequence], job.first_frame, length, kinds);
     std::lock_guard<std::mutex> lock(print);
     results[static_cast<size_t>(j)] = scores;
     std::string line;
@@ -167,25 +154,13 @@ int Run(int argc, char** argv) {
                  job.first_frame, job.first_frame + length - 1, line.c_str());
   });
   // Tables: per sequence and overall, means over scored frames.
-  struct Sum {
-    double iou = 0, fp = 0, fn = 0, seconds = 0;
-    int frames = 0, segmented = 0, segments = 0, failed = 0;
-  };
-  std::vector<std::map<int, Sum>> per_sequence(sequences.size());
-  std::map<int, Sum> overall;
+  std::vector<std::map<int, perception::MethodTotals>> per_sequence(sequences.size());
+  std::map<int, perception::MethodTotals> overall;
   std::vector<std::string> errors;
   for (size_t j = 0; j < jobs.size(); ++j) {
     for (const auto& s : results[j]) {
-      for (Sum* sum : {&per_sequence[jobs[j].sequence][static_cast<int>(s.kind)], &overall[static_cast<int>(s.kind)]}) {
-        sum->iou += s.iou_sum;
-        sum->fp += s.false_positive_sum;
-        sum->fn += s.false_negative_sum;
-        sum->seconds += s.segment_seconds;
-        sum->frames += s.frames_scored;
-        sum->segmented += s.frames_segmented;
-        sum->segments += 1;
-        sum->failed += !s.error.empty();
-      }
+      per_sequence[jobs[j].sequence][static_cast<int>(s.kind)].Add(s);
+      overall[static_cast<int>(s.kind)].Add(s);
       if (!s.error.empty()) {
         errors.push_back(specs[jobs[j].sequence].item_id + " from frame " + std::to_string(s.first_frame) + ", " +
                          perception::SegmenterName(s.kind) + ": " + s.error);
@@ -199,15 +174,15 @@ int Run(int argc, char** argv) {
   std::printf("\n%-26s", "");
   for (size_t k = 0; k < kinds.size(); ++k) std::printf(" %7s %6s %6s", "IoU %", "FP %", "FN %");
   std::printf("\n");
-  auto row = [&](const std::string& name, std::map<int, Sum>& sums) {
+  auto row = [&](const std::string& name, std::map<int, perception::MethodTotals>& totals) {
     std::printf("%-26s", name.c_str());
     for (auto k : kinds) {
-      const Sum& s = sums[static_cast<int>(k)];
-      if (s.frames == 0) {
+      const perception::MethodTotals& t = totals[static_cast<int>(k)];
+      if (t.empty()) {
         std::printf(" %7s %6s %6s", "n/a", "", "");  // no full sub-sequence
         continue;
       }
-      std::printf(" %7.1f %6.1f %6.1f", 100 * s.iou / s.frames, 100 * s.fp / s.frames, 100 * s.fn / s.frames);
+      std::printf(" %7.1f %6.1f %6.1f", 100 * t.MeanIou(), 100 * t.MeanFalsePositive(), 100 * t.MeanFalseNegative());
     }
     std::printf("\n");
   };
@@ -215,22 +190,17 @@ int Run(int argc, char** argv) {
   row("overall (all frames)", overall);
   std::printf("%-26s", "mean of sequences");
   for (auto k : kinds) {
-    double iou = 0;
-    int counted = 0;
-    for (auto& p : per_sequence) {
-      const Sum& s = p[static_cast<int>(k)];
-      if (s.frames > 0) iou += s.iou / s.frames, ++counted;
-    }
-    std::printf(" %7.1f %13s", 100 * iou / std::max(1, counted), "");
+    std::vector<perception::MethodTotals> of_kind;
+    for (auto& p : per_sequence) of_kind.push_back(p[static_cast<int>(k)]);
+    std::printf(" %7.1f %13s", 100 * perception::MeanOfMeanIou(of_kind), "");
   }
   std::printf("\n\nframes per second (wall time of the frames segmented; %d workers, OpenCV may add threads):", threads);
   for (auto k : kinds) {
-    const Sum& s = overall[static_cast<int>(k)];
-    std::printf("  %s %.2f", perception::SegmenterName(k), s.seconds > 0 ? s.segmented / s.seconds : 0.0);
+    std::printf("  %s %.2f", perception::SegmenterName(k), overall[static_cast<int>(k)].FramesPerSecond());
   }
   std::printf("\nfailed sub-sequences:");
   for (auto k : kinds) std::printf("  %s %d of %d", perception::SegmenterName(k), overall[static_cast<int>(k)].failed,
-                                   overall[static_cast<int>(k)].segments);
+                                   overall[static_cast<int>(k)].subsequences);
   std::printf("\n");
   for (const std::string& e : errors) std::printf("  %s\n", e.c_str());
   if (!png.empty()) {
@@ -240,9 +210,8 @@ int Run(int argc, char** argv) {
       packing::PlotSeries line;
       line.rgb = colours[k % 3];
       for (size_t s = 0; s < sequences.size(); ++s) {
-        const Sum& sum = per_sequence[s][static_cast<int>(kinds[k])];
         line.x.push_back(static_cast<double>(s));
-        line.y.push_back(100.0 * sum.iou / std::max(1, sum.frames));
+        line.y.push_back(100.0 * per_sequence[s][static_cast<int>(kinds[k])].MeanIou());
       }
       series.push_back(line);
     }

@@ -96,8 +96,6 @@ struct BackFlowSegmenter::State {
   int height = 0;
   geometry::Image8 previous;
   DepthImage previous_depth;
-  Superpixels previous_superpixels;
-  std::vector<std::uint8_t> previous_background_superpixels;  // per superpixel
   std::vector<std::uint8_t> background;                       // per pixel, the last frame's
   std::vector<std::uint8_t> propagated;                       // per pixel, step 2's result
   std::vector<std::uint8_t> item;                             // per pixel, the last mask
@@ -136,18 +134,17 @@ void BackFlowSegmenter::Start(const geometry::Image8& colour, const DepthImage& 
   state->height = h;
   state->rng.seed(options_.seed);
   const Clock::time_point t0 = Clock::now();
-  state->previous_superpixels = ComputeSuperpixels(colour, options_.superpixel_size_px, options_.slic_iterations);
+  const Superpixels sp = ComputeSuperpixels(colour, options_.superpixel_size_px, options_.slic_iterations);
   state->times.superpixels_ms = Ms(t0);
   const Clock::time_point t1 = Clock::now();
   const std::vector<std::uint8_t> cut = CutOff(depth, options_.depth_cutoff_m);
   // Sure background: superpixels (almost) entirely outside the mask, and the cut-off.
-  const Superpixels& sp = state->previous_superpixels;
   std::vector<int> outside(static_cast<size_t>(sp.count), 0);
   for (size_t i = 0; i < n; ++i) outside[static_cast<size_t>(sp.labels[i])] += item_mask[i] == 0;
-  state->previous_background_superpixels.assign(static_cast<size_t>(sp.count), 0);
+  std::vector<std::uint8_t> background_sp(static_cast<size_t>(sp.count), 0);
   for (int s = 0; s < sp.count; ++s) {
     const size_t k = static_cast<size_t>(s);
-    state->previous_background_superpixels[k] = outside[k] >= options_.initial_background_fraction * sp.area_px[k];
+    background_sp[k] = outside[k] >= options_.initial_background_fraction * sp.area_px[k];
   }
   state->background.assign(n, 0);
   state->propagated.assign(n, 0);
@@ -155,7 +152,7 @@ void BackFlowSegmenter::Start(const geometry::Image8& colour, const DepthImage& 
   for (size_t i = 0; i < n; ++i) state->item[i] = item_mask[i] != 0;
   std::vector<Eigen::Vector3f> background_colours, foreground_colours;
   for (size_t i = 0; i < n; ++i) {
-    state->background[i] = cut[i] || state->previous_background_superpixels[static_cast<size_t>(sp.labels[i])];
+    state->background[i] = cut[i] || background_sp[static_cast<size_t>(sp.labels[i])];
     if (item_mask[i]) {
       foreground_colours.push_back(Rgb(colour, i));
     } else if (!cut[i]) {
@@ -191,7 +188,7 @@ std::vector<std::uint8_t> BackFlowSegmenter::Segment(const geometry::Image8& col
   s.times = {};
   // Step 2's inputs: superpixels of the new frame, flow both ways.
   Clock::time_point t = Clock::now();
-  Superpixels sp = ComputeSuperpixels(colour, options_.superpixel_size_px, options_.slic_iterations);
+  const Superpixels sp = ComputeSuperpixels(colour, options_.superpixel_size_px, options_.slic_iterations);
   s.times.superpixels_ms = Ms(t);
   t = Clock::now();
   const FlowField forward = ComputeFlow(s.previous, colour);
@@ -338,8 +335,6 @@ std::vector<std::uint8_t> BackFlowSegmenter::Segment(const geometry::Image8& col
   s.previous = colour;
   s.previous_depth = depth;
   s.item = mask;
-  s.previous_superpixels = std::move(sp);
-  s.previous_background_superpixels = std::move(next_sp);
   s.times.update_ms = Ms(t);
   ++s.frames;
   return mask;

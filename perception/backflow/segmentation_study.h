@@ -35,12 +35,40 @@ struct SubsequenceScore {
 };
 
 /// Scores every kind on frames [first_frame, first_frame + length) of `sequence` (length >= 2,
-/// within the sequence; std::invalid_argument otherwise).
+/// within the sequence; std::invalid_argument otherwise). When a frame cannot be rendered,
+/// every kind fails the sub-sequence with that cause.
 /// `make` builds each kind's segmenter (default: MakeSegmenter with `options`).
 using SegmenterFactory = std::function<std::unique_ptr<FrameSegmenter>(SegmenterKind)>;
 std::vector<SubsequenceScore> ScoreSubsequence(const InHandSequence& sequence, int first_frame, int length,
                                                const std::vector<SegmenterKind>& kinds,
                                                const BaselineOptions& options = {}, const SegmenterFactory& make = {});
+
+/// Sums over sub-sequences of one method (a sequence's or the whole benchmark's): means over
+/// all scored frames, frames per second over the frames actually segmented.
+struct MethodTotals {
+  double iou_sum = 0.0;
+  double false_positive_sum = 0.0;
+  double false_negative_sum = 0.0;
+  double segment_seconds = 0.0;
+  int frames_scored = 0;
+  int frames_segmented = 0;
+  int subsequences = 0;
+  int failed = 0;
+
+  void Add(const SubsequenceScore& score);
+  /// No frame scored (e.g. a sequence shorter than one sub-sequence).
+  bool empty() const { return frames_scored == 0; }
+  /// Means over the scored frames (0 when empty).
+  double MeanIou() const;
+  double MeanFalsePositive() const;
+  double MeanFalseNegative() const;
+  /// Frames segmented per second of Segment calls (0 when none was timed).
+  double FramesPerSecond() const;
+};
+
+/// The mean over the non-empty totals of their MeanIou (the "mean of sequences" line); 0 when
+/// all are empty.
+double MeanOfMeanIou(const std::vector<MethodTotals>& totals);
 
 /// The first frames of the full sub-sequences of `length` frames (a shorter tail is dropped).
 std::vector<int> SubsequenceStarts(int num_frames, int length);

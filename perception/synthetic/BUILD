@@ -15,7 +15,10 @@ RENDER_USERS = [
 pb_cc_library(
     name = "surface_texture",
     srcs = ["surface_texture.cc"],
-    hdrs = ["surface_texture.h"],
+    hdrs = [
+        "seed_mix.h",
+        "surface_texture.h",
+    ],
     visibility = RENDER_USERS,
     deps = ["//third_party/eigen"],
 )
@@ -97,5 +100,6 @@ pb_cc_library(
         "//geometry:atomic_file",
         "//geometry:pose",
         "//perception/camera:frame_directory",
+        "//third_party/nlohmann_json",
     ],
 )

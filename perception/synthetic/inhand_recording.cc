@@ -1,6 +1,7 @@
 #include "perception/synthetic/inhand_recording.h"
 
-#include <cstdio>
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <sstream>
 
@@ -8,26 +9,6 @@
 #include "geometry/pose.h"
 
 namespace packbot::perception {
-namespace {
-
-std::string Quote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 CameraFile InHandCameraFile(const InHandSequence& sequence) {
   CameraFile camera;
@@ -45,7 +26,7 @@ void WriteInHandFrame(const std::string& dir, const InHandSequence& sequence, in
 void WriteInHandGroundTruth(const std::string& dir, const InHandSequence& sequence, const std::string& item_id) {
   WriteCameraFile(dir, InHandCameraFile(sequence));
   std::ostringstream out;
-  out << "{\n  \"format\": \"packbot-inhand-truth/1\",\n  \"item_id\": " << Quote(item_id)
+  out << "{\n  \"format\": \"packbot-inhand-truth/1\",\n  \"item_id\": " << nlohmann::json(item_id).dump()
       << ",\n  \"seed\": " << sequence.options().seed << ",\n  \"num_frames\": " << sequence.num_frames()
       << ",\n  \"regrasps\": " << sequence.num_regrasps() << ",\n  \"frames\": [";
   // Grasp and handover from the script, without rendering.

@@ -15,18 +15,13 @@
 #include "geometry/primitives.h"
 #include "perception/camera/colour_noise.h"
 #include "perception/synthetic/rgbd_renderer.h"
+#include "perception/synthetic/seed_mix.h"
 
 namespace packbot::perception {
 namespace {
 
+using internal::Mix;
 constexpr double kPi = std::numbers::pi;
-
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 double Ease(double t) {
   t = std::clamp(t, 0.0, 1.0);
@@ -420,24 +415,29 @@ const InHandSequenceOptions& InHandSequence::options() const { return impl_->opt
 const geometry::TriangleMesh& InHandSequence::item_mesh() const { return impl_->item; }
 const std::vector<BoxGrasp>& InHandSequence::grasps() const { return impl_->grasps; }
 
-Eigen::Isometry3d InHandSequence::T_camera_item(int frame) const {
+void InHandSequence::CheckFrame(int frame) const {
   if (frame < 0 || frame >= num_frames()) {
     throw std::out_of_range("InHandSequence: frame " + std::to_string(frame) + " outside 0.." +
                             std::to_string(num_frames() - 1));
   }
+}
+
+Eigen::Isometry3d InHandSequence::T_camera_item(int frame) const {
+  CheckFrame(frame);
   return impl_->State(frame).T_camera_item;
 }
 
 InHandSequence::Script InHandSequence::ScriptAt(int frame) const {
-  (void)T_camera_item(frame);  // checks the index
+  CheckFrame(frame);
   const FrameState state = impl_->State(frame);
   return {state.grasp, state.handover};
 }
 
 InHandFrame InHandSequence::Render(int frame) const {
   const Impl& m = *impl_;
-  const Eigen::Isometry3d T_camera_item_now = T_camera_item(frame);  // checks the index
+  CheckFrame(frame);
   const FrameState state = m.State(frame);
+  const Eigen::Isometry3d& T_camera_item_now = state.T_camera_item;
   std::vector<geometry::TriangleMesh> upper_arms;
   upper_arms.reserve(state.hands.size());
   std::vector<TexturedSceneMesh> scene;

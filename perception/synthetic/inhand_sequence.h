@@ -129,6 +129,9 @@ class InHandSequence {
   InHandFrame Render(int frame) const;
 
  private:
+  /// Throws std::out_of_range unless 0 <= frame < num_frames().
+  void CheckFrame(int frame) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -6,16 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "perception/synthetic/seed_mix.h"
+
 namespace packbot::perception {
 namespace {
 
-std::uint64_t Mix(std::uint64_t x) {
-  // splitmix64's finaliser: a bijection that spreads every input bit over the output.
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using internal::Mix;
 
 std::uint64_t HashCell(std::uint64_t seed, std::int64_t ix, std::int64_t iy, std::int64_t iz, std::uint64_t salt) {
   std::uint64_t h = Mix(seed ^ salt);

@@ -58,6 +58,33 @@ TEST(SegmentationStudy, AThrowingSegmenterFailsItsSubsequenceWithTheCause) {
   EXPECT_EQ(SubsequenceStarts(350, 100), (std::vector<int>{0, 100, 200}));
 }
 
+TEST(SegmentationStudy, TotalsAverageOverScoredFramesAndTimeOnlySegmentedOnes) {
+  SubsequenceScore good;
+  good.frames_scored = 4;
+  good.frames_segmented = 4;
+  good.iou_sum = 3.6;
+  good.false_positive_sum = 0.2;
+  good.false_negative_sum = 0.2;
+  good.segment_seconds = 2.0;
+  SubsequenceScore failed;
+  failed.frames_scored = 4;
+  failed.frames_segmented = 1;
+  failed.false_negative_sum = 4.0;
+  failed.segment_seconds = 0.5;
+  failed.error = "boom";
+  MethodTotals t;
+  t.Add(good);
+  t.Add(failed);
+  EXPECT_EQ(t.subsequences, 2);
+  EXPECT_EQ(t.failed, 1);
+  EXPECT_DOUBLE_EQ(t.MeanIou(), 3.6 / 8.0);
+  EXPECT_DOUBLE_EQ(t.MeanFalseNegative(), 4.2 / 8.0);
+  EXPECT_DOUBLE_EQ(t.FramesPerSecond(), 5.0 / 2.5);
+  EXPECT_TRUE(MethodTotals{}.empty());
+  EXPECT_DOUBLE_EQ(MeanOfMeanIou({t, MethodTotals{}}), 3.6 / 8.0) << "an empty sequence is left out";
+  EXPECT_DOUBLE_EQ(MeanOfMeanIou({}), 0.0);
+}
+
 TEST(Baselines, BothTrackTheItemOverAFewFrames) {
   const InHandSequence scan = Scan();
   const auto scores = ScoreSubsequence(scan, 0, 6, {SegmenterKind::kColourGmm, SegmenterKind::kGrabCut});
