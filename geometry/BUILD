@@ -154,6 +154,19 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "point_mesh_distance",
+    srcs = ["point_mesh_distance.cc"],
+    hdrs = ["point_mesh_distance.h"],
+    copts = ["-O2"],
+    visibility = GEOMETRY_USERS,
+    deps = [
+        ":mesh",
+        "//third_party/cgal",
+        "//third_party/eigen",
+    ],
+)
+
+pb_cc_library(
     name = "self_intersections",
     srcs = ["self_intersections.cc"],
     hdrs = ["self_intersections.h"],

@@ -136,3 +136,12 @@ pb_cc_test(
     srcs = ["printable_text_test.cc"],
     deps = ["//geometry:printable_text"],
 )
+
+pb_cc_test(
+    name = "point_mesh_distance_test",
+    srcs = ["point_mesh_distance_test.cc"],
+    deps = [
+        "//geometry:point_mesh_distance",
+        "//geometry:primitives",
+    ],
+)
