@@ -15,6 +15,7 @@ pb_cc_library(
     name = "surface_cloud",
     srcs = ["surface_cloud.cc"],
     hdrs = ["surface_cloud.h"],
+    copts = ["-O2"],
     visibility = RECONSTRUCTION_USERS,
     deps = [
         "//geometry:image_io",
@@ -36,6 +37,7 @@ pb_cc_library(
     name = "feature_registration",
     srcs = ["feature_registration.cc"],
     hdrs = ["feature_registration.h"],
+    copts = ["-O2"],
     visibility = RECONSTRUCTION_USERS,
     deps = [
         ":rigid_registration",
@@ -56,8 +58,9 @@ pb_cc_library(
     name = "icp_registration",
     srcs = ["icp_registration.cc"],
     hdrs = ["icp_registration.h"],
+    # Optimised in every build: PCL's templates are compiled here and tests run them.
     # GCC 12 at -O2 reports a false out-of-bounds SSE load inside PCL's Eigen code.
-    copts = ["-Wno-array-bounds"],
+    copts = ["-O2", "-Wno-array-bounds"],
     visibility = RECONSTRUCTION_USERS,
     deps = [
         ":rigid_registration",
@@ -74,6 +77,7 @@ pb_cc_library(
     name = "pose_graph",
     srcs = ["pose_graph.cc"],
     hdrs = ["pose_graph.h"],
+    copts = ["-O2"],
     visibility = RECONSTRUCTION_USERS,
     deps = [
         "//third_party/ceres",
@@ -85,6 +89,7 @@ pb_cc_library(
     name = "voxel_fusion",
     srcs = ["voxel_fusion.cc"],
     hdrs = ["voxel_fusion.h"],
+    copts = ["-O2"],
     visibility = RECONSTRUCTION_USERS,
     deps = [":surface_cloud"],
 )
@@ -93,6 +98,7 @@ pb_cc_library(
     name = "poisson_surface",
     srcs = ["poisson_surface.cc"],
     hdrs = ["poisson_surface.h"],
+    copts = ["-O2"],
     visibility = RECONSTRUCTION_USERS,
     deps = [
         ":surface_cloud",
@@ -131,5 +137,18 @@ pb_cc_library(
         "//geometry:mesh",
         "//perception/camera:depth_image",
         "//perception/camera:pinhole_camera",
+    ],
+)
+
+pb_cc_library(
+    name = "recording_scan",
+    srcs = ["recording_scan.cc"],
+    hdrs = ["recording_scan.h"],
+    visibility = RECONSTRUCTION_USERS,
+    deps = [
+        ":scan_pipeline",
+        "//geometry:image_io",
+        "//perception/backflow",
+        "//perception/camera:frame_directory",
     ],
 )

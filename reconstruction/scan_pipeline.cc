@@ -163,7 +163,9 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
     ViewData first_view;
     for (int c = first_candidate; c > k; --c) {
       ViewData view = prepare(c);
-      const Eigen::Isometry3d guess = ScaleMotion(last_step, static_cast<double>(c - k) / last_step_frames);
+      // Constant velocity, extrapolated at most twice the last step's length.
+      const Eigen::Isometry3d guess =
+          ScaleMotion(last_step, std::min(2.0, static_cast<double>(c - k) / last_step_frames));
       RigidRegistration reg = register_views(views.back(), view, guess, options.matching, true);
       if (reg.ok) {
         last_step = reg.T_target_source;

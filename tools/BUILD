@@ -86,6 +86,31 @@ pb_cc_binary(
 )
 
 pb_cc_binary(
+    name = "scan",
+    srcs = ["scan.cc"],
+    data = [
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        ":cli_util",
+        "//geometry:atomic_file",
+        "//geometry:mesh_io",
+        "//packing:pack_item",
+        "//packing/benchmark:parallel_for",
+        "//packing/items:item_library",
+        "//perception/camera:pinhole_camera",
+        "//perception/synthetic:inhand_dataset",
+        "//perception/synthetic:inhand_recording",
+        "//perception/synthetic:inhand_sequence",
+        "//reconstruction:reconstruction_error",
+        "//reconstruction:recording_scan",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
     name = "meshinfo",
     srcs = ["meshinfo.cc"],
     visibility = ["//tools:__subpackages__"],

@@ -18,3 +18,19 @@ pb_cc_test(
         "//reconstruction:voxel_fusion",
     ],
 )
+
+pb_cc_test(
+    name = "scan_test",
+    size = "medium",
+    srcs = ["scan_test.cc"],
+    deps = [
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//perception/camera:frame_directory",
+        "//perception/camera:pinhole_camera",
+        "//perception/synthetic:inhand_sequence",
+        "//reconstruction:reconstruction_error",
+        "//reconstruction:recording_scan",
+        "//reconstruction:scan_pipeline",
+    ],
+)
