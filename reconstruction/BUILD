@@ -152,3 +152,16 @@ pb_cc_library(
         "//perception/camera:frame_directory",
     ],
 )
+
+pb_cc_library(
+    name = "model_study",
+    srcs = ["model_study.cc"],
+    hdrs = ["model_study.h"],
+    visibility = RECONSTRUCTION_USERS,
+    deps = [
+        ":reconstruction_error",
+        ":scan_pipeline",
+        "//perception/backflow:baselines",
+        "//perception/synthetic:inhand_sequence",
+    ],
+)

@@ -123,10 +123,16 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
       RigidRegistration best;
       best.method = RegistrationMethod::kIcp;
       best.failure = features.failure;
-      for (const Eigen::Isometry3d& start : {guess, Eigen::Isometry3d(Eigen::Isometry3d::Identity())}) {
+      // From the constant-velocity guess, then (when that fails and differs) from rest.
+      const bool guess_is_rest = guess.isApprox(Eigen::Isometry3d::Identity(), 1e-9);
+      for (int attempt = 0; attempt < (guess_is_rest ? 1 : 2) && !best.ok; ++attempt) {
+        const Eigen::Isometry3d start = attempt == 0 ? guess : Eigen::Isometry3d::Identity();
         RigidRegistration icp = RegisterIcp(target.cloud, source.cloud, start, options.icp);
-        if (icp.ok && (!best.ok || icp.fitness > best.fitness)) best = icp;
-        if (!icp.ok && !best.ok) best.failure = features.failure + "; " + icp.failure;
+        if (icp.ok) {
+          best = icp;
+        } else {
+          best.failure = features.failure + "; " + icp.failure;
+        }
       }
       out = best;
     }
@@ -233,38 +239,67 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
   say("loop closures: " + std::to_string(result.loop_closures_accepted) + " of " +
       std::to_string(result.loop_closures_tried) + " tried");
 
-  // Connectivity from keyframe 0 and initial poses along a breadth-first tree (sequential
-  // edges first, as they come first in the list).
-  std::vector<char> connected(n, 0);
-  connected[0] = 1;
+  // Connected components of the registrations; the largest (the earliest on a tie) is
+  // the model, its first keyframe the reference, initial poses along a breadth-first tree
+  // (sequential edges first, as they come first in the list).
+  std::vector<int> component(n, -1);
   std::vector<Eigen::Isometry3d> initial(n, Eigen::Isometry3d::Identity());
-  std::deque<int> queue{0};
-  while (!queue.empty()) {
-    const int a = queue.front();
-    queue.pop_front();
-    for (const PoseGraphEdge& e : edges) {
-      if (e.from == a && !connected[e.to]) {
-        connected[e.to] = 1;
-        initial[e.to] = initial[a] * e.T_from_to;
-        queue.push_back(e.to);
-      } else if (e.to == a && !connected[e.from]) {
-        connected[e.from] = 1;
-        initial[e.from] = initial[a] * e.T_from_to.inverse();
-        queue.push_back(e.from);
+  int best_component = 0, best_size = 0, best_root = 0;
+  for (int root = 0, c = 0; root < n; ++root) {
+    if (component[root] >= 0) continue;
+    component[root] = c;
+    int size = 1;
+    std::deque<int> queue{root};
+    while (!queue.empty()) {
+      const int a = queue.front();
+      queue.pop_front();
+      for (const PoseGraphEdge& e : edges) {
+        if (e.from == a && component[e.to] < 0) {
+          component[e.to] = c;
+          initial[e.to] = initial[a] * e.T_from_to;
+          queue.push_back(e.to);
+          ++size;
+        } else if (e.to == a && component[e.from] < 0) {
+          component[e.from] = c;
+          initial[e.from] = initial[a] * e.T_from_to.inverse();
+          queue.push_back(e.from);
+          ++size;
+        }
       }
     }
+    if (size > best_size) {
+      best_size = size;
+      best_component = c;
+      best_root = root;
+    }
+    ++c;
   }
+  std::vector<char> connected(n, 0);
+  for (int k = 0; k < n; ++k) connected[k] = component[k] == best_component;
+  result.reference_keyframe = best_root;
+  result.reference_frame = views[best_root].frame;
   std::vector<PoseGraphEdge> joined;
   for (const PoseGraphEdge& e : edges) {
     if (connected[e.from] && connected[e.to]) joined.push_back(e);
   }
   const auto t_graph = Clock::now();
-  PoseGraphResult graph = OptimizePoseGraph(initial, joined, options.pose_graph);
+  // OptimizePoseGraph holds node 0 fixed: swap the reference into that place.
+  auto swapped = [&](int k) { return k == 0 ? best_root : (k == best_root ? 0 : k); };
+  std::vector<Eigen::Isometry3d> ordered(n);
+  for (int k = 0; k < n; ++k) ordered[k] = initial[swapped(k)];
+  for (PoseGraphEdge& e : joined) {
+    e.from = swapped(e.from);
+    e.to = swapped(e.to);
+  }
+  PoseGraphResult graph = OptimizePoseGraph(ordered, joined, options.pose_graph);
+  std::vector<Eigen::Isometry3d> optimised(n);
+  for (int k = 0; k < n; ++k) optimised[swapped(k)] = graph.T_reference_node[k];
+  graph.T_reference_node = optimised;
   result.seconds.pose_graph_s = SecondsSince(t_graph);
   result.T_reference_keyframe = graph.T_reference_node;
   for (int k = 0; k < n; ++k) result.keyframes[k].connected = connected[k] != 0;
   say("pose graph: " + std::to_string(result.ConnectedKeyframes()) + " of " + std::to_string(n) +
-      " keyframes joined, cost " + std::to_string(graph.initial_cost) + " -> " + std::to_string(graph.final_cost));
+      " keyframes joined (reference: frame " + std::to_string(result.reference_frame) + "), cost " + std::to_string(graph.initial_cost) + " -> " + std::to_string(graph.final_cost));
 
   // 4. Fusion and surface.
   const auto t_fusion = Clock::now();

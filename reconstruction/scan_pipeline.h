@@ -10,13 +10,15 @@
 //      point-to-plane ICP (icp_registration.h); ICP alone from a constant-velocity guess when
 //      too few features match.
 //   3. Loop closures between keyframes at least `loop_min_gap` apart whose current poses say
-//      they view the item from similar sides; pose-graph optimisation (pose_graph.h).
-//   4. Voxel fusion of the keyframes joined to keyframe 0 (voxel_fusion.h), Poisson surface
-//      and removal of small components (poisson_surface.h).
+//      they view the item from similar sides (and between chains); pose-graph optimisation
+//      (pose_graph.h) over the largest set of keyframes the registrations join.
+//   4. Voxel fusion of that set (voxel_fusion.h), Poisson surface and removal of small
+//      components (poisson_surface.h).
 //
-// Frames: the reference frame is the camera frame of the first keyframe (frame 0); the
-// item moves, the camera does not, so T_reference_keyframe maps the item's points seen in a
-// keyframe to where they were in frame 0.
+// Frames: the reference frame is the camera frame of the first keyframe of that set
+// (frame 0 when the chain from it is the largest); the item moves, the camera does not, so
+// T_reference_keyframe maps the item's points seen in a keyframe to where they were in the
+// reference frame.
 
 #include <Eigen/Geometry>
 #include <functional>
@@ -80,7 +82,7 @@ struct ScanKeyframe {
   int frame = 0;
   /// How it registered to the previous keyframe (kNone: the first, or a new chain).
   RigidRegistration to_previous;
-  /// Joined to keyframe 0 through registrations (only these are fused).
+  /// In the largest set of keyframes joined by registrations (only these are fused).
   bool connected = false;
   int points = 0;
   int features = 0;
@@ -101,6 +103,9 @@ struct ScanStageSeconds {
 
 struct ScanResult {
   std::vector<ScanKeyframe> keyframes;
+  /// The keyframe (index into keyframes) and frame whose camera frame is the reference.
+  int reference_keyframe = 0;
+  int reference_frame = 0;
   /// Per keyframe, after the pose graph.
   std::vector<Eigen::Isometry3d> T_reference_keyframe;
   int loop_closures_tried = 0;

@@ -49,6 +49,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//reconstruction:model_study",
         ":cli_util",
         "//geometry:atomic_file",
         "//geometry:image_io",

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "perception/backflow/segmentation_study.h"
 #include "perception/synthetic/inhand_dataset.h"
 #include "perception/camera/pinhole_camera.h"
+#include "reconstruction/model_study.h"
 #include "tools/cli_util.h"
 
 namespace {
@@ -38,12 +40,70 @@ colour_gmm (per-pixel colour GMMs from the first frame within the depth cut-off:
 stand-in for the seed's skin-pixel segmentation), grabcut (OpenCV GrabCut on each frame
 from the previous mask).
 
+--models truth,backflow,... adds Table 4.2's protocol: every frame of each sequence is
+segmented from the true first-frame mask (truth: the exact masks, the registration alone),
+the item reconstructed (keyframes, SIFT + RANSAC / ICP, pose graph, 2 mm fusion, Poisson;
+reconstruction/scan_pipeline.h), and the one-sided Hausdorff distance of 20,000 samples of
+the fused cloud (the seed's measure) and of the mesh to the true mesh printed relative to
+its bounding-box diagonal (max / mean / RMS). A method whose segmentation or reconstruction
+throws is a failure with its cause; the means are over the models made, beside their count.
+--only-models skips Table 4.1.
+
 Exit status: 0 ok (whatever the scores), 1 the bench could not run, 2 bad arguments.)";
 
 struct Job {
   size_t sequence = 0;
   int first_frame = 0;
 };
+
+void RunModelTable(const std::vector<perception::InHandSequenceSpec>& specs,
+                   const std::vector<perception::InHandSequence>& sequences,
+                   const std::vector<std::optional<perception::SegmenterKind>>& models, int threads) {
+  const size_t m = models.size();
+  std::vector<reconstruction::ModelScore> scores(sequences.size() * m);
+  std::mutex print;
+  int done = 0;
+  std::fprintf(stderr, "Table 4.2: %zu sequences x %zu mask sources, %d threads\n", sequences.size(), m, threads);
+  packing::ParallelFor(static_cast<int>(scores.size()), threads, [&](int j) {
+    scores[j] = reconstruction::ScoreModel(sequences[j / m], models[j % m]);
+    std::lock_guard<std::mutex> lock(print);
+    std::fprintf(stderr, "[%d/%zu] %s %s: %s\n", ++done, scores.size(), specs[j / m].item_id.c_str(),
+                 scores[j].method.c_str(), scores[j].ok ? "model made" : scores[j].error.c_str());
+  });
+  std::printf("Table 4.2 protocol: one-sided Hausdorff distance to the true mesh, of its bounding-box diagonal "
+              "(20,000 samples)\n");
+  std::printf("%-26s %-10s %9s %6s %23s %23s %8s %8s\n", "sequence", "masks", "keyframes", "closed",
+              "cloud max/mean/RMS", "mesh max/mean/RMS", "segm. s", "recon. s");
+  for (size_t j = 0; j < scores.size(); ++j) {
+    const reconstruction::ModelScore& r = scores[j];
+    if (!r.ok) {
+      std::printf("%-26s %-10s FAILED: %s\n", specs[j / m].item_id.c_str(), r.method.c_str(), r.error.c_str());
+      continue;
+    }
+    std::printf("%-26s %-10s %4d/%-4d %6s   %.3f / %.4f / %.4f   %.3f / %.4f / %.4f %8.1f %8.1f\n",
+                specs[j / m].item_id.c_str(), r.method.c_str(), r.joined_keyframes, r.keyframes, r.closed ? "yes" : "no",
+                r.cloud.MaxRelative(), r.cloud.MeanRelative(), r.cloud.RmsRelative(), r.mesh.MaxRelative(),
+                r.mesh.MeanRelative(), r.mesh.RmsRelative(), r.segmentation_s, r.reconstruction_s);
+  }
+  std::printf("means over the models made (seed, Table 4.2: BackFlow 0.195 / 0.014 / 0.017, OSVOS 0.427 / 0.024 / 0.031)\n");
+  for (size_t k = 0; k < m; ++k) {
+    double cmax = 0, cmean = 0, crms = 0, mmax = 0, mmean = 0, mrms = 0;
+    int made = 0, closed = 0;
+    for (size_t s = 0; s < sequences.size(); ++s) {
+      const reconstruction::ModelScore& r = scores[s * m + k];
+      if (!r.ok) continue;
+      ++made;
+      closed += r.closed;
+      cmax += r.cloud.MaxRelative(), cmean += r.cloud.MeanRelative(), crms += r.cloud.RmsRelative();
+      mmax += r.mesh.MaxRelative(), mmean += r.mesh.MeanRelative(), mrms += r.mesh.RmsRelative();
+    }
+    const double n = std::max(1, made);
+    std::printf("  %-10s models made %d of %zu (closed %d): cloud %.3f / %.4f / %.4f, mesh %.3f / %.4f / %.4f\n",
+                scores[k].method.c_str(), made, sequences.size(), closed, cmax / n, cmean / n, crms / n, mmax / n,
+                mmean / n, mrms / n);
+  }
+  std::printf("\n");
+}
 
 int Run(int argc, char** argv) {
   CLI::App app{kDescription, "bench_scanning"};
@@ -57,6 +117,10 @@ int Run(int argc, char** argv) {
   app.add_option("--threads", threads, "sub-sequences scored in parallel")->capture_default_str();
   app.add_option("--png", png, "write the per-sequence IoU plot here");
   app.add_option("--library", library_path, "items.json (default: the shipped library)");
+  std::string models_flag;
+  bool only_models = false;
+  app.add_option("--models", models_flag, "Table 4.2: comma-separated mask sources (truth, backflow, colour_gmm, grabcut)");
+  app.add_flag("--only-models", only_models, "run Table 4.2 only");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -73,6 +137,23 @@ int Run(int argc, char** argv) {
       std::cerr << "bench_scanning: unknown method '" << name << "' (backflow, colour_gmm, grabcut)\n";
       return 2;
     }
+  }
+  std::vector<std::optional<perception::SegmenterKind>> models;
+  for (const std::string& name : tools::SplitIds(models_flag)) {
+    bool found = name == "truth";
+    if (found) models.push_back(std::nullopt);
+    for (auto k : {perception::SegmenterKind::kBackFlow, perception::SegmenterKind::kColourGmm,
+                   perception::SegmenterKind::kGrabCut}) {
+      if (name == perception::SegmenterName(k)) models.push_back(k), found = true;
+    }
+    if (!found) {
+      std::cerr << "bench_scanning: unknown --models source '" << name << "' (truth, backflow, colour_gmm, grabcut)\n";
+      return 2;
+    }
+  }
+  if (only_models && models.empty()) {
+    std::cerr << "bench_scanning: --only-models needs --models\n";
+    return 2;
   }
   if (kinds.empty() || width < 64 || width > 4096 || width % 4 != 0 || length < 2 || threads < 1) {
     std::cerr << "bench_scanning: need methods, --width a multiple of 4 in [64, 4096], --length >= 2, --threads >= 1\n";
@@ -116,6 +197,10 @@ int Run(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "bench_scanning: " << e.what() << "\n";
     return 1;
+  }
+  if (!models.empty()) {
+    RunModelTable(specs, sequences, models, threads);
+    if (only_models) return 0;
   }
   std::vector<Job> jobs;
   for (size_t s = 0; s < sequences.size(); ++s) {

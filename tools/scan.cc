@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <iostream>
+#include <optional>
 #include <mutex>
 #include <string>
 
@@ -65,7 +67,7 @@ int Run(int argc, char** argv) {
   app.add_option("--masks-from", masks_from, "backflow (segment) or recorded (the recording's own mask of every frame)")
       ->capture_default_str();
   app.add_option("--sheet", sheet, "contact sheet PNG (default: OUT_sheet.png)");
-  app.add_option("--max-frames", max_frames, "scan only the first N frames (0: all)");
+  app.add_option("--max-frames", max_frames, "scan only the first N frames (0: all; --demo renders only these)");
   app.add_option("--mass-kg", mass_kg, "the item's mass: with it an items.json entry is written");
   app.add_option("--id", id, "item id of the entry (default: the mesh file's stem)");
   app.add_option("--name", name, "item name of the entry (default: the id)");
@@ -138,7 +140,9 @@ int Run(int argc, char** argv) {
       perception::WriteInHandGroundTruth(recording, *sequence, demo_item);
       std::mutex m;
       std::string failure;
-      packing::ParallelFor(sequence->num_frames(), threads, [&](int k) {
+      // With --max-frames only the frames the scan reads are rendered.
+      const int render = max_frames > 0 ? std::min(max_frames, sequence->num_frames()) : sequence->num_frames();
+      packing::ParallelFor(render, threads, [&](int k) {
         try {
           perception::WriteInHandFrame(recording, *sequence, k);
         } catch (const std::exception& e) {
@@ -147,7 +151,7 @@ int Run(int argc, char** argv) {
         }
       });
       if (!failure.empty()) throw std::runtime_error(failure);
-      std::fprintf(stderr, "demo: wrote %d frames of %s to %s\n", sequence->num_frames(), demo_item.c_str(),
+      std::fprintf(stderr, "demo: wrote %d frames of %s to %s\n", render, demo_item.c_str(),
                    recording.c_str());
     } catch (const std::exception& e) {
       std::cerr << "scan: --demo: " << e.what() << "\n";
@@ -204,11 +208,12 @@ int Run(int argc, char** argv) {
               "pose graph %.2f, fusion %.2f, surface %.1f\n",
               result.segmentation_s, s.load_s, s.features_s, s.registration_s, s.loop_closure_s, s.pose_graph_s,
               s.fusion_s, s.poisson_s);
-  std::printf("wrote %s (centred: frame 0 had its bounding-box centre at %.4f %.4f %.4f m), masks in %s, sheet %s\n",
-              out.c_str(), centre.x(), centre.y(), centre.z(), masks_dir.c_str(), sheet.c_str());
+  std::printf("wrote %s (centred: in frame %d its bounding-box centre was at %.4f %.4f %.4f m), masks in %s, sheet %s\n",
+              out.c_str(), scan.reference_frame, centre.x(), centre.y(), centre.z(), masks_dir.c_str(), sheet.c_str());
   if (sequence) {
-    // The truth in frame 0's camera frame: the model's error, as Table 4.2 measures it.
-    const geometry::TriangleMesh truth = sequence->item_mesh().Transformed(sequence->T_camera_item(0));
+    // The truth in the reference frame's camera frame: the model's error, as Table 4.2
+    // measures it.
+    const geometry::TriangleMesh truth = sequence->item_mesh().Transformed(sequence->T_camera_item(scan.reference_frame));
     std::vector<Eigen::Vector3d> points;
     for (const auto& p : scan.fused) points.push_back(p.position_m);
     const reconstruction::SurfaceError cloud = reconstruction::PointsToSurfaceError(points, truth);

@@ -29,6 +29,7 @@ pb_cc_test(
         "//perception/camera:frame_directory",
         "//perception/camera:pinhole_camera",
         "//perception/synthetic:inhand_sequence",
+        "//reconstruction:model_study",
         "//reconstruction:reconstruction_error",
         "//reconstruction:recording_scan",
         "//reconstruction:scan_pipeline",

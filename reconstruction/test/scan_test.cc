@@ -10,6 +10,7 @@
 #include "perception/camera/frame_directory.h"
 #include "perception/camera/pinhole_camera.h"
 #include "perception/synthetic/inhand_sequence.h"
+#include "reconstruction/model_study.h"
 #include "reconstruction/reconstruction_error.h"
 #include "reconstruction/recording_scan.h"
 #include "reconstruction/scan_pipeline.h"
@@ -38,6 +39,7 @@ TEST(ScanItem, RegistersAShortSequenceAndFusesAClosedModelNearTheTruth) {
   EXPECT_EQ(scan.keyframes.front().frame, 0);
   EXPECT_EQ(scan.keyframes.back().frame, 39);
   EXPECT_EQ(scan.ConnectedKeyframes(), static_cast<int>(scan.keyframes.size()));
+  EXPECT_EQ(scan.reference_frame, 0);
   // Every keyframe's pose within 3 degrees of the truth (T_reference_keyframe maps the
   // keyframe's camera-frame item points to where they were in frame 0).
   const Eigen::Isometry3d T0 = sequence.T_camera_item(0);
@@ -78,6 +80,17 @@ TEST(ScanItem, RefusesAnEmptyFirstMaskTooFewFramesAndPassesLoaderErrorsOn) {
   ScanOptions bad;
   bad.keyframe_interval = 0;
   EXPECT_THROW(ScanItem(20, K, empty, bad), std::invalid_argument);
+}
+
+TEST(ScoreModel, AMethodThatThrowsIsAFailureWithItsCause) {
+  const perception::InHandSequence sequence = ShortScan();
+  ScanOptions bad;
+  bad.keyframe_interval = 0;  // ScanItem refuses it
+  const ModelScore score = ScoreModel(sequence, std::nullopt, bad);
+  EXPECT_FALSE(score.ok);
+  EXPECT_EQ(score.method, "truth");
+  EXPECT_NE(score.error.find("keyframe_interval"), std::string::npos) << score.error;
+  EXPECT_EQ(score.frames, 40);
 }
 
 TEST(ScanRecording, NamesTheMissingFileAndTheEmptyMask) {

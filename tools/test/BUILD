@@ -146,3 +146,17 @@ sh_test(
     args = ["$(location //tools:bench_scanning)"],
     data = ["//tools:bench_scanning"],
 )
+
+sh_test(
+    name = "scan_cli_test",
+    size = "large",
+    srcs = ["scan_cli_test.sh"],
+    args = [
+        "$(location //tools:scan)",
+        "$(location //tools:meshinfo)",
+    ],
+    data = [
+        "//tools:meshinfo",
+        "//tools:scan",
+    ],
+)
