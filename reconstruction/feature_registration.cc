@@ -50,7 +50,7 @@ FeatureView ExtractFeatures(const geometry::Image8& colour, const perception::De
   const int w = intrinsics.width_px, h = intrinsics.height_px;
   const std::vector<std::uint8_t> core = ErodeMask(mask, w, h, options.mask_erosion_px);
   FeatureView view;
-  if (std::find(core.begin(), core.end(), 1) == core.end()) return view;
+  if (std::none_of(core.begin(), core.end(), [](std::uint8_t x) { return x != 0; })) return view;
 
   cv::Mat rgb(h, w, CV_8UC3, const_cast<std::uint8_t*>(colour.pixels.data()));
   cv::Mat grey;
@@ -113,12 +113,18 @@ RigidRegistration RegisterFeatures(const FeatureView& target, const FeatureView&
   ValidateFeatureMatchOptions(options);
   RigidRegistration result;
   result.method = RegistrationMethod::kFeatures;
+  if (target.descriptor_size != source.descriptor_size) {
+    throw std::invalid_argument("RegisterFeatures: descriptors of different sizes");
+  }
+  for (const FeatureView* view : {&target, &source}) {
+    if (view->points_camera_m.size() != view->pixels.size() || view->descriptor_size < 1 ||
+        view->descriptors.size() != view->pixels.size() * static_cast<std::size_t>(view->descriptor_size)) {
+      throw std::invalid_argument("RegisterFeatures: a FeatureView's pixels, points and descriptors differ in count");
+    }
+  }
   if (target.size() < options.min_inliers || source.size() < options.min_inliers) {
     result.failure = "too few features (" + std::to_string(source.size()) + " and " + std::to_string(target.size()) + ")";
     return result;
-  }
-  if (target.descriptor_size != source.descriptor_size) {
-    throw std::invalid_argument("RegisterFeatures: descriptors of different sizes");
   }
   const int dim = source.descriptor_size;
   cv::Mat d_src(source.size(), dim, CV_32F, const_cast<float*>(source.descriptors.data()));

@@ -61,6 +61,8 @@ Cloud::Ptr ToPcl(const SurfaceCloud& cloud, double voxel_m, double normal_radius
 
 }  // namespace
 
+void SilencePclMessages() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+
 void ValidateIcpOptions(const IcpOptions& options) {
   auto positive = [](double x, const char* name) {
     if (!(x > 0.0) || !std::isfinite(x)) throw std::invalid_argument(std::string("IcpOptions::") + name + " must be positive");
@@ -68,6 +70,9 @@ void ValidateIcpOptions(const IcpOptions& options) {
   positive(options.voxel_m, "voxel_m");
   positive(options.max_correspondence_m, "max_correspondence_m");
   positive(options.coarse_correspondence_m, "coarse_correspondence_m");
+  if (options.coarse_correspondence_m < options.max_correspondence_m) {
+    throw std::invalid_argument("IcpOptions::coarse_correspondence_m must be >= max_correspondence_m");
+  }
   positive(options.normal_radius_m, "normal_radius_m");
   if (options.max_iterations < 1) throw std::invalid_argument("IcpOptions::max_iterations must be >= 1");
   if (!(options.min_fitness >= 0.0 && options.min_fitness <= 1.0)) {
@@ -94,9 +99,6 @@ RigidRegistration RegisterIcp(const SurfaceCloud& target, const SurfaceCloud& so
     result.failure = "too few points for ICP (" + std::to_string(src->size()) + " and " + std::to_string(tgt->size()) + ")";
     return result;
   }
-  // PCL prints "Not enough correspondences" for every ICP that ends with few; the fitness
-  // below reports it instead. (PCL's verbosity is process-wide: errors still print.)
-  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   pcl::IterativeClosestPointWithNormals<Point, Point> icp;
   icp.setInputSource(src);
   icp.setInputTarget(tgt);

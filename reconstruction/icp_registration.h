@@ -37,6 +37,11 @@ struct IcpOptions {
 /// Throws std::invalid_argument naming the field.
 void ValidateIcpOptions(const IcpOptions& options);
 
+/// PCL reports every ICP that ends with few correspondences and every RANSAC without a
+/// model on stderr; our results carry that instead. Sets PCL's process-wide verbosity, so
+/// call it once at start-up (a tool's main), before any thread runs a registration.
+void SilencePclMessages();
+
 /// Point-to-plane ICP from `initial_T_target_source`. Deterministic.
 RigidRegistration RegisterIcp(const SurfaceCloud& target, const SurfaceCloud& source,
                               const Eigen::Isometry3d& initial_T_target_source, const IcpOptions& options = {});

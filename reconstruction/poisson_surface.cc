@@ -87,13 +87,18 @@ geometry::TriangleMesh RemoveSmallComponents(const geometry::TriangleMesh& mesh,
   return out;
 }
 
-geometry::TriangleMesh PoissonSurface(const SurfaceCloud& cloud, const PoissonOptions& options, PoissonReport* report) {
+void ValidatePoissonOptions(const PoissonOptions& options) {
   if (options.depth < 4 || options.depth > 12) throw std::invalid_argument("PoissonOptions::depth must be in [4, 12]");
   if (!(options.scale >= 1.0 && options.scale <= 4.0)) throw std::invalid_argument("PoissonOptions::scale must be in [1, 4]");
   if (!(options.samples_per_node >= 1.0)) throw std::invalid_argument("PoissonOptions::samples_per_node must be >= 1");
   if (!(options.min_component_fraction >= 0.0 && options.min_component_fraction < 1.0)) {
     throw std::invalid_argument("PoissonOptions::min_component_fraction must be in [0, 1)");
   }
+  if (!(options.max_hole_diameter_m >= 0.0)) throw std::invalid_argument("PoissonOptions::max_hole_diameter_m must be >= 0");
+}
+
+geometry::TriangleMesh PoissonSurface(const SurfaceCloud& cloud, const PoissonOptions& options, PoissonReport* report) {
+  ValidatePoissonOptions(options);
   if (cloud.size() < 20) {
     throw std::invalid_argument("PoissonSurface needs at least 20 oriented points (got " + std::to_string(cloud.size()) +
                                 "): the scan registered too little of the item");

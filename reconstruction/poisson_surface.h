@@ -37,6 +37,9 @@ struct PoissonReport {
   bool closed = false;
 };
 
+/// Throws std::invalid_argument naming the field.
+void ValidatePoissonOptions(const PoissonOptions& options);
+
 /// Throws std::invalid_argument for fewer than 20 points or bad options, std::runtime_error
 /// when PCL returns no surface.
 geometry::TriangleMesh PoissonSurface(const SurfaceCloud& cloud, const PoissonOptions& options = {},

@@ -43,12 +43,16 @@ bool Finite(const Eigen::Isometry3d& T) { return T.matrix().allFinite(); }
 
 }  // namespace
 
-PoseGraphResult OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& initial_T_reference_node,
-                                  const std::vector<PoseGraphEdge>& edges, const PoseGraphOptions& options) {
+void ValidatePoseGraphOptions(const PoseGraphOptions& options) {
   if (!(options.rotation_scale_m > 0.0) || !(options.robust_scale_m > 0.0) || options.max_iterations < 1) {
     throw std::invalid_argument("PoseGraphOptions: rotation_scale_m and robust_scale_m must be positive, "
                                 "max_iterations >= 1");
   }
+}
+
+PoseGraphResult OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& initial_T_reference_node,
+                                  const std::vector<PoseGraphEdge>& edges, const PoseGraphOptions& options) {
+  ValidatePoseGraphOptions(options);
   const int n = static_cast<int>(initial_T_reference_node.size());
   for (int i = 0; i < n; ++i) {
     if (!Finite(initial_T_reference_node[i])) {

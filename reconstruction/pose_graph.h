@@ -41,6 +41,9 @@ struct PoseGraphResult {
   std::vector<double> edge_rotation_error_rad;
 };
 
+/// Throws std::invalid_argument naming the field.
+void ValidatePoseGraphOptions(const PoseGraphOptions& options);
+
 /// Optimises `initial_T_reference_node` (node 0 fixed) under `edges`. Throws
 /// std::invalid_argument for an edge naming a node out of range or itself, a non-positive
 /// weight, non-finite poses or bad options.

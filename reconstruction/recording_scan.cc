@@ -72,6 +72,14 @@ RecordingScanResult ScanRecording(const std::string& recording_dir, const std::s
   if (ec || !std::filesystem::is_directory(masks_dir)) {
     throw std::runtime_error("cannot create the mask directory " + masks_dir + (ec ? ": " + ec.message() : ""));
   }
+  // Masks of an earlier scan in the directory would be read as this one's.
+  for (const auto& entry : std::filesystem::directory_iterator(masks_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() == 10 && name.substr(6) == ".png" &&
+        std::all_of(name.begin(), name.begin() + 6, [](char c) { return c >= '0' && c <= '9'; })) {
+      std::filesystem::remove(entry.path());
+    }
+  }
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
@@ -108,15 +116,13 @@ RecordingScanResult ScanRecording(const std::string& recording_dir, const std::s
 }
 
 void WriteMaskContactSheet(const std::string& recording_dir, const std::string& masks_dir, const std::string& png_path,
-                           int tiles, int columns, int tile_width_px) {
-  if (tiles < 1 || columns < 1 || tile_width_px < 8) {
-    throw std::invalid_argument("WriteMaskContactSheet: tiles >= 1, columns >= 1 and tile_width_px >= 8 are required");
+                           int frames, int tiles, int columns, int tile_width_px) {
+  if (frames < 1 || tiles < 1 || columns < 1 || tile_width_px < 8) {
+    throw std::invalid_argument(
+        "WriteMaskContactSheet: frames >= 1, tiles >= 1, columns >= 1 and tile_width_px >= 8 are required");
   }
   const perception::CameraFile camera = perception::ReadCameraFile(recording_dir);
   const int w = camera.intrinsics.width_px, h = camera.intrinsics.height_px;
-  int frames = 0;
-  while (std::filesystem::exists(MaskPath(masks_dir, frames))) ++frames;
-  if (frames == 0) throw std::runtime_error("no masks in " + masks_dir);
   tiles = std::min(tiles, frames);
   const int rows = (tiles + columns - 1) / columns;
   const int tw = tile_width_px, th = std::max(1, tile_width_px * h / w);

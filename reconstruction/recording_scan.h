@@ -38,17 +38,18 @@ struct RecordingScanResult {
   ScanResult scan;
 };
 
-/// Scans `recording_dir`, writing one mask per frame to `masks_dir`/NNNNNN.png (created).
+/// Scans `recording_dir`, writing one mask per frame to `masks_dir`/NNNNNN.png (created;
+/// masks of an earlier scan there are removed first).
 /// Throws std::runtime_error with a message naming the file for a missing camera.json,
 /// frame or frame-0 mask, an image whose size differs from camera.json's, an empty frame-0
 /// mask, a masks_dir that cannot be written, and whatever ScanItem throws.
 RecordingScanResult ScanRecording(const std::string& recording_dir, const std::string& masks_dir,
                                   const RecordingScanOptions& options = {}, const ScanProgress& progress = {});
 
-/// A PNG of `tiles` frames spread over the recording, `columns` per row, each `tile_width_px`
-/// wide: the item's mask bright with a green outline, the rest darkened. Throws
-/// std::runtime_error naming a file that cannot be read or written.
+/// A PNG of `tiles` frames spread over frames 0 .. frames - 1, `columns` per row, each
+/// `tile_width_px` wide: the item's mask bright with a green outline, the rest darkened.
+/// Throws std::runtime_error naming a file that cannot be read or written.
 void WriteMaskContactSheet(const std::string& recording_dir, const std::string& masks_dir, const std::string& png_path,
-                           int tiles = 24, int columns = 6, int tile_width_px = 160);
+                           int frames, int tiles = 24, int columns = 6, int tile_width_px = 160);
 
 }  // namespace packbot::reconstruction

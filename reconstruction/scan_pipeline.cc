@@ -26,12 +26,24 @@ struct ViewData {
 
 double RotationAngle(const Eigen::Isometry3d& T) { return Eigen::AngleAxisd(T.linear()).angle(); }
 
-/// T scaled along its own screw: the rotation angle and the translation times s.
+/// T scaled along its own screw (Chasles): the rotation by s times the angle about the same
+/// axis line, the slide along the axis s times as far.
 Eigen::Isometry3d ScaleMotion(const Eigen::Isometry3d& T, double s) {
-  Eigen::AngleAxisd aa(T.linear());
+  const Eigen::AngleAxisd aa(T.linear());
+  const double theta = aa.angle();
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::AngleAxisd(aa.angle() * s, aa.axis()).toRotationMatrix();
-  out.translation() = T.translation() * s;
+  if (theta < 1e-9) {
+    out.translation() = T.translation() * s;
+    return out;
+  }
+  const Eigen::Vector3d a = aa.axis();
+  const Eigen::Vector3d t = T.translation();
+  const Eigen::Vector3d t_along = a.dot(t) * a;
+  const Eigen::Vector3d t_across = t - t_along;
+  // The point of the axis line nearest the origin: t_across = (I - R) p with p across a.
+  const Eigen::Vector3d p = 0.5 * (t_across + a.cross(t_across) / std::tan(0.5 * theta));
+  out.linear() = Eigen::AngleAxisd(s * theta, a).toRotationMatrix();
+  out.translation() = (Eigen::Matrix3d::Identity() - out.linear()) * p + s * t_along;
   return out;
 }
 
@@ -60,6 +72,8 @@ void ValidateScanOptions(const ScanOptions& options) {
   ValidateFeatureMatchOptions(options.matching);
   ValidateIcpOptions(options.icp);
   ValidateVoxelFusionOptions(options.fusion);
+  ValidatePoissonOptions(options.poisson);
+  ValidatePoseGraphOptions(options.pose_graph);
   if (!(options.refine_min_fitness >= 0.0 && options.refine_min_fitness <= 1.0)) {
     throw std::invalid_argument("ScanOptions::refine_min_fitness must be in [0, 1]");
   }
@@ -95,14 +109,14 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
     return view;
   };
   auto register_views = [&](const ViewData& target, const ViewData& source, const Eigen::Isometry3d& guess,
-                            const FeatureMatchOptions& matching, bool allow_icp) {
+                            const FeatureMatchOptions& matching, bool allow_icp, double& seconds) {
     const auto t0 = Clock::now();
     RigidRegistration out;
     if (static_cast<int>(source.cloud.size()) < options.min_view_points ||
         static_cast<int>(target.cloud.size()) < options.min_view_points) {
       out.failure = "too few item points (" + std::to_string(source.cloud.size()) + " and " +
                     std::to_string(target.cloud.size()) + ")";
-      result.seconds.registration_s += SecondsSince(t0);
+      seconds += SecondsSince(t0);
       return out;
     }
     RigidRegistration features = RegisterFeatures(target.features, source.features, matching, intrinsics.width_px);
@@ -136,7 +150,7 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
       }
       out = best;
     }
-    result.seconds.registration_s += SecondsSince(t0);
+    seconds += SecondsSince(t0);
     return out;
   };
 
@@ -147,7 +161,7 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
   std::vector<PoseGraphEdge> edges;
   views.push_back(prepare(0));
   if (static_cast<int>(views[0].cloud.size()) < options.min_view_points) {
-    throw std::runtime_error("frame 0 has " + std::to_string(views[0].cloud.size()) + " item points with depth (at least " +
+    throw ScanFailed("frame 0 has " + std::to_string(views[0].cloud.size()) + " item points with depth (at least " +
                              std::to_string(options.min_view_points) +
                              " needed): check that its mask covers the item and that the depth image has returns there");
   }
@@ -172,7 +186,7 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
       // Constant velocity, extrapolated at most twice the last step's length.
       const Eigen::Isometry3d guess =
           ScaleMotion(last_step, std::min(2.0, static_cast<double>(c - k) / last_step_frames));
-      RigidRegistration reg = register_views(views.back(), view, guess, options.matching, true);
+      RigidRegistration reg = register_views(views.back(), view, guess, options.matching, true, result.seconds.registration_s);
       if (reg.ok) {
         last_step = reg.T_target_source;
         last_step_frames = c - k;
@@ -205,8 +219,7 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
         "): " + Describe(added.to_previous) + (registered ? "" : " (a new chain starts)"));
   }
 
-  // 3. Loop closures.
-  const auto t_loop = Clock::now();
+  // 3. Loop closures (their registrations timed into loop_closure_s).
   const int n = static_cast<int>(views.size());
   if (options.loop_closures) {
     FeatureMatchOptions loop_matching = options.matching;
@@ -227,15 +240,25 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
       for (int c = 0; c < tries; ++c) {
         const int i = candidates[c].second;
         ++result.loop_closures_tried;
-        const Eigen::Isometry3d guess = T_ref[i].inverse() * T_ref[j];
-        RigidRegistration reg = register_views(views[i], views[j], guess, loop_matching, false);
-        if (!reg.ok || reg.method != RegistrationMethod::kFeatures) continue;
-        edges.push_back(PoseGraphEdge{i, j, reg.T_target_source, 1.0, true});
+        const auto t0 = Clock::now();
+        // A loop closure must be confirmed twice: by features, and by the dense clouds (ICP
+        // from the feature result passing the fitness and colour checks; its result is the
+        // edge). A wrong one joining two chains cannot be outvoted in the graph.
+        const RigidRegistration reg = RegisterFeatures(views[i].features, views[j].features, loop_matching,
+                                                       intrinsics.width_px);
+        RigidRegistration dense;
+        if (reg.ok && static_cast<int>(views[i].cloud.size()) >= options.min_view_points &&
+            static_cast<int>(views[j].cloud.size()) >= options.min_view_points) {
+          dense = RegisterIcp(views[i].cloud, views[j].cloud, reg.T_target_source, options.icp);
+        }
+        const bool confirmed = dense.ok;
+        result.seconds.loop_closure_s += SecondsSince(t0);
+        if (!confirmed) continue;
+        edges.push_back(PoseGraphEdge{i, j, dense.T_target_source, 1.0, true});
         ++result.loop_closures_accepted;
       }
     }
   }
-  result.seconds.loop_closure_s = SecondsSince(t_loop);
   say("loop closures: " + std::to_string(result.loop_closures_accepted) + " of " +
       std::to_string(result.loop_closures_tried) + " tried");
 
@@ -295,6 +318,10 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
   std::vector<Eigen::Isometry3d> optimised(n);
   for (int k = 0; k < n; ++k) optimised[swapped(k)] = graph.T_reference_node[k];
   graph.T_reference_node = optimised;
+  // Keyframes outside the joined set have no pose in the reference frame.
+  for (int k = 0; k < n; ++k) {
+    if (!connected[k]) graph.T_reference_node[k].matrix().setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
   result.seconds.pose_graph_s = SecondsSince(t_graph);
   result.T_reference_keyframe = graph.T_reference_node;
   for (int k = 0; k < n; ++k) result.keyframes[k].connected = connected[k] != 0;
@@ -312,10 +339,14 @@ ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrins
   say("fusion: " + std::to_string(fusion.num_points()) + " points into " + std::to_string(result.fused.size()) +
       " voxels kept");
   const auto t_poisson = Clock::now();
+  if (result.fused.size() < 20) {
+    throw ScanFailed("the scan made no surface: " + std::to_string(result.fused.size()) +
+                     " fused points (the keyframes registered too little of the item)");
+  }
   try {
     result.mesh = PoissonSurface(result.fused, options.poisson, &result.poisson);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("the scan made no surface: ") + e.what());
+  } catch (const std::runtime_error& e) {
+    throw ScanFailed(std::string("the scan made no surface: ") + e.what());
   }
   result.seconds.poisson_s = SecondsSince(t_poisson);
   say("surface: " + std::to_string(result.mesh.faces.size()) + " faces, " +

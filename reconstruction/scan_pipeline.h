@@ -10,7 +10,8 @@
 //      point-to-plane ICP (icp_registration.h); ICP alone from a constant-velocity guess when
 //      too few features match.
 //   3. Loop closures between keyframes at least `loop_min_gap` apart whose current poses say
-//      they view the item from similar sides (and between chains); pose-graph optimisation
+//      they view the item from similar sides (and between chains), found by features and
+//      confirmed by ICP; pose-graph optimisation
 //      (pose_graph.h) over the largest set of keyframes the registrations join.
 //   4. Voxel fusion of that set (voxel_fusion.h), Poisson surface and removal of small
 //      components (poisson_surface.h).
@@ -22,6 +23,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,8 @@ struct ScanOptions {
   int loop_max_candidates = 3;
   double loop_max_angle_rad = 0.8;
   int loop_min_inliers = 25;
+  /// Each is then confirmed by ICP from the feature result (options.icp's fitness and
+  /// colour checks), whose result becomes the edge.
   PoseGraphOptions pose_graph;
   VoxelFusionOptions fusion;
   PoissonOptions poisson;
@@ -77,6 +81,13 @@ struct ScanOptions {
 
 /// Throws std::invalid_argument naming the field.
 void ValidateScanOptions(const ScanOptions& options);
+
+/// What ScanItem throws when the scan ran but made nothing usable (frame 0 without item
+/// points, too little registered for a surface): a failure of the data, not of the input.
+class ScanFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct ScanKeyframe {
   int frame = 0;
@@ -106,7 +117,7 @@ struct ScanResult {
   /// The keyframe (index into keyframes) and frame whose camera frame is the reference.
   int reference_keyframe = 0;
   int reference_frame = 0;
-  /// Per keyframe, after the pose graph.
+  /// Per keyframe, after the pose graph; NaN for keyframes outside the joined set.
   std::vector<Eigen::Isometry3d> T_reference_keyframe;
   int loop_closures_tried = 0;
   int loop_closures_accepted = 0;
@@ -124,8 +135,8 @@ struct ScanResult {
 using ScanProgress = std::function<void(const std::string&)>;
 
 /// Reconstructs the item from frames 0 .. num_frames - 1. Throws std::invalid_argument for
-/// num_frames < 2 or bad options, std::runtime_error when frame 0 has too few item points
-/// (an empty or tiny mask) or too little registered to make a surface.
+/// num_frames < 2 or bad options, ScanFailed when frame 0 has too few item points (an empty
+/// or tiny mask) or too little registered to make a surface, and what the loader throws.
 ScanResult ScanItem(int num_frames, const perception::PinholeIntrinsics& intrinsics, const MaskedViewLoader& load,
                     const ScanOptions& options = {}, const ScanProgress& progress = {});
 

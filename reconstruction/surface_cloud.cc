@@ -37,7 +37,11 @@ std::vector<std::uint8_t> ErodeMask(const std::vector<std::uint8_t>& mask, int w
                                 std::to_string(width) + " x " + std::to_string(height));
   }
   if (radius_px < 0) throw std::invalid_argument("ErodeMask: the radius must be >= 0");
-  if (radius_px == 0) return mask;
+  if (radius_px == 0) {
+    std::vector<std::uint8_t> binary(mask.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) binary[i] = mask[i] != 0;
+    return binary;
+  }
   // Separable: a row pass then a column pass of "all set within radius".
   auto erode_1d = [radius_px](const std::vector<std::uint8_t>& in, int n, int count, int step_along,
                               int step_across, std::vector<std::uint8_t>& out) {

@@ -54,7 +54,7 @@ SurfaceCloud ItemCloudFromView(const geometry::Image8& colour, const perception:
                                const ItemCloudOptions& options = {});
 
 /// The mask eroded by `radius_px` (a pixel stays when every pixel within that Chebyshev
-/// distance is set; pixels beyond the image count as unset). Throws std::invalid_argument for
+/// distance is set; pixels beyond the image count as unset), as 0/1. Throws std::invalid_argument for
 /// a size mismatch or a negative radius.
 std::vector<std::uint8_t> ErodeMask(const std::vector<std::uint8_t>& mask, int width, int height, int radius_px);
 

@@ -3,7 +3,7 @@
 // voxels of 2 mm; in each voxel the points whose colour is far from the voxel's median
 // colour are rejected (a finger or the table seen through a bad mask edge, a specular
 // highlight), and a voxel left with fewer than two points is not used. Each voxel that stays
-// gives one point: the mean position, the mean normal and the median colour.
+// gives one point: the mean position, normal and colour of the points it kept.
 
 #include <cstdint>
 #include <unordered_map>

@@ -49,6 +49,7 @@ pb_cc_binary(
     ],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//reconstruction:icp_registration",
         "//reconstruction:model_study",
         ":cli_util",
         "//geometry:atomic_file",
@@ -105,6 +106,7 @@ pb_cc_binary(
         "//perception/synthetic:inhand_dataset",
         "//perception/synthetic:inhand_recording",
         "//perception/synthetic:inhand_sequence",
+        "//reconstruction:icp_registration",
         "//reconstruction:reconstruction_error",
         "//reconstruction:recording_scan",
         "//third_party/cli11",

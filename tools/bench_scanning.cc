@@ -19,6 +19,7 @@
 #include "perception/backflow/segmentation_study.h"
 #include "perception/synthetic/inhand_dataset.h"
 #include "perception/camera/pinhole_camera.h"
+#include "reconstruction/icp_registration.h"
 #include "reconstruction/model_study.h"
 #include "tools/cli_util.h"
 
@@ -323,4 +324,7 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return Run(argc, argv); }
+int main(int argc, char** argv) {
+  packbot::reconstruction::SilencePclMessages();
+  return Run(argc, argv);
+}

@@ -19,6 +19,7 @@
 #include "perception/synthetic/inhand_dataset.h"
 #include "perception/synthetic/inhand_recording.h"
 #include "perception/synthetic/inhand_sequence.h"
+#include "reconstruction/icp_registration.h"
 #include "reconstruction/reconstruction_error.h"
 #include "reconstruction/recording_scan.h"
 #include "tools/cli_util.h"
@@ -108,8 +109,8 @@ int Run(int argc, char** argv) {
     return 2;
   }
   if (masks_dir.empty()) masks_dir = Stem(out) + "_masks";
-  if (sheet.empty()) sheet = Stem(out) + "_sheet.png";
-  if (items_json.empty()) items_json = Stem(out) + ".items.json";
+  sheet = sheet.empty() ? Stem(out) + "_sheet.png" : tools::ResolveUserPath(sheet);
+  items_json = items_json.empty() ? Stem(out) + ".items.json" : tools::ResolveUserPath(items_json);
   if (id.empty()) id = std::filesystem::path(out).stem().string();
   if (name.empty()) name = id;
   masks_dir = tools::ResolveUserPath(masks_dir);
@@ -171,15 +172,18 @@ int Run(int argc, char** argv) {
   try {
     result = reconstruction::ScanRecording(recording, masks_dir, options,
                                            [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+  } catch (const reconstruction::ScanFailed& e) {
+    std::cerr << "scan: " << e.what() << "\n";  // the scan ran and made nothing usable
+    return 1;
   } catch (const std::invalid_argument& e) {
     std::cerr << "scan: " << e.what() << "\n";
     return 2;
   } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    // Bad input (files, sizes, masks) is 2; a scan that ran and made nothing is 1.
-    const bool scan_failed = what.find("the scan made no surface") != std::string::npos;
-    std::cerr << "scan: " << what << "\n";
-    return scan_failed ? 1 : 2;
+    std::cerr << "scan: " << e.what() << "\n";  // missing or unreadable files, size mismatches
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "scan: the scan failed: " << e.what() << "\n";
+    return 1;
   }
   const reconstruction::ScanResult& scan = result.scan;
   // The model centred on its bounding box (the item library's convention); the offset is
@@ -194,7 +198,7 @@ int Run(int argc, char** argv) {
     } else {
       geometry::SavePly(mesh, out, /*binary=*/true);
     }
-    reconstruction::WriteMaskContactSheet(recording, masks_dir, sheet);
+    reconstruction::WriteMaskContactSheet(recording, masks_dir, sheet, result.num_frames);
   } catch (const std::exception& e) {
     std::cerr << "scan: " << e.what() << "\n";
     return 1;
@@ -211,6 +215,7 @@ int Run(int argc, char** argv) {
   std::printf("wrote %s (centred: in frame %d its bounding-box centre was at %.4f %.4f %.4f m), masks in %s, sheet %s\n",
               out.c_str(), scan.reference_frame, centre.x(), centre.y(), centre.z(), masks_dir.c_str(), sheet.c_str());
   if (sequence) {
+   try {
     // The truth in the reference frame's camera frame: the model's error, as Table 4.2
     // measures it.
     const geometry::TriangleMesh truth = sequence->item_mesh().Transformed(sequence->T_camera_item(scan.reference_frame));
@@ -222,6 +227,9 @@ int Run(int argc, char** argv) {
                 "mean %.4f rms %.4f; mesh max %.3f mean %.4f rms %.4f\n",
                 cloud.MaxRelative(), cloud.MeanRelative(), cloud.RmsRelative(), model.MaxRelative(),
                 model.MeanRelative(), model.RmsRelative());
+   } catch (const std::exception& e) {
+    std::printf("error against the true mesh: not measured (%s)\n", e.what());
+   }
   }
   if (mass_kg > 0.0) {
     packing::ItemLibrary entry;
@@ -230,7 +238,9 @@ int Run(int argc, char** argv) {
     item.id = id;
     item.name = name;
     item.category = category;
-    item.mesh = std::filesystem::relative(out, std::filesystem::path(items_json).parent_path()).string();
+    item.mesh = std::filesystem::relative(std::filesystem::absolute(out),
+                                          std::filesystem::absolute(items_json).parent_path())
+                    .string();
     item.mass_kg = mass_kg;
     item.class_tag = id;
     item.dims_source = "plausible";
@@ -256,4 +266,7 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return Run(argc, argv); }
+int main(int argc, char** argv) {
+  packbot::reconstruction::SilencePclMessages();
+  return Run(argc, argv);
+}
