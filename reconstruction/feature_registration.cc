@@ -19,31 +19,11 @@
 #include "reconstruction/surface_cloud.h"
 
 namespace packbot::reconstruction {
-namespace {
-
-void CheckSizes(const geometry::Image8& colour, const perception::DepthImage& depth,
-                const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics) {
-  perception::ValidateIntrinsics(intrinsics);
-  const int w = intrinsics.width_px, h = intrinsics.height_px;
-  if (colour.width != w || colour.height != h || colour.channels != 3) {
-    throw std::invalid_argument("ExtractFeatures: the colour image is " + std::to_string(colour.width) + " x " +
-                                std::to_string(colour.height) + " with " + std::to_string(colour.channels) +
-                                " channels; the camera is " + std::to_string(w) + " x " + std::to_string(h) + " RGB");
-  }
-  if (depth.width_px() != w || depth.height_px() != h) {
-    throw std::invalid_argument("ExtractFeatures: the depth image size differs from the camera's");
-  }
-  if (mask.size() != static_cast<std::size_t>(w) * h) {
-    throw std::invalid_argument("ExtractFeatures: the mask size differs from the camera's");
-  }
-}
-
-}  // namespace
 
 FeatureView ExtractFeatures(const geometry::Image8& colour, const perception::DepthImage& depth,
                             const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics,
                             const FeatureOptions& options) {
-  CheckSizes(colour, depth, mask, intrinsics);
+  CheckViewSizes(colour, depth, mask, intrinsics, "ExtractFeatures");
   if (options.max_features < 1) throw std::invalid_argument("FeatureOptions::max_features must be >= 1");
   if (options.mask_erosion_px < 0) throw std::invalid_argument("FeatureOptions::mask_erosion_px must be >= 0");
   if (!(options.contrast_threshold > 0.0)) throw std::invalid_argument("FeatureOptions::contrast_threshold must be positive");

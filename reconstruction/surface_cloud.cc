@@ -31,6 +31,26 @@ void ValidateItemCloudOptions(const ItemCloudOptions& options) {
   }
 }
 
+void CheckViewSizes(const geometry::Image8& colour, const perception::DepthImage& depth,
+                    const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics,
+                    const char* who) {
+  perception::ValidateIntrinsics(intrinsics);
+  const int w = intrinsics.width_px, h = intrinsics.height_px;
+  const std::string camera = "; the camera is " + std::to_string(w) + " x " + std::to_string(h);
+  if (colour.width != w || colour.height != h || colour.channels != 3) {
+    throw std::invalid_argument(std::string(who) + ": the colour image is " + std::to_string(colour.width) + " x " +
+                                std::to_string(colour.height) + " with " + std::to_string(colour.channels) +
+                                " channels" + camera + " RGB");
+  }
+  if (depth.width_px() != w || depth.height_px() != h) {
+    throw std::invalid_argument(std::string(who) + ": the depth image is " + std::to_string(depth.width_px()) + " x " +
+                                std::to_string(depth.height_px()) + camera);
+  }
+  if (mask.size() != static_cast<std::size_t>(w) * h) {
+    throw std::invalid_argument(std::string(who) + ": the mask has " + std::to_string(mask.size()) + " pixels" + camera);
+  }
+}
+
 std::vector<std::uint8_t> ErodeMask(const std::vector<std::uint8_t>& mask, int width, int height, int radius_px) {
   if (width < 0 || height < 0 || mask.size() != static_cast<std::size_t>(width) * height) {
     throw std::invalid_argument("ErodeMask: the mask has " + std::to_string(mask.size()) + " pixels, not " +
@@ -73,23 +93,9 @@ std::vector<std::uint8_t> ErodeMask(const std::vector<std::uint8_t>& mask, int w
 SurfaceCloud ItemCloudFromView(const geometry::Image8& colour, const perception::DepthImage& depth,
                                const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics,
                                const ItemCloudOptions& options) {
-  perception::ValidateIntrinsics(intrinsics);
   ValidateItemCloudOptions(options);
+  CheckViewSizes(colour, depth, mask, intrinsics, "ItemCloudFromView");
   const int w = intrinsics.width_px, h = intrinsics.height_px;
-  if (colour.width != w || colour.height != h || colour.channels != 3) {
-    throw std::invalid_argument("ItemCloudFromView: the colour image is " + std::to_string(colour.width) + " x " +
-                                std::to_string(colour.height) + " with " + std::to_string(colour.channels) +
-                                " channels; the camera is " + std::to_string(w) + " x " + std::to_string(h) + " RGB");
-  }
-  if (depth.width_px() != w || depth.height_px() != h) {
-    throw std::invalid_argument("ItemCloudFromView: the depth image is " + std::to_string(depth.width_px()) + " x " +
-                                std::to_string(depth.height_px()) + "; the camera is " + std::to_string(w) + " x " +
-                                std::to_string(h));
-  }
-  if (mask.size() != static_cast<std::size_t>(w) * h) {
-    throw std::invalid_argument("ItemCloudFromView: the mask has " + std::to_string(mask.size()) +
-                                " pixels; the camera has " + std::to_string(static_cast<long>(w) * h));
-  }
   const std::vector<std::uint8_t> core = ErodeMask(mask, w, h, options.mask_erosion_px);
   const int s = options.normal_step_px;
   // Eigen::Vector3d, not auto: the product of a temporary must be evaluated here.

@@ -53,6 +53,12 @@ SurfaceCloud ItemCloudFromView(const geometry::Image8& colour, const perception:
                                const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics,
                                const ItemCloudOptions& options = {});
 
+/// Throws std::invalid_argument, naming `who`, unless the colour image is RGB and it, the
+/// depth image and the mask (row-major, a byte per pixel) all have the intrinsics' size.
+void CheckViewSizes(const geometry::Image8& colour, const perception::DepthImage& depth,
+                    const std::vector<std::uint8_t>& mask, const perception::PinholeIntrinsics& intrinsics,
+                    const char* who);
+
 /// The mask eroded by `radius_px` (a pixel stays when every pixel within that Chebyshev
 /// distance is set; pixels beyond the image count as unset), as 0/1. Throws std::invalid_argument for
 /// a size mismatch or a negative radius.
