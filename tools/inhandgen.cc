@@ -96,11 +96,7 @@ int Run(int argc, char** argv) {
         library_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(library_path));
     const packing::ItemRecord& record = library.Find(item_id);
     item = packing::LoadOrder(library, {item_id}).front();
-    spec.item_id = item_id;
-    spec.texture = perception::TextureForItem(item_id, record.category);
-    for (const auto& d : defaults) {
-      if (d.item_id == item_id) spec = d;
-    }
+    spec = perception::InHandSpecForItem(item_id, record.category);
     if (frames_flag->count() > 0) spec.num_frames = frames;
     if (seed_flag->count() > 0) spec.seed = seed;
     // An old recording's frames past the new one's end would be read as part of it.

@@ -124,10 +124,7 @@ int Run(int argc, char** argv) {
           library_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(library_path));
       const packing::ItemRecord& record = library.Find(demo_item);
       const packing::PackItem item = packing::LoadOrder(library, {demo_item}).front();
-      perception::InHandSequenceSpec spec{demo_item, perception::TextureForItem(demo_item, record.category), 450, 1};
-      for (const auto& d : perception::DefaultInHandSequences()) {
-        if (d.item_id == demo_item) spec = d;
-      }
+      const perception::InHandSequenceSpec spec = perception::InHandSpecForItem(demo_item, record.category);
       perception::InHandSequenceOptions o;
       o.num_frames = demo_frames > 0 ? demo_frames : spec.num_frames;
       o.seed = spec.seed;

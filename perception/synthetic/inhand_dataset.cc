@@ -56,4 +56,14 @@ SurfaceTexture TextureForItem(std::string_view item_id, std::string_view categor
   return t;
 }
 
+InHandSequenceSpec InHandSpecForItem(std::string_view item_id, std::string_view category) {
+  for (const InHandSequenceSpec& d : DefaultInHandSequences()) {
+    if (d.item_id == item_id) return d;
+  }
+  InHandSequenceSpec spec;
+  spec.item_id = std::string(item_id);
+  spec.texture = TextureForItem(item_id, category);
+  return spec;
+}
+
 }  // namespace packbot::perception

@@ -25,6 +25,10 @@ struct InHandSequenceSpec {
 /// strawberry, orange, lemon, gelatin box, in that order.
 std::vector<InHandSequenceSpec> DefaultInHandSequences();
 
+/// The default sequence of `item_id` when it has one; otherwise a sequence of the spec's
+/// default length and seed with TextureForItem's texture.
+InHandSequenceSpec InHandSpecForItem(std::string_view item_id, std::string_view category);
+
 /// A texture for an item without a default: mottled for a "fruit" category, printed
 /// packaging otherwise, its colours and layout drawn from the id (stable across runs).
 SurfaceTexture TextureForItem(std::string_view item_id, std::string_view category);
