@@ -1,11 +1,14 @@
 #include "geometry/cell_extremes.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace packbot::geometry {
 namespace {
@@ -59,8 +62,6 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
   if (!std::isfinite(r) || !(r > 0.0)) {
     throw std::invalid_argument("RasterizeCellExtremes: resolution must be finite and > 0 m");
   }
-  auto top = [&](int i, int j) -> float& { return max_z[static_cast<size_t>(i) * ny + j]; };
-  auto bot = [&](int i, int j) -> float& { return min_z[static_cast<size_t>(i) * ny + j]; };
   const int nv = static_cast<int>(v.size());
   for (size_t f = 0; f < faces.size(); ++f) {
     const Eigen::Vector3i& face = faces[f];
@@ -73,7 +74,14 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
     }
   }
   if (nx == 0 || ny == 0) return;
-  if (!max_z || !min_z) throw std::invalid_argument("RasterizeCellExtremes: null output array");
+  if (!max_z && !min_z) throw std::invalid_argument("RasterizeCellExtremes: both output arrays are null");
+  // A missing output is written to a scratch cell instead of being tested per cell.
+  float scratch_max = 0.0f, scratch_min = 0.0f;
+  const size_t max_stride = max_z ? 1 : 0, min_stride = min_z ? 1 : 0;
+  if (!max_z) max_z = &scratch_max;
+  if (!min_z) min_z = &scratch_min;
+  auto top = [&](int i, int j) -> float& { return max_z[(static_cast<size_t>(i) * ny + j) * max_stride]; };
+  auto bot = [&](int i, int j) -> float& { return min_z[(static_cast<size_t>(i) * ny + j) * min_stride]; };
 
   for (const Eigen::Vector3i& face : faces) {
     const Eigen::Vector3d& a = v[face[0]];
@@ -142,6 +150,48 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
       }
     }
   }
+}
+
+FacesByFacing SplitFacesByFacing(const std::vector<Eigen::Vector3d>& v,
+                                 const std::vector<Eigen::Vector3i>& faces) {
+  FacesByFacing out;
+  out.not_down.reserve(faces.size());
+  out.not_up.reserve(faces.size());
+  const int nv = static_cast<int>(v.size());
+  for (const Eigen::Vector3i& f : faces) {
+    if (f.minCoeff() < 0 || f.maxCoeff() >= nv) {
+      // Left to RasterizeCellExtremes to report.
+      out.not_down.push_back(f);
+      out.not_up.push_back(f);
+      continue;
+    }
+    const Eigen::Vector3d n = (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]);
+    const double tolerance = 1e-6 * n.norm();
+    if (n.z() >= -tolerance) out.not_down.push_back(f);
+    if (n.z() <= tolerance) out.not_up.push_back(f);
+  }
+  return out;
+}
+
+bool IsClosedAndOutward(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3i>& faces) {
+  if (faces.empty()) return false;
+  const long long nv = static_cast<long long>(v.size());
+  std::vector<std::pair<long long, long long>> edges;
+  edges.reserve(3 * faces.size());
+  double volume6 = 0.0;
+  for (const Eigen::Vector3i& f : faces) {
+    if (f.minCoeff() < 0 || f.maxCoeff() >= nv) return false;
+    for (int k = 0; k < 3; ++k) edges.emplace_back(f[k], f[(k + 1) % 3]);
+    volume6 += v[f[0]].dot(v[f[1]].cross(v[f[2]]));
+  }
+  if (!(volume6 > 0.0)) return false;
+  std::sort(edges.begin(), edges.end());
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (k + 1 < edges.size() && edges[k + 1] == edges[k]) return false;  // a directed edge twice
+    const std::pair<long long, long long> reverse(edges[k].second, edges[k].first);
+    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return false;
+  }
+  return true;
 }
 
 }  // namespace packbot::geometry

@@ -26,10 +26,32 @@ struct CellGrid {
 /// corner) over each cell: start from +inf / -inf for the mesh alone. A triangle that only
 /// touches a cell's edge, within 1e-9 m, does not count for that cell, so two items side by
 /// side on a grid line do not raise each other's cells. Parts outside the grid are ignored.
-/// Throws std::invalid_argument for a face indexing no vertex, a negative size or a
-/// resolution that is not finite and positive.
+/// One of `max_z` and `min_z` may be null: that map is not made. Throws
+/// std::invalid_argument for a face indexing no vertex, a negative size, a resolution that
+/// is not finite and positive, or both outputs null on a non-empty grid.
 void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& vertices_grid_m,
                            const std::vector<Eigen::Vector3i>& faces, const CellGrid& grid,
                            float* max_z, float* min_z);
+
+/// The faces of a mesh split by where their normals point in z (right-hand rule, the
+/// vertices as given, e.g. in a grid frame). On a closed, outward-oriented mesh the highest
+/// point over any cell lies on a face that does not face down (above a point of a face that
+/// faces down there is the solid, so more surface), and the lowest on one that does not face
+/// up: RasterizeCellExtremes of `not_down` into max_z and of `not_up` into min_z gives the
+/// maps of all faces with half the work. Faces within 1e-6 of vertical (of |n|) and
+/// degenerate ones are in both lists.
+struct FacesByFacing {
+  std::vector<Eigen::Vector3i> not_down;
+  std::vector<Eigen::Vector3i> not_up;
+};
+FacesByFacing SplitFacesByFacing(const std::vector<Eigen::Vector3d>& vertices,
+                                 const std::vector<Eigen::Vector3i>& faces);
+
+/// True when every directed edge (a, b) of `faces` is matched by exactly one (b, a) and the
+/// enclosed signed volume is positive: a closed surface, consistently and outward oriented,
+/// the condition under which FacesByFacing's split keeps the maps. Faces indexing no vertex
+/// give false. O(F log F).
+bool IsClosedAndOutward(const std::vector<Eigen::Vector3d>& vertices,
+                        const std::vector<Eigen::Vector3i>& faces);
 
 }  // namespace packbot::geometry

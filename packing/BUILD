@@ -198,6 +198,7 @@ pb_cc_library(
         ":plan",
         ":sensed_obstacle",
         ":stability",
+        "//geometry:cell_extremes",
         "//geometry:convex_hull",
         "//geometry:heightmap",
         "//geometry:pose",

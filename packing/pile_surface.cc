@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "geometry/cell_extremes.h"
 #include "geometry/check.h"
@@ -15,15 +17,30 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // The window of cells the mesh's footprint covers, clipped to the grid (empty when it
-// misses the grid), with the mesh's highest and lowest point over each of its cells.
+// misses the grid), with the mesh's highest or its lowest point over each of its cells (the
+// map asked for; the other stays empty).
 struct Window {
   int i0 = 0, j0 = 0, nx = 0, ny = 0;
   double min_z = 0.0;  // the mesh's lowest point, container frame
   std::vector<float> top, bottom;  // i-major over the window
 };
 
+// Which of a window's maps to make.
+enum class WindowMaps { kTop, kBottom };
+
+// The faces that make `which` map of `vertices` (mesh.faces's split by facing when the
+// mesh is a closed, outward-oriented surface: half the work; all faces otherwise).
+std::vector<Eigen::Vector3i> FacesFor(const geometry::TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& vertices,
+                                      WindowMaps which, MeshClosure closure) {
+  if (closure != MeshClosure::kClosedOutward && !geometry::IsClosedAndOutward(mesh.vertices_m, mesh.faces)) {
+    return mesh.faces;
+  }
+  geometry::FacesByFacing split = geometry::SplitFacesByFacing(vertices, mesh.faces);
+  return which == WindowMaps::kTop ? std::move(split.not_down) : std::move(split.not_up);
+}
+
 Window WindowOf(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, double r, int nx,
-                int ny) {
+                int ny, WindowMaps which, MeshClosure closure) {
   Window w;
   Eigen::AlignedBox3d box;
   std::vector<Eigen::Vector3d> vertices;  // container frame, then relative to the window
@@ -43,10 +60,15 @@ Window WindowOf(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, 
   if (w.nx == 0 || w.ny == 0) return w;
   const Eigen::Vector3d shift(w.i0 * r, w.j0 * r, 0.0);
   for (auto& v : vertices) v -= shift;
-  w.top.assign(static_cast<size_t>(w.nx) * w.ny, -kInf);
-  w.bottom.assign(w.top.size(), kInf);
-  geometry::RasterizeCellExtremes(vertices, mesh.faces, geometry::CellGrid{w.nx, w.ny, r}, w.top.data(),
-                                  w.bottom.data());
+  const size_t cells = static_cast<size_t>(w.nx) * w.ny;
+  const geometry::CellGrid grid{w.nx, w.ny, r};
+  if (which == WindowMaps::kTop) {
+    w.top.assign(cells, -kInf);
+    geometry::RasterizeCellExtremes(vertices, FacesFor(mesh, vertices, which, closure), grid, w.top.data(), nullptr);
+  } else {
+    w.bottom.assign(cells, kInf);
+    geometry::RasterizeCellExtremes(vertices, FacesFor(mesh, vertices, which, closure), grid, nullptr, w.bottom.data());
+  }
   return w;
 }
 
@@ -73,8 +95,8 @@ PileSurface::PileSurface(const Eigen::Vector3d& size, double r, long max_cells)
   top_.assign(static_cast<size_t>(nx_) * ny_, 0.0f);
 }
 
-void PileSurface::Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T) {
-  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
+void PileSurface::Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T, MeshClosure closure) {
+  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_, WindowMaps::kTop, closure);
   for (int i = 0; i < w.nx; ++i) {
     for (int j = 0; j < w.ny; ++j) {
       float& cell = top_[static_cast<size_t>(w.i0 + i) * ny_ + (w.j0 + j)];
@@ -110,7 +132,7 @@ double PileSurface::DropClearance_m(const geometry::TriangleMesh& mesh,
 
 double PileSurface::SignedClearance_m(const geometry::TriangleMesh& mesh,
                                       const Eigen::Isometry3d& T) const {
-  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_);
+  const Window w = WindowOf(mesh, T, resolution_m_, nx_, ny_, WindowMaps::kBottom, MeshClosure::kUnchecked);
   double clearance = w.min_z;  // the floor, under every part of the item
   if (w.nx == 0 || w.ny == 0) return clearance;
   for (int i = 0; i < w.nx; ++i) {
@@ -126,7 +148,7 @@ double PileSurface::SignedClearance_m(const geometry::TriangleMesh& mesh,
 
 PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& mesh,
                                                const Eigen::Matrix3d& R,
-                                               const Eigen::Vector3d& origin) const {
+                                               const Eigen::Vector3d& origin, MeshClosure closure) const {
   Underside u;
   u.mesh = &mesh;
   u.R_rotated_mesh = R;
@@ -149,10 +171,9 @@ PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& me
     throw std::invalid_argument("PileSurface::UndersideOf: the item's underside needs " +
                                 std::to_string(u.nx) + " x " + std::to_string(u.ny) + " cells");
   }
-  std::vector<float> top(static_cast<size_t>(u.nx) * u.ny, -kInf);
-  u.min_z.assign(top.size(), kInf);
-  geometry::RasterizeCellExtremes(vertices, mesh.faces, geometry::CellGrid{u.nx, u.ny, r}, top.data(),
-                                  u.min_z.data());
+  u.min_z.assign(static_cast<size_t>(u.nx) * u.ny, kInf);
+  geometry::RasterizeCellExtremes(vertices, FacesFor(mesh, vertices, WindowMaps::kBottom, closure),
+                                  geometry::CellGrid{u.nx, u.ny, r}, nullptr, u.min_z.data());
   return u;
 }
 

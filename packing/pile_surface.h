@@ -18,6 +18,13 @@
 
 namespace packbot::packing {
 
+/// What a caller knows of a mesh it hands to PileSurface. Of a closed, outward-oriented
+/// surface (geometry::IsClosedAndOutward) only the faces not facing down can hold its top
+/// and only those not facing up its underside (geometry::SplitFacesByFacing): half the
+/// rasterisation. kUnchecked: PileSurface checks the mesh on every call (sorting its edges);
+/// kClosedOutward: the caller has checked it (a wrong claim gives wrong maps).
+enum class MeshClosure { kUnchecked, kClosedOutward };
+
 class PileSurface {
  public:
   /// An empty container of `inner_size_m` (the floor at z = 0) on cells of `resolution_m`.
@@ -30,7 +37,8 @@ class PileSurface {
 
   /// Raises the surface to `mesh` at `T_container_mesh` (parts outside the floor are left
   /// out).
-  void Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh);
+  void Add(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& T_container_mesh,
+           MeshClosure closure = MeshClosure::kUnchecked);
 
   /// Raises the surface to a coarser map of the same floor (its cell (0, 0) at the floor's
   /// corner, e.g. a sensed obstacle): each of its cells raises every cell here it overlaps.
@@ -64,7 +72,8 @@ class PileSurface {
   /// `origin_rotated_m` (x, y at or below the rotated mesh's minimum; the planner passes its
   /// heightmaps' origin, so that every candidate of the orientation lands on these cells).
   Underside UndersideOf(const geometry::TriangleMesh& mesh, const Eigen::Matrix3d& R_rotated_mesh,
-                        const Eigen::Vector3d& origin_rotated_m) const;
+                        const Eigen::Vector3d& origin_rotated_m,
+                        MeshClosure closure = MeshClosure::kUnchecked) const;
 
   /// DropClearance_m of the underside's mesh at T_container_mesh, whose rotation must be the
   /// underside's (std::invalid_argument otherwise): a lookup of the precomputed cells when

@@ -16,6 +16,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "geometry/cell_extremes.h"
 #include "geometry/convex_hull.h"
 #include "geometry/heightmap.h"
 #include "geometry/pose.h"
@@ -135,6 +136,19 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   ValidateStabilityOptions(o.stability);
 }
 
+StageTimes& StageTimes::operator+=(const StageTimes& o) {
+  orientations_s += o.orientations_s;
+  candidates_s += o.candidates_s;
+  scoring_s += o.scoring_s;
+  grasps_s += o.grasps_s;
+  reach_s += o.reach_s;
+  stability_s += o.stability_s;
+  refine_s += o.refine_s;
+  physics_s += o.physics_s;
+  physics_calls += o.physics_calls;
+  return *this;
+}
+
 RejectionCounts& RejectionCounts::operator+=(const RejectionCounts& o) {
   positions += o.positions;
   containment += o.containment;
@@ -192,6 +206,14 @@ struct Product {
   // (empty: some might). `in_any_box`: none has a grasp at all, so no box helps.
   std::string hopeless;
   bool hopeless_in_any_box = false;
+  // The mesh is a closed, outward-oriented surface: the pile surface rasterises half its faces.
+  MeshClosure closure = MeshClosure::kUnchecked;
+  // The item's mesh (kept alive for the undersides, which point at it) and its underside on
+  // the fine pile surface per orientation of `orientations`, made when first needed and
+  // kept for every later order (the pile surface's cells are the planner's).
+  std::shared_ptr<const geometry::TriangleMesh> mesh;
+  mutable std::mutex underside_mutex;
+  mutable std::vector<std::shared_ptr<const PileSurface::Underside>> undersides;
 };
 
 // The pile while a plan is being built.
@@ -262,6 +284,10 @@ struct Planner::Impl {
     geometry::HeightmapOptions hopt;
     hopt.resolution_m = options.orientations.resolution_m;
     product->mapper = std::make_unique<geometry::ItemHeightmapper>(*item.mesh, hopt);
+    if (geometry::IsClosedAndOutward(item.mesh->vertices_m, item.mesh->faces)) {
+      product->closure = MeshClosure::kClosedOutward;
+    }
+    product->mesh = item.mesh;
     product->orientations =
         ComputeOrientations(item, *product->mapper, product->stable_roll_pitch, probability, options.orientations);
     if (options.constraints == ConstraintLevel::kAll && options.grasp_mode == GraspMode::kFlatPatches) {
@@ -270,6 +296,7 @@ struct Planner::Impl {
     const bool any = !product->orientations.empty();
     DropUngraspable(item, *product, &product->orientations);
     product->all_ungraspable = any && product->orientations.empty();
+    product->undersides.resize(product->orientations.size());
     if (product->orientations.empty()) FindWhyHopeless(item, product.get());
     times->orientations_s += Seconds(t0);
     std::lock_guard<std::mutex> lock(mutex);
@@ -377,7 +404,8 @@ struct Planner::Impl {
                                                         const Product& product,
                                                         const ItemOrientation& orientation,
                                                         Eigen::Isometry3d* T_io,
-                                                        std::optional<PileSurface::Underside>* underside,
+                                                        std::shared_ptr<const PileSurface::Underside>* underside,
+                                                        int product_orientation,
                                                         RejectionCounts* counts,
                                                         StageTimes* times) const {
     if (options.constraints == ConstraintLevel::kNonOverlap) return std::optional<Eigen::Isometry3d>();
@@ -433,10 +461,7 @@ struct Planner::Impl {
     }
     if (underside != nullptr && pile.surface) {
       t0 = Clock::now();
-      if (!*underside) {
-        *underside = pile.surface->UndersideOf(*item.mesh, orientation.maps.R_oriented_mesh,
-                                               orientation.maps.bbox_min_m);
-      }
+      if (!*underside) *underside = UndersideOf(pile, item, product, orientation, product_orientation);
       // Less a micrometre, so float rounding never turns the contact into an overlap.
       const double drop = pile.surface->DropClearance_m(**underside, T) - 1e-6;
       auto lower_by = [&](double by) {
@@ -463,8 +488,8 @@ struct Planner::Impl {
     return chosen;
   }
 
-  void Commit(Pile* pile, const PackItem& item, const ItemOrientation& orientation, int x, int y,
-              bool on_grid, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp) const {
+  void Commit(Pile* pile, const PackItem& item, const Product& product, const ItemOrientation& orientation, int x,
+              int y, bool on_grid, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp) const {
     const int index = static_cast<int>(pile->placed.size());
     const double z_bottom = (T.translation() + orientation.maps.bbox_min_m).z();
     pile->ancestors.push_back(Dependencies(*pile, orientation, x, y, z_bottom, 0.002));
@@ -481,7 +506,7 @@ struct Planner::Impl {
     }
     if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
     if (pile->surface) {
-      pile->surface->Add(*item.mesh, T);
+      pile->surface->Add(*item.mesh, T, product.closure);
       if (options.settle_on_contacts) pile->distance.Add(item.mesh, T);
     }
     pile->placed.push_back(&item);
@@ -558,11 +583,35 @@ struct Planner::Impl {
       return false;
     }
     Eigen::Isometry3d T = prior.T_container_item;  // kept where it was: not refined
-    const auto grasp = Check(*pile, item, product, posed.orientation, &T, nullptr, counts, times);
+    const auto grasp = Check(*pile, item, product, posed.orientation, &T, nullptr, -1, counts, times);
     if (!grasp) return false;
     ++counts->accepted;
-    Commit(pile, item, posed.orientation, posed.x, posed.y, true, prior.T_container_item, *grasp);
+    Commit(pile, item, product, posed.orientation, posed.x, posed.y, true, prior.T_container_item, *grasp);
     return true;
+  }
+
+  // The underside of `item` in `orientation` on the pile's fine surface; for the product's
+  // own orientation `product_orientation` (-1: another one) the product's kept copy.
+  std::shared_ptr<const PileSurface::Underside> UndersideOf(const Pile& pile, const PackItem& item,
+                                                            const Product& product,
+                                                            const ItemOrientation& orientation,
+                                                            int product_orientation) const {
+    const bool keep = product_orientation >= 0 && product.mesh &&
+                      product_orientation < static_cast<int>(product.undersides.size());
+    if (keep) {
+      std::lock_guard<std::mutex> lock(product.underside_mutex);
+      if (const auto& kept = product.undersides[product_orientation]) return kept;
+    }
+    auto underside = std::make_shared<const PileSurface::Underside>(
+        pile.surface->UndersideOf(keep ? *product.mesh : *item.mesh, orientation.maps.R_oriented_mesh,
+                                  orientation.maps.bbox_min_m, product.closure));
+    if (keep) {
+      std::lock_guard<std::mutex> lock(product.underside_mutex);
+      auto& kept = product.undersides[product_orientation];
+      if (!kept) kept = underside;
+      return kept;
+    }
+    return underside;
   }
 
   // Alg. 3 over `orientations`: true when placed.
@@ -688,14 +737,16 @@ struct Planner::Impl {
     // The least severe candidate the verifier rejected: (rank, pose, grasp, verdict).
     std::optional<std::tuple<int, Eigen::Isometry3d, std::optional<Eigen::Isometry3d>, PlacementVerdict>>
         least_bad;
-    // The item's underside on the fine pile surface, per orientation, made when first needed.
-    std::vector<std::optional<PileSurface::Underside>> undersides(orientations.size());
+    // The item's underside on the fine pile surface, per orientation, made when first needed
+    // (and kept in the product for the product's own orientations).
+    std::vector<std::shared_ptr<const PileSurface::Underside>> undersides(orientations.size());
+    const bool product_orientations = &orientations == &product.orientations;
     // Candidate k at T (its checked pose: on its grid cell, perhaps lowered by Check).
     auto commit = [&](int k, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp,
                       const PlacementVerdict* verdict) {
       const Candidate& c = candidates[order[k]];
       ++counts->accepted;
-      Commit(pile, item, orientations[c.orientation], c.x_cell, c.y_cell, true, T, grasp);
+      Commit(pile, item, product, orientations[c.orientation], c.x_cell, c.y_cell, true, T, grasp);
       // The pile as the verifier's simulation left it, for the next step's check.
       if (verdict != nullptr && verdict->T_container_item_settled.size() == pile->settled.size()) {
         for (size_t j = 0; j < pile->settled.size(); ++j) pile->settled[j] = verdict->T_container_item_settled[j];
@@ -705,7 +756,8 @@ struct Planner::Impl {
       const Candidate& c = candidates[order[k]];
       const ItemOrientation& o = orientations[c.orientation];
       Eigen::Isometry3d T = c.T_container_item;
-      const auto grasp = Check(*pile, item, product, o, &T, &undersides[c.orientation], counts, times);
+      const auto grasp = Check(*pile, item, product, o, &T, &undersides[c.orientation],
+                               product_orientations ? c.orientation : -1, counts, times);
       if (!grasp) continue;
       if (physics) {
         if (verified >= options.verify_candidates || *physics_spent >= options.verify_item_budget) {
@@ -793,7 +845,7 @@ struct Planner::Impl {
       const int k = lookup(f.item, "fixed");
       if (done[k]) throw std::invalid_argument("fixed item '" + f.item + "' is listed twice");
       const PosedMaps posed = MapsAt(*product[k], f.T_container_item);
-      Commit(&pile, items[k], posed.orientation, posed.x, posed.y, posed.on_grid, f.T_container_item,
+      Commit(&pile, items[k], *product[k], posed.orientation, posed.x, posed.y, posed.on_grid, f.T_container_item,
              f.T_item_gripper);
       done[k] = 1;
       result.rejections[f.item].accepted = 1;
@@ -1022,8 +1074,9 @@ struct Planner::Impl {
     // Sec. 5.3.3: replan with delta decreasing linearly to 0 (one run without a margin).
     const int steps = options.robust_margin_m > 0.0 ? options.robust_margin_steps : 0;
     PlannerResult result;
-    double total_s = 0.0, physics_s = 0.0;
-    int physics_calls = 0, restarts = 0;
+    double total_s = 0.0;
+    StageTimes times;
+    int restarts = 0;
     for (int k = 0; k <= steps; ++k) {
       const double delta = steps == 0 ? 0.0 : options.robust_margin_m * (1.0 - static_cast<double>(k) / steps);
       std::vector<std::string> first = next;
@@ -1032,8 +1085,7 @@ struct Planner::Impl {
       for (int r = 0;; ++r) {
         result = Run(items, fixed, prior, first, obstacle, delta);
         total_s += result.planning_time_s;
-        physics_s += result.times.physics_s;
-        physics_calls += result.times.physics_calls;
+        times += result.times;
         if (result.success || result.failed_fast || r >= options.failed_first_restarts) break;
         bool promoted = false;
         for (const auto& u : result.plan.unplaced) {
@@ -1052,12 +1104,19 @@ struct Planner::Impl {
     result.plan.stats["planning_time_s"] = total_s;
     if (options.failed_first_restarts > 0) result.plan.stats["restarts"] = restarts;
     result.restarts = restarts;
-    // The physics work of every replan (the other stage times are the returned plan's).
-    result.times.physics_s = physics_s;
-    result.times.physics_calls = physics_calls;
-    if (result.plan.stats.count("physics_calls")) {
-      result.plan.stats["time_physics_s"] = physics_s;
-      result.plan.stats["physics_calls"] = physics_calls;
+    // The work of every replan, not only the returned plan's.
+    result.times = times;
+    auto& stats = result.plan.stats;
+    stats["time_orientations_s"] = times.orientations_s;
+    stats["time_candidates_s"] = times.candidates_s;
+    stats["time_scoring_s"] = times.scoring_s;
+    stats["time_grasps_s"] = times.grasps_s;
+    stats["time_reach_s"] = times.reach_s;
+    stats["time_stability_s"] = times.stability_s;
+    stats["time_refine_s"] = times.refine_s;
+    if (stats.count("physics_calls")) {
+      stats["time_physics_s"] = times.physics_s;
+      stats["physics_calls"] = times.physics_calls;
     }
     return result;
   }
@@ -1092,6 +1151,15 @@ Planner::Planner(const ContainerSpec& container, const PlannerOptions& options)
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
+
+double Planner::Prepare(const std::vector<PackItem>& items) const {
+  StageTimes times;
+  for (const auto& item : items) {
+    if (!item.mesh) throw std::invalid_argument("item '" + item.instance_id + "' has no mesh");
+    impl_->ProductOf(item, &times);
+  }
+  return times.orientations_s;
+}
 
 PlannerResult Planner::Pack(const std::vector<PackItem>& items) const {
   if (impl_->options.on_call) impl_->options.on_call();

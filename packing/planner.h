@@ -253,7 +253,8 @@ struct RejectionCounts {
   std::string Summary() const;
 };
 
-/// Time spent per stage (s), summed over the plan.
+/// Time spent per stage (s), summed over the plan and every replan that led to it (margin
+/// steps, failed-first restarts).
 struct StageTimes {
   double orientations_s = 0.0;  // stable poses, heightmaps, grasp candidates
   double candidates_s = 0.0;    // eq. 2.8 over the grid
@@ -264,6 +265,8 @@ struct StageTimes {
   double refine_s = 0.0;        // lowering candidates onto the fine pile surface
   double physics_s = 0.0;       // the placement verifier (simulated drops)
   int physics_calls = 0;        // candidates handed to the verifier
+
+  StageTimes& operator+=(const StageTimes& other);
 };
 
 struct PlannerResult {
@@ -315,6 +318,12 @@ class Planner {
   /// a grasp fails the order at once, before any placement (PlannerResult::failed_fast). Throws std::invalid_argument for duplicate instance ids or
   /// items without meshes.
   PlannerResult Pack(const std::vector<PackItem>& items) const;
+
+  /// Computes the per-product data of `items` (stable poses, oriented heightmaps, grasps)
+  /// now, so that later Pack calls spend their time on the order alone: a planner kept
+  /// running prepares its catalogue once. Products already known are skipped. Returns the
+  /// seconds spent. Throws std::invalid_argument for an item without a mesh.
+  double Prepare(const std::vector<PackItem>& items) const;
 
   /// Offline-Pack(fixed, prior, next) of eq. 3.7: the items of `fixed` stay at their poses
   /// (in that loading order, not re-checked); then the items of `next` are placed in that

@@ -127,7 +127,9 @@ PlannerOptions SeedOptions(Heuristic h, ConstraintLevel level, GraspMode grasp, 
 bool g_verbose = false;
 std::mutex g_print_mutex;
 
-Outcome RunPlanner(const std::vector<PackItem>& items, const ContainerSpec& box, PlannerOptions o) {
+// `prepared`: a planner kept across orders (its options are `o`'s) instead of a fresh one.
+Outcome RunPlanner(const std::vector<PackItem>& items, const ContainerSpec& box, PlannerOptions o,
+                   const Planner* prepared = nullptr) {
   if (g_verbose) {
     o.progress = [&o](const ItemProgress& p) {
       if (p.placed && !p.by_fallback) return;
@@ -141,7 +143,8 @@ Outcome RunPlanner(const std::vector<PackItem>& items, const ContainerSpec& box,
   Outcome out;
   PlannerResult r;
   try {
-    r = Planner(box, o).Pack(items);  // fresh planner: per-item work is timed
+    // A fresh planner: per-item work is timed (unless the caller prepared one).
+    r = prepared ? prepared->Pack(items) : Planner(box, o).Pack(items);
   } catch (const std::exception& e) {
     out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     std::lock_guard<std::mutex> lock(g_print_mutex);
@@ -173,21 +176,17 @@ void PrintStages(const char* label, const Row& row) {
   StageTimes s;
   double total = 0;
   for (const auto& o : row.outcomes) {
-    s.orientations_s += o.stages.orientations_s;
-    s.candidates_s += o.stages.candidates_s;
-    s.scoring_s += o.stages.scoring_s;
-    s.grasps_s += o.stages.grasps_s;
-    s.reach_s += o.stages.reach_s;
-    s.stability_s += o.stages.stability_s;
-    s.refine_s += o.stages.refine_s;
+    s += o.stages;
     total += o.time_s;
   }
   if (total <= 0) return;
   auto pct = [&](double v) { return 100.0 * v / total; };
   std::printf("  %-28s orientations %4.1f%%  candidates %4.1f%%  scoring %4.1f%%  grasps+tool %4.1f%%  IK %4.1f%%  "
-              "refine %4.1f%%  stability %4.1f%%\n",
+              "refine %4.1f%%  stability %4.1f%%  other %4.1f%%\n",
               label, pct(s.orientations_s), pct(s.candidates_s), pct(s.scoring_s), pct(s.grasps_s),
-              pct(s.reach_s), pct(s.refine_s), pct(s.stability_s));
+              pct(s.reach_s), pct(s.refine_s), pct(s.stability_s),
+              pct(total - s.orientations_s - s.candidates_s - s.scoring_s - s.grasps_s - s.reach_s - s.refine_s -
+                  s.stability_s - s.physics_s));
 }
 
 int Run(int argc, char** argv) {
@@ -214,6 +213,10 @@ int Run(int argc, char** argv) {
   app.add_option("--gls-cap-s", gls_cap_s, "GLS time cap per restart (s)")->capture_default_str();
   app.add_option("--gls-restarts", gls_restarts, "GLS restarts")->capture_default_str();
   app.add_flag("--no-gls", no_gls, "skip the GLS column");
+  bool prepared = false;
+  app.add_flag("--prepared", prepared,
+               "Table 2.1: also time HM all constraints with one planner kept across the orders, its products "
+               "(stable poses, heightmaps) prepared in advance (Planner::Prepare), as a running cell would");
   app.add_option("--contact-scale", all_stability.contact_scale,
                  "all constraints: stability contacts where the surfaces scaled by this about "
                  "the centre of mass cross (StabilityOptions::contact_scale)")
@@ -419,6 +422,20 @@ int Run(int argc, char** argv) {
                   all[Heuristic::kHm].MedianTime());
       std::printf("  items placed by the 5D fallback, HM all constraints: %.1f%% [seed 3.2%%]\n",
                   all[Heuristic::kHm].FallbackPercent());
+      if (prepared) {
+        const PlannerOptions o = SeedOptions(Heuristic::kHm, ConstraintLevel::kAll, GraspMode::kTopCentre, all_model);
+        const Planner planner(tall, o);
+        std::vector<PackItem> every;
+        for (const auto& order : verified) every.insert(every.end(), order.begin(), order.end());
+        const double prepare_s = planner.Prepare(every);
+        std::vector<Outcome> out(n);
+        packing::ParallelFor(n, threads, [&](int k) { out[k] = RunPlanner(verified[k], tall, o, &planner); });
+        Row row;
+        for (const auto& outcome : out) row.Add(outcome);
+        std::printf("  HM all constraints, one planner with its products prepared in advance (%.2f s once): success "
+                    "%.1f%% (check failed %d), mean %.3f s, median %.3f s per order\n",
+                    prepare_s, row.SuccessPercent(), row.CheckFailed(), row.MeanTime(), row.MedianTime());
+      }
       std::printf("time per stage (share of planning time):\n");
       PrintStages("HM non-overlap", nonoverlap[Heuristic::kHm]);
       PrintStages("HM all constraints", all[Heuristic::kHm]);

@@ -115,7 +115,10 @@ pb_cc_test(
 pb_cc_test(
     name = "cell_extremes_test",
     srcs = ["cell_extremes_test.cc"],
-    deps = ["//geometry:cell_extremes"],
+    deps = [
+        "//geometry:cell_extremes",
+        "//geometry:primitives",
+    ],
 )
 
 pb_cc_test(

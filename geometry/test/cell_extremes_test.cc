@@ -1,12 +1,17 @@
 #include "geometry/cell_extremes.h"
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
+
+#include "geometry/primitives.h"
 
 namespace packbot::geometry {
 namespace {
@@ -131,7 +136,75 @@ TEST(CellExtremes, RejectsBadInput) {
                std::invalid_argument);
   EXPECT_THROW(RasterizeCellExtremes(v, {{0, 1, 2}}, CellGrid{-1, 1, 0.002}, t.data(), b.data()),
                std::invalid_argument);
-  EXPECT_THROW(RasterizeCellExtremes(v, {{0, 1, 2}}, g, nullptr, b.data()), std::invalid_argument);
+  EXPECT_THROW(RasterizeCellExtremes(v, {{0, 1, 2}}, g, nullptr, nullptr), std::invalid_argument);
+}
+
+TEST(CellExtremes, OneMapAloneIsTheSameMap) {
+  const std::vector<Eigen::Vector3d> v = {{0.001, 0.0005, 0.003}, {0.009, 0.002, 0.001}, {0.002, 0.0095, 0.006}};
+  const CellGrid g{5, 5, 0.002};
+  const Maps both = Rasterize(v, {{0, 1, 2}}, g);
+  std::vector<float> top(25, -kInf), bottom(25, kInf);
+  RasterizeCellExtremes(v, {{0, 1, 2}}, g, top.data(), nullptr);
+  RasterizeCellExtremes(v, {{0, 1, 2}}, g, nullptr, bottom.data());
+  EXPECT_EQ(top, both.top);
+  EXPECT_EQ(bottom, both.bottom);
+}
+
+// The top map from the faces that do not face down and the bottom map from those that do
+// not face up are the maps of all faces, on closed outward meshes: convex ones, a bowl (its
+// inner surface faces up over the cells its rim faces down) and a capsule, turned at random.
+TEST(CellExtremes, SplitByFacingKeepsTheMapsOfClosedMeshes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  const std::vector<TriangleMesh> meshes = {MakeBox({0.03, 0.02, 0.012}), MakeSphere(0.013, 16, 8),
+                                            MakeBowl(0.015, 0.002, 0.006, 24, 8),
+                                            MakeCapsule(0.006, 0.02, 12, 3)};
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    ASSERT_TRUE(IsClosedAndOutward(meshes[m].vertices_m, meshes[m].faces)) << m;
+    for (int trial = 0; trial < 6; ++trial) {
+      const Eigen::Matrix3d R = (Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
+      std::vector<Eigen::Vector3d> v;
+      for (const auto& p : meshes[m].vertices_m) v.push_back(R * p + Eigen::Vector3d(0.02, 0.02, 0.02));
+      const CellGrid g{20, 20, 0.002};
+      const Maps all = Rasterize(v, meshes[m].faces, g);
+      const FacesByFacing split = SplitFacesByFacing(v, meshes[m].faces);
+      EXPECT_LT(split.not_down.size(), meshes[m].faces.size());
+      EXPECT_LT(split.not_up.size(), meshes[m].faces.size());
+      std::vector<float> top(400, -kInf), bottom(400, kInf);
+      RasterizeCellExtremes(v, split.not_down, g, top.data(), nullptr);
+      RasterizeCellExtremes(v, split.not_up, g, nullptr, bottom.data());
+      for (int k = 0; k < 400; ++k) {
+        // The same extremes, found on a neighbouring face: equal up to a float step.
+        ASSERT_EQ(std::isfinite(top[k]), std::isfinite(all.top[k])) << "mesh " << m << " cell " << k;
+        ASSERT_EQ(std::isfinite(bottom[k]), std::isfinite(all.bottom[k])) << "mesh " << m << " cell " << k;
+        if (std::isfinite(top[k])) {
+          EXPECT_NEAR(top[k], all.top[k], 1e-7f) << "mesh " << m << " trial " << trial << " cell " << k;
+          EXPECT_NEAR(bottom[k], all.bottom[k], 1e-7f) << "mesh " << m << " trial " << trial << " cell " << k;
+        }
+      }
+    }
+  }
+}
+
+TEST(CellExtremes, ClosedAndOutwardTellsOpenAndInsideOutMeshes) {
+  TriangleMesh box = MakeBox({0.01, 0.02, 0.03});
+  EXPECT_TRUE(IsClosedAndOutward(box.vertices_m, box.faces));
+  TriangleMesh open = box;
+  open.faces.pop_back();
+  EXPECT_FALSE(IsClosedAndOutward(open.vertices_m, open.faces));
+  TriangleMesh inside_out = box;
+  for (auto& f : inside_out.faces) std::swap(f[1], f[2]);
+  EXPECT_FALSE(IsClosedAndOutward(inside_out.vertices_m, inside_out.faces));
+  TriangleMesh doubled = box;
+  doubled.faces.insert(doubled.faces.end(), box.faces.begin(), box.faces.end());
+  EXPECT_FALSE(IsClosedAndOutward(doubled.vertices_m, doubled.faces));
+  TriangleMesh bad = box;
+  bad.faces[0][0] = 99;
+  EXPECT_FALSE(IsClosedAndOutward(bad.vertices_m, bad.faces));
+  EXPECT_FALSE(IsClosedAndOutward({}, {}));
 }
 
 }  // namespace
