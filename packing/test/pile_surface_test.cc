@@ -96,6 +96,39 @@ TEST(PileSurface, PrecomputedUndersideAgreesWithRasterisingAtThePose) {
   EXPECT_THROW(surface.DropClearance_m(u, turned), std::invalid_argument);
 }
 
+// A closed mesh declared so (its faces split by facing, half the rasterisation) gives the
+// surface and undersides of the unchecked path, and an open mesh on the unchecked path keeps
+// every face (a lone floor-facing sheet still raises the surface).
+TEST(PileSurface, AClosedMeshDeclaredSoGivesTheSameSurface) {
+  const geometry::TriangleMesh bowl = geometry::MakeBowl(0.04, 0.004, 0.015, 24, 6);
+  Eigen::Isometry3d T = At(0.1, 0.1, 0.03);
+  T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  PileSurface checked(kBox, 0.0005), declared(kBox, 0.0005);
+  checked.Add(bowl, T);
+  declared.Add(bowl, T, MeshClosure::kClosedOutward);
+  for (int i = 0; i < checked.nx(); ++i) {
+    for (int j = 0; j < checked.ny(); ++j) {
+      ASSERT_NEAR(checked.At(i, j), declared.At(i, j), 1e-7) << i << "," << j;
+    }
+  }
+  const auto a = checked.UndersideOf(bowl, T.linear(), Eigen::Vector3d(-0.06, -0.06, 0));
+  const auto b = checked.UndersideOf(bowl, T.linear(), Eigen::Vector3d(-0.06, -0.06, 0), MeshClosure::kClosedOutward);
+  ASSERT_EQ(a.min_z.size(), b.min_z.size());
+  for (size_t k = 0; k < a.min_z.size(); ++k) {
+    ASSERT_EQ(std::isfinite(a.min_z[k]), std::isfinite(b.min_z[k])) << k;
+    if (std::isfinite(a.min_z[k])) {
+      ASSERT_NEAR(a.min_z[k], b.min_z[k], 1e-7) << k;
+    }
+  }
+  // An open sheet facing down (its normal -z): kept by the unchecked path.
+  geometry::TriangleMesh sheet;
+  sheet.vertices_m = {{0, 0, 0}, {0.02, 0, 0}, {0, 0.02, 0}};
+  sheet.faces = {{0, 2, 1}};
+  PileSurface surface(kBox, 0.0005);
+  surface.Add(sheet, At(0.1, 0.1, 0.05));
+  EXPECT_FLOAT_EQ(surface.At(201, 201), 0.05f);
+}
+
 TEST(PileSurface, CoarseMapsRaiseEveryCellTheyCover) {
   PileSurface surface(kBox, 0.0005);
   geometry::Heightmap coarse = geometry::MakeContainerHeightmap(0.3, 0.2, 0.002);

@@ -91,6 +91,42 @@ TEST(Planner, PacksBoxesWithAllConstraintsAndTheArm) {
   ExpectValid(r, items, o, planner);
 }
 
+// A planner kept across orders (its products prepared, the items' undersides on the fine
+// pile surface kept per orientation) plans exactly as a fresh one, order after order, and
+// for items loaded again (other meshes of the same products).
+TEST(Planner, APreparedPlannerPlansAsAFreshOne) {
+  auto order = [] {
+    return std::vector<PackItem>{MakePackItem("can", geometry::MakeCylinder(0.035, 0.10, 24), 0.3),
+                                 MakePackItem("box", geometry::MakeBox({0.10, 0.07, 0.05}), 0.3),
+                                 MakePackItem("ball", geometry::MakeSphere(0.03, 16, 8), 0.1),
+                                 MakePackItem("bowl", geometry::MakeBowl(0.05, 0.004, 0.02, 24, 6), 0.1)};
+  };
+  PlannerOptions o = Fast();
+  o.grasp_mode = GraspMode::kTopCentre;
+  const ContainerSpec box = Box("b", {0.25, 0.20, 0.20});
+  const std::vector<PackItem> first = order();
+  const PlannerResult fresh = Planner(box, o).Pack(first);
+  ASSERT_TRUE(fresh.success) << fresh.plan.unplaced[0].reason;
+  const Planner kept(box, o);
+  EXPECT_GT(kept.Prepare(first), 0.0);
+  EXPECT_EQ(kept.Prepare(first), 0.0);  // known products are skipped
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<PackItem> items = pass == 0 ? first : order();
+    const PlannerResult r = kept.Pack(items);
+    ASSERT_TRUE(r.success) << "pass " << pass;
+    EXPECT_EQ(r.times.orientations_s, 0.0) << "pass " << pass;
+    ASSERT_EQ(r.plan.placements.size(), fresh.plan.placements.size());
+    for (size_t k = 0; k < r.plan.placements.size(); ++k) {
+      EXPECT_EQ(r.plan.placements[k].item, fresh.plan.placements[k].item) << "pass " << pass;
+      EXPECT_TRUE(r.plan.placements[k].T_container_item.isApprox(fresh.plan.placements[k].T_container_item, 1e-12))
+          << "pass " << pass << " step " << k;
+    }
+  }
+  PackItem meshless = first[0];
+  meshless.mesh.reset();
+  EXPECT_THROW(kept.Prepare({meshless}), std::invalid_argument);
+}
+
 TEST(Planner, NonOverlapOnlyNeedsNoGrasps) {
   std::vector<PackItem> items = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1),
                                  MakePackItem("brick", geometry::MakeBox({0.12, 0.06, 0.05}), 0.2)};
@@ -225,6 +261,13 @@ TEST(Planner, FailedItemsFirstRestartFindsThePlateOnTheFloor) {
   EXPECT_EQ(r.restarts, 1);
   EXPECT_EQ(r.plan.stats.at("restarts"), 1.0);
   EXPECT_EQ(r.plan.placements[0].item, "plate");
+  // The stage times count both runs: the products were made in the first (the replan
+  // reuses them), and the stages cannot take longer than the whole.
+  EXPECT_GT(r.times.orientations_s, 0.0);
+  EXPECT_EQ(r.plan.stats.at("time_orientations_s"), r.times.orientations_s);
+  EXPECT_LE(r.times.orientations_s + r.times.candidates_s + r.times.scoring_s + r.times.stability_s +
+                r.times.refine_s,
+            r.planning_time_s);
   ExpectValid(r, items, o, planner);
   // Items that fail at the front too end the restarts: with the arm's base 5 m away nothing
   // is reachable (both fail, both go to the front, both fail again).
