@@ -94,8 +94,10 @@ void RasterizeCellExtremes(const std::vector<Eigen::Vector3d>& v,
     const int j0 = std::max(0, static_cast<int>(std::floor((y0 + kTouch_m) / r)));
     const int j1 = std::min(ny - 1, static_cast<int>(std::floor((y1 - kTouch_m) / r)));
     // A triangle within one cell (or thinner than the touch distance) needs no clipping.
-    if (i0 == i1 && j0 == j1 && x0 >= i0 * r && x1 <= (i0 + 1) * r && y0 >= j0 * r &&
-        y1 <= (j0 + 1) * r) {
+    // (Within the cell less the touch distance, as the clipped ones are: a face then counts
+    // for a cell exactly where it lies inside it, which SplitFacesByFacing relies on.)
+    if (i0 == i1 && j0 == j1 && x0 >= i0 * r + kTouch_m && x1 <= (i0 + 1) * r - kTouch_m &&
+        y0 >= j0 * r + kTouch_m && y1 <= (j0 + 1) * r - kTouch_m) {
       const float hi = Up(std::max({a.z(), b.z(), c.z()}));
       const float lo = Down(std::min({a.z(), b.z(), c.z()}));
       top(i0, j0) = std::max(top(i0, j0), hi);
@@ -185,11 +187,26 @@ bool IsClosedAndOutward(const std::vector<Eigen::Vector3d>& v, const std::vector
     volume6 += v[f[0]].dot(v[f[1]].cross(v[f[2]]));
   }
   if (!(volume6 > 0.0)) return false;
-  std::sort(edges.begin(), edges.end());
-  for (size_t k = 0; k < edges.size(); ++k) {
-    if (k + 1 < edges.size() && edges[k + 1] == edges[k]) return false;  // a directed edge twice
-    const std::pair<long long, long long> reverse(edges[k].second, edges[k].first);
-    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return false;
+  std::vector<std::pair<long long, long long>> sorted = edges;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 0; k < sorted.size(); ++k) {
+    if (k + 1 < sorted.size() && sorted[k + 1] == sorted[k]) return false;  // a directed edge twice
+    const std::pair<long long, long long> reverse(sorted[k].second, sorted[k].first);
+    if (!std::binary_search(sorted.begin(), sorted.end(), reverse)) return false;
+  }
+  // Every connected part encloses a positive volume: a separate inside-out part (its top
+  // faces facing down) would otherwise hide behind the others' volume.
+  std::vector<long long> parent(v.size());
+  for (size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<long long>(k);
+  auto root = [&](long long a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& [a, b] : edges) parent[root(a)] = root(b);
+  std::vector<double> part_volume6(v.size(), 0.0);
+  for (const Eigen::Vector3i& f : faces) part_volume6[root(f[0])] += v[f[0]].dot(v[f[1]].cross(v[f[2]]));
+  for (const Eigen::Vector3i& f : faces) {
+    if (!(part_volume6[root(f[0])] > 0.0)) return false;
   }
   return true;
 }

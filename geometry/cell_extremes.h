@@ -47,8 +47,9 @@ struct FacesByFacing {
 FacesByFacing SplitFacesByFacing(const std::vector<Eigen::Vector3d>& vertices,
                                  const std::vector<Eigen::Vector3i>& faces);
 
-/// True when every directed edge (a, b) of `faces` is matched by exactly one (b, a) and the
-/// enclosed signed volume is positive: a closed surface, consistently and outward oriented,
+/// True when every directed edge (a, b) of `faces` is matched by exactly one (b, a) and
+/// every connected part encloses a positive signed volume (a hollow shell's inner,
+/// inside-out part is refused too: conservative): closed surfaces, consistently and outward oriented,
 /// the condition under which FacesByFacing's split keeps the maps. Faces indexing no vertex
 /// give false. O(F log F).
 bool IsClosedAndOutward(const std::vector<Eigen::Vector3d>& vertices,

@@ -154,6 +154,7 @@ PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& me
   u.R_rotated_mesh = R;
   u.origin_rotated_m = origin;
   const double r = resolution_m_;
+  u.resolution_m = r;
   std::vector<Eigen::Vector3d> vertices;
   vertices.reserve(mesh.vertices_m.size());
   Eigen::AlignedBox3d box;
@@ -180,6 +181,11 @@ PileSurface::Underside PileSurface::UndersideOf(const geometry::TriangleMesh& me
 double PileSurface::DropClearance_m(const Underside& u, const Eigen::Isometry3d& T) const {
   if ((T.linear() - u.R_rotated_mesh).cwiseAbs().maxCoeff() > 1e-9) {
     throw std::invalid_argument("PileSurface::DropClearance_m: the pose's rotation is not the underside's");
+  }
+  if (u.resolution_m != resolution_m_) {
+    throw std::invalid_argument("PileSurface::DropClearance_m: the underside was made on cells of " +
+                                std::to_string(u.resolution_m) + " m, this surface's are " +
+                                std::to_string(resolution_m_) + " m");
   }
   PB_CHECK(u.mesh != nullptr);
   const double r = resolution_m_;

@@ -65,6 +65,7 @@ class PileSurface {
     Eigen::Vector3d origin_rotated_m = Eigen::Vector3d::Zero();
     int nx = 0;
     int ny = 0;
+    double resolution_m = 0.0;  // the surface's cells it was made on
     std::vector<float> min_z;  // i-major, +inf where the item has no surface
   };
 
@@ -76,7 +77,7 @@ class PileSurface {
                         MeshClosure closure = MeshClosure::kUnchecked) const;
 
   /// DropClearance_m of the underside's mesh at T_container_mesh, whose rotation must be the
-  /// underside's (std::invalid_argument otherwise): a lookup of the precomputed cells when
+  /// underside's and whose cells this surface's (std::invalid_argument otherwise): a lookup of the precomputed cells when
   /// T puts the grid origin on a cell corner here (within 1e-6 cells), else the mesh is
   /// rasterised at T as DropClearance_m(mesh, T) does.
   double DropClearance_m(const Underside& underside, const Eigen::Isometry3d& T_container_mesh) const;

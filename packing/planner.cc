@@ -506,7 +506,8 @@ struct Planner::Impl {
     }
     if (options.constraints == ConstraintLevel::kAll) pile->stability.Add(item, T);
     if (pile->surface) {
-      pile->surface->Add(*item.mesh, T, product.closure);
+      // The product's closure holds for the mesh it was checked on.
+      pile->surface->Add(*item.mesh, T, item.mesh == product.mesh ? product.closure : MeshClosure::kUnchecked);
       if (options.settle_on_contacts) pile->distance.Add(item.mesh, T);
     }
     pile->placed.push_back(&item);
@@ -604,7 +605,8 @@ struct Planner::Impl {
     }
     auto underside = std::make_shared<const PileSurface::Underside>(
         pile.surface->UndersideOf(keep ? *product.mesh : *item.mesh, orientation.maps.R_oriented_mesh,
-                                  orientation.maps.bbox_min_m, product.closure));
+                                  orientation.maps.bbox_min_m,
+                                  keep || item.mesh == product.mesh ? product.closure : MeshClosure::kUnchecked));
     if (keep) {
       std::lock_guard<std::mutex> lock(product.underside_mutex);
       auto& kept = product.undersides[product_orientation];
@@ -740,7 +742,7 @@ struct Planner::Impl {
     // The item's underside on the fine pile surface, per orientation, made when first needed
     // (and kept in the product for the product's own orientations).
     std::vector<std::shared_ptr<const PileSurface::Underside>> undersides(orientations.size());
-    const bool product_orientations = &orientations == &product.orientations;
+    const bool product_orientations = !fallback_set;  // else one of the fallback's sets
     // Candidate k at T (its checked pose: on its grid cell, perhaps lowered by Check).
     auto commit = [&](int k, const Eigen::Isometry3d& T, const std::optional<Eigen::Isometry3d>& grasp,
                       const PlacementVerdict* verdict) {

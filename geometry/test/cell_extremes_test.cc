@@ -201,6 +201,17 @@ TEST(CellExtremes, ClosedAndOutwardTellsOpenAndInsideOutMeshes) {
   TriangleMesh doubled = box;
   doubled.faces.insert(doubled.faces.end(), box.faces.begin(), box.faces.end());
   EXPECT_FALSE(IsClosedAndOutward(doubled.vertices_m, doubled.faces));
+  // A closed outward box with a separate inside-out one: the total volume is positive.
+  TriangleMesh with_inverted = box;
+  const TriangleMesh small = MakeBox({0.002, 0.002, 0.002});
+  const int base = static_cast<int>(with_inverted.vertices_m.size());
+  for (const auto& p : small.vertices_m) with_inverted.vertices_m.push_back(p + Eigen::Vector3d(0.05, 0, 0));
+  for (const auto& f : small.faces) with_inverted.faces.push_back(Eigen::Vector3i(f[0], f[2], f[1]) + Eigen::Vector3i::Constant(base));
+  EXPECT_FALSE(IsClosedAndOutward(with_inverted.vertices_m, with_inverted.faces));
+  TriangleMesh two = box;
+  for (const auto& p : small.vertices_m) two.vertices_m.push_back(p + Eigen::Vector3d(0.05, 0, 0));
+  for (const auto& f : small.faces) two.faces.push_back(f + Eigen::Vector3i::Constant(base));
+  EXPECT_TRUE(IsClosedAndOutward(two.vertices_m, two.faces));
   TriangleMesh bad = box;
   bad.faces[0][0] = 99;
   EXPECT_FALSE(IsClosedAndOutward(bad.vertices_m, bad.faces));

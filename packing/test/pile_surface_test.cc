@@ -103,15 +103,23 @@ TEST(PileSurface, AClosedMeshDeclaredSoGivesTheSameSurface) {
   const geometry::TriangleMesh bowl = geometry::MakeBowl(0.04, 0.004, 0.015, 24, 6);
   Eigen::Isometry3d T = At(0.1, 0.1, 0.03);
   T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  // The reference: the same triangles with unshared vertices, which IsClosedAndOutward
+  // refuses, so every face is rasterised.
+  geometry::TriangleMesh unwelded;
+  for (const auto& f : bowl.faces) {
+    const int base = static_cast<int>(unwelded.vertices_m.size());
+    for (int k = 0; k < 3; ++k) unwelded.vertices_m.push_back(bowl.vertices_m[f[k]]);
+    unwelded.faces.emplace_back(base, base + 1, base + 2);
+  }
   PileSurface checked(kBox, 0.0005), declared(kBox, 0.0005);
-  checked.Add(bowl, T);
+  checked.Add(unwelded, T);
   declared.Add(bowl, T, MeshClosure::kClosedOutward);
   for (int i = 0; i < checked.nx(); ++i) {
     for (int j = 0; j < checked.ny(); ++j) {
       ASSERT_NEAR(checked.At(i, j), declared.At(i, j), 1e-7) << i << "," << j;
     }
   }
-  const auto a = checked.UndersideOf(bowl, T.linear(), Eigen::Vector3d(-0.06, -0.06, 0));
+  const auto a = checked.UndersideOf(unwelded, T.linear(), Eigen::Vector3d(-0.06, -0.06, 0));
   const auto b = checked.UndersideOf(bowl, T.linear(), Eigen::Vector3d(-0.06, -0.06, 0), MeshClosure::kClosedOutward);
   ASSERT_EQ(a.min_z.size(), b.min_z.size());
   for (size_t k = 0; k < a.min_z.size(); ++k) {
@@ -120,6 +128,9 @@ TEST(PileSurface, AClosedMeshDeclaredSoGivesTheSameSurface) {
       ASSERT_NEAR(a.min_z[k], b.min_z[k], 1e-7) << k;
     }
   }
+  // An underside is looked up only on the cells it was made on.
+  const PileSurface finer(kBox, 0.00025);
+  EXPECT_THROW(finer.DropClearance_m(b, T), std::invalid_argument);
   // An open sheet facing down (its normal -z): kept by the unchecked path.
   geometry::TriangleMesh sheet;
   sheet.vertices_m = {{0, 0, 0}, {0.02, 0, 0}, {0, 0.02, 0}};
