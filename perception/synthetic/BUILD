@@ -20,7 +20,10 @@ pb_cc_library(
         "surface_texture.h",
     ],
     visibility = RENDER_USERS,
-    deps = ["//third_party/eigen"],
+    deps = [
+        "//geometry:image_io",
+        "//third_party/eigen",
+    ],
 )
 
 # Depth frames (RenderDepth) and RGB-D frames with labels (RenderRgbd), one ray casting.

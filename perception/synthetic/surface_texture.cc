@@ -127,6 +127,7 @@ std::string_view TexturePatternName(TexturePattern pattern) {
     case TexturePattern::kLabel: return "label";
     case TexturePattern::kMottled: return "mottled";
     case TexturePattern::kSkin: return "skin";
+    case TexturePattern::kDecal: return "decal";
   }
   return "unknown";
 }
@@ -137,7 +138,35 @@ void ValidateTexture(const SurfaceTexture& texture) {
   if (!(std::isfinite(texture.feature_size_m) && texture.feature_size_m > 0.0)) {
     throw std::invalid_argument("SurfaceTexture: feature_size_m must be finite and > 0");
   }
+  if (texture.pattern == TexturePattern::kDecal) {
+    const geometry::Image8* image = texture.decal.get();
+    if (image == nullptr || image->width <= 0 || image->height <= 0) {
+      throw std::invalid_argument("SurfaceTexture: a decal texture needs a non-empty decal image");
+    }
+    if ((image->channels != 1 && image->channels != 3) ||
+        image->pixels.size() != static_cast<size_t>(image->width) * image->height * image->channels) {
+      throw std::invalid_argument("SurfaceTexture: the decal image must have 1 or 3 channels and width x height x "
+                                  "channels pixels");
+    }
+    if (!(std::isfinite(texture.decal_pixel_m) && texture.decal_pixel_m > 0.0) || !texture.decal_origin_m.allFinite()) {
+      throw std::invalid_argument("SurfaceTexture: decal_pixel_m must be finite and > 0 and decal_origin_m finite");
+    }
+  }
 }
+
+namespace {
+
+Eigen::Vector3d DecalColour(const SurfaceTexture& texture, const Eigen::Vector3d& p) {
+  const geometry::Image8& image = *texture.decal;
+  const double c = std::floor((p.x() - texture.decal_origin_m.x()) / texture.decal_pixel_m);
+  const double r = image.height - 1 - std::floor((p.y() - texture.decal_origin_m.y()) / texture.decal_pixel_m);
+  if (!(c >= 0 && r >= 0 && c < image.width && r < image.height)) return texture.base_rgb;
+  const std::uint8_t* px = image.at(static_cast<int>(c), static_cast<int>(r));
+  if (image.channels == 1) return Eigen::Vector3d::Constant(px[0] / 255.0);
+  return Eigen::Vector3d(px[0], px[1], px[2]) / 255.0;
+}
+
+}  // namespace
 
 Eigen::Vector3d TextureColour(const SurfaceTexture& texture, const Eigen::Vector3d& p_mesh_m) {
   switch (texture.pattern) {
@@ -145,6 +174,7 @@ Eigen::Vector3d TextureColour(const SurfaceTexture& texture, const Eigen::Vector
     case TexturePattern::kLabel: return Clamp01(LabelColour(texture, p_mesh_m));
     case TexturePattern::kMottled: return Clamp01(MottledColour(texture, p_mesh_m));
     case TexturePattern::kSkin: return Clamp01(SkinColour(texture, p_mesh_m));
+    case TexturePattern::kDecal: return texture.decal ? DecalColour(texture, p_mesh_m) : texture.base_rgb;
   }
   return texture.base_rgb;
 }

@@ -7,19 +7,24 @@
 //             (corners and edges that SIFT-like detectors find), cell size feature_size_m;
 //   kMottled  fruit and wood: smooth noise between two colours plus fine speckles, few
 //             distinctive features (as real fruit has);
-//   kSkin     skin: low-contrast smooth noise around the base colour.
+//   kSkin     skin: low-contrast smooth noise around the base colour;
+//   kDecal    an image printed on the mesh's faces seen along its z axis (a sticker, a
+//             fiducial tag): base colour outside the image.
 // Colours are RGB in [0, 1]. Deterministic: the same texture gives the same colour at the
 // same point on every machine.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string_view>
+
+#include "geometry/image_io.h"
 
 namespace packbot::perception {
 
-enum class TexturePattern { kSolid, kLabel, kMottled, kSkin };
+enum class TexturePattern { kSolid, kLabel, kMottled, kSkin, kDecal };
 
-/// "solid", "label", "mottled", "skin".
+/// "solid", "label", "mottled", "skin", "decal".
 std::string_view TexturePatternName(TexturePattern pattern);
 
 struct SurfaceTexture {
@@ -30,10 +35,18 @@ struct SurfaceTexture {
   double feature_size_m = 0.01;
   /// Picks the pattern's random colours and layout.
   std::uint64_t seed = 0;
+  /// kDecal: the image (1 or 3 channels, row 0 at the top), printed on the mesh's faces that
+  /// look up (+z) and read from above with columns along +x and rows down -y: its
+  /// bottom-left corner at decal_origin_m (mesh frame x, y), each pixel decal_pixel_m square;
+  /// whatever z (the sides of a plate get the colours of the image's footprint).
+  std::shared_ptr<const geometry::Image8> decal;
+  Eigen::Vector2d decal_origin_m = Eigen::Vector2d::Zero();
+  double decal_pixel_m = 0.001;
 };
 
-/// Throws std::invalid_argument naming the field for colours outside [0, 1] or a
-/// non-positive or non-finite feature size.
+/// Throws std::invalid_argument naming the field for colours outside [0, 1], a
+/// non-positive or non-finite feature size, or a kDecal texture without an image (1 or 3
+/// channels, pixels matching its size) or with a bad pixel size or origin.
 void ValidateTexture(const SurfaceTexture& texture);
 
 /// The unshaded colour (albedo) of the surface at `p_mesh_m` (mesh frame).

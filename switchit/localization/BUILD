@@ -1,0 +1,21 @@
+# SwitchIt's panel localisation (Sec. 6.4.3): the panel's tag, then ICP of its reference
+# capture onto the live one.
+load("//tools/skylark:cc.bzl", "pb_cc_library")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_library(
+    name = "tag_detector",
+    srcs = ["tag_detector.cc"],
+    hdrs = ["tag_detector.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//geometry:image_io",
+        "//perception/camera:pinhole_camera",
+        "//third_party/apriltag",
+        "//third_party/eigen",
+    ],
+)

@@ -1,0 +1,13 @@
+load("//tools/skylark:cc.bzl", "pb_cc_test")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_test(
+    name = "tag_detector_test",
+    srcs = ["tag_detector_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//perception/synthetic:depth_renderer",
+        "//switchit/localization:tag_detector",
+    ],
+)
