@@ -11,12 +11,15 @@ RECONSTRUCTION_USERS = [
     "//tools:__subpackages__",
 ]
 
+# The clouds and ICP that SwitchIt's panel localisation refines a tag pose with.
+REGISTRATION_USERS = RECONSTRUCTION_USERS + ["//switchit/localization:__pkg__"]
+
 pb_cc_library(
     name = "surface_cloud",
     srcs = ["surface_cloud.cc"],
     hdrs = ["surface_cloud.h"],
     copts = ["-O2"],
-    visibility = RECONSTRUCTION_USERS,
+    visibility = REGISTRATION_USERS,
     deps = [
         "//geometry:image_io",
         "//perception/camera:depth_image",
@@ -29,7 +32,7 @@ pb_cc_library(
     name = "rigid_registration",
     srcs = ["rigid_registration.cc"],
     hdrs = ["rigid_registration.h"],
-    visibility = RECONSTRUCTION_USERS,
+    visibility = REGISTRATION_USERS,
     deps = ["//third_party/eigen"],
 )
 
@@ -61,7 +64,7 @@ pb_cc_library(
     # Optimised in every build: PCL's templates are compiled here and tests run them.
     # GCC 12 at -O2 reports a false out-of-bounds SSE load inside PCL's Eigen code.
     copts = ["-O2", "-Wno-array-bounds"],
-    visibility = RECONSTRUCTION_USERS,
+    visibility = REGISTRATION_USERS,
     deps = [
         ":rigid_registration",
         ":surface_cloud",

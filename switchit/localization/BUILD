@@ -19,3 +19,23 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_library(
+    name = "panel_localizer",
+    srcs = ["panel_localizer.cc"],
+    hdrs = ["panel_localizer.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":tag_detector",
+        "//geometry:image_io",
+        "//perception/camera:depth_image",
+        "//perception/camera:pinhole_camera",
+        "//reconstruction:icp_registration",
+        "//reconstruction:rigid_registration",
+        "//reconstruction:surface_cloud",
+        "//third_party/eigen",
+    ],
+)

@@ -11,3 +11,13 @@ pb_cc_test(
         "//switchit/localization:tag_detector",
     ],
 )
+
+pb_cc_test(
+    name = "panel_localizer_test",
+    srcs = ["panel_localizer_test.cc"],
+    deps = [
+        "//geometry:primitives",
+        "//perception/synthetic:depth_renderer",
+        "//switchit/localization:panel_localizer",
+    ],
+)
