@@ -41,6 +41,17 @@ pb_cc_library(
 )
 
 pb_cc_binary(
+    name = "bench_switchit",
+    srcs = ["bench_switchit.cc"],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        "//reconstruction:icp_registration",
+        "//switchit/benchmark:localization_study",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
     name = "bench_scanning",
     srcs = ["bench_scanning.cc"],
     data = [

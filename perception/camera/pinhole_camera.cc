@@ -1,5 +1,6 @@
 #include "perception/camera/pinhole_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -66,6 +67,26 @@ PinholeIntrinsics Sr300LikeIntrinsics(int width_px) {
   k.cx_px = 0.5 * (k.width_px - 1);
   k.cy_px = 0.5 * (k.height_px - 1);
   return k;
+}
+
+Eigen::Isometry3d CameraLookingAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                  const Eigen::Vector3d& up) {
+  if (!eye.allFinite() || !target.allFinite() || !up.allFinite()) {
+    throw std::invalid_argument("CameraLookingAt: the eye, target and up must be finite");
+  }
+  const Eigen::Vector3d forward = target - eye;
+  if (forward.norm() < 1e-9) throw std::invalid_argument("CameraLookingAt: the eye is at the target");
+  const Eigen::Vector3d z = forward.normalized();
+  const Eigen::Vector3d right = z.cross(up);
+  if (right.norm() < 1e-6 * std::max(1.0, up.norm())) {
+    throw std::invalid_argument("CameraLookingAt: the view runs along the up direction; give another up");
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = right.normalized();
+  T.linear().col(1) = z.cross(T.linear().col(0));
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
 }
 
 }  // namespace packbot::perception

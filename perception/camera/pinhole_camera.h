@@ -5,6 +5,7 @@
 // coordinates (u, v), as in OpenCV. Lens distortion is not modelled (rectified images).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 
 namespace packbot::perception {
@@ -44,5 +45,12 @@ std::optional<Eigen::Vector2d> Project(const PinholeIntrinsics& intrinsics,
 /// The viewing ray through pixel coordinates (u, v), scaled so that its z is 1: a point at
 /// depth d (metres along the optical axis) is d times it.
 Eigen::Vector3d PixelRay(const PinholeIntrinsics& intrinsics, double u_px, double v_px);
+
+/// T_world_camera of a camera at `eye_world` looking at `target_world`, the image's rows
+/// running down against `up_world` (camera x right, y down, z forward). Throws
+/// std::invalid_argument when eye and target coincide, a point is not finite, or the view is
+/// along `up_world`.
+Eigen::Isometry3d CameraLookingAt(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& target_world,
+                                  const Eigen::Vector3d& up_world = Eigen::Vector3d::UnitZ());
 
 }  // namespace packbot::perception

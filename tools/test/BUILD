@@ -148,6 +148,14 @@ sh_test(
 )
 
 sh_test(
+    name = "bench_switchit_cli_test",
+    size = "medium",
+    srcs = ["bench_switchit_cli_test.sh"],
+    args = ["$(location //tools:bench_switchit)"],
+    data = ["//tools:bench_switchit"],
+)
+
+sh_test(
     name = "scan_cli_test",
     size = "large",
     srcs = ["scan_cli_test.sh"],

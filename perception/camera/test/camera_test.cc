@@ -177,3 +177,25 @@ TEST(PinholeCamera, Sr300LikeIntrinsics) {
 
 }  // namespace
 }  // namespace packbot::perception
+
+namespace packbot::perception {
+namespace {
+
+TEST(CameraLookingAt, LooksAtTheTargetWithRowsDownTheWorld) {
+  const Eigen::Isometry3d T = CameraLookingAt({1.0, 0.0, 0.5}, {0.0, 0.0, 0.5});
+  EXPECT_TRUE(T.linear().isUnitary(1e-12));
+  EXPECT_GT(T.linear().determinant(), 0.0);
+  EXPECT_TRUE((T.linear().col(2) - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12);  // forward
+  EXPECT_TRUE((T.linear().col(1) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-12);  // rows down
+  // The target projects to the image centre.
+  const Eigen::Vector3d target_camera = T.inverse() * Eigen::Vector3d(0.0, 0.0, 0.5);
+  EXPECT_NEAR(target_camera.x(), 0.0, 1e-12);
+  EXPECT_NEAR(target_camera.y(), 0.0, 1e-12);
+  EXPECT_NEAR(target_camera.z(), 1.0, 1e-12);
+  EXPECT_THROW(CameraLookingAt({0, 0, 1}, {0, 0, 0}), std::invalid_argument);  // along up
+  EXPECT_NO_THROW(CameraLookingAt({0, 0, 1}, {0, 0, 0}, Eigen::Vector3d::UnitY()));
+  EXPECT_THROW(CameraLookingAt({0, 0, 1}, {0, 0, 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace packbot::perception

@@ -1,0 +1,20 @@
+# SwitchIt's benchmark protocols (Sec. 6.5), as libraries the bench binary calls.
+load("//tools/skylark:cc.bzl", "pb_cc_library")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_library(
+    name = "localization_study",
+    srcs = ["localization_study.cc"],
+    hdrs = ["localization_study.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//perception/camera:pinhole_camera",
+        "//switchit/localization:panel_localizer",
+        "//switchit/sim:rendered_panel",
+        "//third_party/eigen",
+    ],
+)

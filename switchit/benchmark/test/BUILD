@@ -1,0 +1,9 @@
+load("//tools/skylark:cc.bzl", "pb_cc_test")
+
+package(default_visibility = ["//visibility:private"])
+
+pb_cc_test(
+    name = "localization_study_test",
+    srcs = ["localization_study_test.cc"],
+    deps = ["//switchit/benchmark:localization_study"],
+)

@@ -1,0 +1,87 @@
+// bench_switchit: SwitchIt's benchmarks (dissertation Sec. 6.5) on simulated panels. This
+// first part is the localisation study (the seed's four figures: static and moved panel,
+// tag only and tag + ICP).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "reconstruction/icp_registration.h"
+#include "switchit/benchmark/localization_study.h"
+
+namespace {
+
+using namespace packbot;
+using namespace packbot::switchit;
+
+constexpr char kDescription[] = R"(bench_switchit [options]
+
+Panel localisation (Sec. 6.4.3 / 6.5): a rendered panel (a plate with an AprilTag tag36h11
+and three buttons standing off it) seen by an SR300-like RGB-D camera with depth noise,
+surface dropout and colour noise. A reference capture defines the panel frame; every trial
+renders a new capture (static: the panel where the reference saw it; moved: shifted by up to
+--max-shift-m in its plane and turned by up to --max-yaw-rad about its normal), localises the
+panel from its tag alone and with ICP of the reference cloud onto the live one, and scores the
+largest distance, over the buttons' press points, between where the estimate and the truth
+put them. Every trial counts: a capture without the tag is a failure with its cause; a
+refused refinement is scored with the tag's pose. The seed's figures (max error; real panels,
+its QR code) are printed beside.
+
+Exit status: 0 ok (whatever the figures), 1 the bench could not run, 2 bad arguments.)";
+
+void Print(PanelMotion motion, const LocalizationSummary& s, double seed_tag_max_mm, double seed_icp_max_mm,
+           bool verbose) {
+  std::printf("%-7s trials %3d  tag found %3d  refined %3d  | tag only: mean %5.2f max %5.2f mm [seed max %.2f] "
+              "| tag + ICP: mean %5.2f max %5.2f mm [seed max %.2f]\n",
+              PanelMotionName(motion), s.trials, s.found, s.refined, s.tag_only_mean_m * 1e3, s.tag_only_max_m * 1e3,
+              seed_tag_max_mm, s.mean_m * 1e3, s.max_m * 1e3, seed_icp_max_mm);
+  for (size_t k = 0; k < s.per_trial.size(); ++k) {
+    const auto& t = s.per_trial[k];
+    if (!t.failure.empty() && (verbose || !t.found)) {
+      std::printf("  %s trial %zu: %s\n", PanelMotionName(motion), k, t.failure.c_str());
+    }
+  }
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{kDescription, "bench_switchit"};
+  LocalizationStudyOptions o;
+  bool verbose = false;
+  app.add_option("--trials", o.trials, "trials per condition")->capture_default_str();
+  app.add_option("--seed", o.seed, "seed of the noise and the moves")->capture_default_str();
+  app.add_option("--width", o.width_px, "image width (px; height 3/4 of it)")->capture_default_str();
+  app.add_option("--distance-m", o.camera_distance_m, "camera to panel centre (m)")->capture_default_str();
+  app.add_option("--elevation-rad", o.camera_elevation_rad, "camera above the panel's normal (rad)")
+      ->capture_default_str();
+  app.add_option("--max-shift-m", o.max_shift_m, "moved: largest shift in the panel's plane (m)")->capture_default_str();
+  app.add_option("--max-yaw-rad", o.max_yaw_rad, "moved: largest turn about the panel's normal (rad)")
+      ->capture_default_str();
+  app.add_flag("--verbose", verbose, "print every refused refinement");
+  try {
+    app.parse(argc, argv);
+    ValidateLocalizationStudyOptions(o);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "bench_switchit: " << e.what() << "\n";
+    return 2;
+  }
+  reconstruction::SilencePclMessages();
+  std::printf("bench_switchit: localisation, %d trials per condition, seed %llu, %d px wide, camera %.2f m away, "
+              "%.2f rad above the normal; moved: up to %.0f mm and %.2f rad\n",
+              o.trials, static_cast<unsigned long long>(o.seed), o.width_px, o.camera_distance_m,
+              o.camera_elevation_rad, o.max_shift_m * 1e3, o.max_yaw_rad);
+  try {
+    Print(PanelMotion::kStatic, RunLocalizationStudy(PanelMotion::kStatic, o), 2.56, 0.5, verbose);
+    Print(PanelMotion::kMoved, RunLocalizationStudy(PanelMotion::kMoved, o), 2.76, 1.3, verbose);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_switchit: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }
