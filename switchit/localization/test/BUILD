@@ -16,8 +16,8 @@ pb_cc_test(
     name = "panel_localizer_test",
     srcs = ["panel_localizer_test.cc"],
     deps = [
-        "//geometry:primitives",
-        "//perception/synthetic:depth_renderer",
+        "//perception/camera:pinhole_camera",
         "//switchit/localization:panel_localizer",
+        "//switchit/sim:rendered_panel",
     ],
 )

@@ -7,24 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry/primitives.h"
-#include "perception/synthetic/rgbd_renderer.h"
+#include "perception/camera/pinhole_camera.h"
+#include "switchit/sim/rendered_panel.h"
 
 namespace packbot::switchit {
 namespace {
-
-Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
 
 Eigen::Isometry3d Pose(double yaw_rad, const Eigen::Vector3d& t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -33,43 +20,13 @@ Eigen::Isometry3d Pose(double yaw_rad, const Eigen::Vector3d& t) {
   return T;
 }
 
-// A panel lying face up: a 24 x 18 cm plate with tag 5 (4 cm) left of centre, a push
-// button, a rocker and a slider knob standing off it.
-struct PanelScene {
-  geometry::TriangleMesh plate = geometry::MakeBox({0.24, 0.18, 0.01});
-  geometry::TriangleMesh push = geometry::MakeCylinder(0.012, 0.012, 24);
-  geometry::TriangleMesh rocker = geometry::MakeBox({0.03, 0.05, 0.015});
-  geometry::TriangleMesh knob = geometry::MakeBox({0.015, 0.02, 0.02});
-  perception::SurfaceTexture plate_texture, dark, light;
-
-  PanelScene() {
-    plate_texture.pattern = perception::TexturePattern::kDecal;
-    plate_texture.base_rgb = Eigen::Vector3d(0.8, 0.8, 0.75);
-    plate_texture.decal = std::make_shared<const geometry::Image8>(Tag36h11Image(5));
-    plate_texture.decal_pixel_m = 0.04 / kTag36h11SquareBits;
-    plate_texture.decal_origin_m = Eigen::Vector2d(-0.085, 0.01);
-    dark.base_rgb = Eigen::Vector3d(0.15, 0.15, 0.2);
-    light.base_rgb = Eigen::Vector3d(0.9, 0.3, 0.2);
-  }
-
-  perception::RgbdFrame Render(const Eigen::Isometry3d& T_world_panel, const Eigen::Isometry3d& T_world_camera,
-                               const perception::PinholeIntrinsics& K) const {
-    auto at = [&](double x, double y, double z) { return T_world_panel * Pose(0.0, {x, y, z}); };
-    return perception::RenderRgbd({{{&plate, T_world_panel}, plate_texture, 1},
-                                   {{&push, at(0.04, 0.04, 0.011)}, light, 2},
-                                   {{&rocker, at(0.07, -0.04, 0.0125)}, dark, 3},
-                                   {{&knob, at(-0.05, -0.05, 0.015)}, dark, 4}},
-                                  K, T_world_camera);
-  }
-};
-
 TEST(PanelLocalizer, IcpRefinesTheTagsPoseOfAMovedPanel) {
-  const PanelScene scene;
+  const RenderedPanel scene;
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics();
   const TagDetector detector;
   // The reference: face on from 40 cm.
   const Eigen::Isometry3d T_world_panel_ref = Pose(0.0, {0.0, 0.0, 0.0});
-  const Eigen::Isometry3d T_world_camera_ref = LookAt({0.0, -0.01, 0.40}, {0.0, 0.0, 0.0});
+  const Eigen::Isometry3d T_world_camera_ref = perception::CameraLookingAt({0.0, -0.01, 0.40}, {0.0, 0.0, 0.0});
   const auto ref = scene.Render(T_world_panel_ref, T_world_camera_ref, K);
   const PanelReference reference = MakePanelReference(ref.colour, ref.depth, K, 5, 0.04, detector);
   EXPECT_GT(reference.cloud_panel.size(), 2000u);
@@ -82,7 +39,7 @@ TEST(PanelLocalizer, IcpRefinesTheTagsPoseOfAMovedPanel) {
   const std::vector<Eigen::Vector3d> eyes = {{0.12, -0.18, 0.38}, {-0.15, -0.1, 0.42}};
   double tag_sum = 0, icp_sum = 0;
   for (size_t k = 0; k < moves.size(); ++k) {
-    const Eigen::Isometry3d T_world_camera = LookAt(eyes[k], moves[k].translation());
+    const Eigen::Isometry3d T_world_camera = perception::CameraLookingAt(eyes[k], moves[k].translation());
     const auto live = scene.Render(moves[k], T_world_camera, K);
     const PanelLocalization loc = LocalizePanel(reference, live.colour, live.depth, K, detector);
     ASSERT_TRUE(loc.found) << loc.failure;
@@ -102,10 +59,10 @@ TEST(PanelLocalizer, IcpRefinesTheTagsPoseOfAMovedPanel) {
 }
 
 TEST(PanelLocalizer, WithoutTheTagThereIsNoPose) {
-  const PanelScene scene;
+  const RenderedPanel scene;
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics(320);
   const TagDetector detector;
-  const auto ref = scene.Render(Pose(0, {0, 0, 0}), LookAt({0.0, -0.01, 0.40}, {0, 0, 0}), K);
+  const auto ref = scene.Render(Pose(0, {0, 0, 0}), perception::CameraLookingAt({0.0, -0.01, 0.40}, {0, 0, 0}), K);
   const PanelReference reference = MakePanelReference(ref.colour, ref.depth, K, 5, 0.04, detector);
   PanelReference other = reference;
   other.tag_id = 9;

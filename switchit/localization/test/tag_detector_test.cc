@@ -12,22 +12,6 @@
 namespace packbot::switchit {
 namespace {
 
-// The camera at `eye` looking at `target` (world frame), image rows down the world's -z
-// where it can (camera y down, z forward).
-Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 // A 20 x 15 x 1 cm panel with tag `id` (black square `size_m`) printed on its top face,
 // centred at (0.03, 0.02) of the panel; the tag's true pose in the panel frame.
 struct TaggedPanel {
@@ -56,7 +40,9 @@ TEST(TagDetector, FindsTheTagsPoseOnARenderedPanel) {
   T_world_panel.translation() = Eigen::Vector3d(0.1, -0.05, 0.7);
   const std::vector<Eigen::Vector3d> eyes = {{0.1, -0.05, 1.05}, {0.25, -0.2, 1.0}, {-0.1, 0.05, 1.1}};
   for (const auto& eye : eyes) {
-    const Eigen::Isometry3d T_world_camera = LookAt(eye, T_world_panel.translation());
+    // Up along y: the first eye looks straight down.
+    const Eigen::Isometry3d T_world_camera =
+        perception::CameraLookingAt(eye, T_world_panel.translation(), Eigen::Vector3d::UnitY());
     const auto frame = perception::RenderRgbd({{{&panel.mesh, T_world_panel}, panel.texture, 1}}, K, T_world_camera);
     const auto found = detector.Detect(frame.colour, K, 0.04);
     ASSERT_EQ(found.size(), 1u) << "eye " << eye.transpose();
@@ -86,7 +72,7 @@ TEST(TagDetector, AnUntaggedPanelHasNoTags) {
   Eigen::Isometry3d T_world_panel = Eigen::Isometry3d::Identity();
   T_world_panel.translation() = Eigen::Vector3d(0, 0, 0.5);
   const auto frame = perception::RenderRgbd({{{&panel.mesh, T_world_panel}, plain, 1}}, K,
-                                            LookAt({0.0, 0.01, 0.9}, T_world_panel.translation()));
+                                            perception::CameraLookingAt({0.0, 0.01, 0.9}, T_world_panel.translation()));
   EXPECT_TRUE(TagDetector().Detect(frame.colour, K, 0.04).empty());
 }
 
