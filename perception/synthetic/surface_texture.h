@@ -35,10 +35,10 @@ struct SurfaceTexture {
   double feature_size_m = 0.01;
   /// Picks the pattern's random colours and layout.
   std::uint64_t seed = 0;
-  /// kDecal: the image (1 or 3 channels, row 0 at the top), printed on the mesh's faces that
-  /// look up (+z) and read from above with columns along +x and rows down -y: its
-  /// bottom-left corner at decal_origin_m (mesh frame x, y), each pixel decal_pixel_m square;
-  /// whatever z (the sides of a plate get the colours of the image's footprint).
+  /// kDecal: the image (1 or 3 channels, row 0 at the top) projected along z onto every
+  /// face over its footprint, so that it reads from above (+z) with columns along +x and
+  /// rows down -y: its bottom-left corner at decal_origin_m (mesh frame x, y), each pixel
+  /// decal_pixel_m square (a face under it and the sides of a plate get its colours too).
   std::shared_ptr<const geometry::Image8> decal;
   Eigen::Vector2d decal_origin_m = Eigen::Vector2d::Zero();
   double decal_pixel_m = 0.001;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -61,11 +62,11 @@ LocalizationSummary RunLocalizationStudy(PanelMotion motion, const LocalizationS
   ValidateLocalizationStudyOptions(o);
   const RenderedPanel panel(o.panel);
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics(o.width_px);
-  const TagDetector detector;
+  TagDetector detector;
   // The panel on a wall (its normal along -y of the world), the camera in front of it,
   // raised by the elevation.
   Eigen::Isometry3d T_world_reference = Eigen::Isometry3d::Identity();
-  T_world_reference.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T_world_reference.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   T_world_reference.translation() = Eigen::Vector3d(0.0, 0.6, 0.5);
   const Eigen::Vector3d normal = T_world_reference.linear().col(2);
   const Eigen::Vector3d eye = T_world_reference.translation() +
@@ -76,11 +77,7 @@ LocalizationSummary RunLocalizationStudy(PanelMotion motion, const LocalizationS
   const PanelReference reference =
       MakePanelReference(ref.colour, ref.depth, K, o.panel.tag_id, o.panel.tag_size_m, detector, o.localizer.cloud);
   // The panel frame is the reference tag's frame as detected, fixed to the panel's body.
-  const auto ref_tags = detector.Detect(ref.colour, K, o.panel.tag_size_m);
-  Eigen::Isometry3d T_body_panel = Eigen::Isometry3d::Identity();
-  for (const auto& t : ref_tags) {
-    if (t.id == o.panel.tag_id) T_body_panel = T_world_reference.inverse() * T_world_camera * t.T_camera_tag;
-  }
+  const Eigen::Isometry3d T_body_panel = T_world_reference.inverse() * T_world_camera * reference.T_camera_panel;
   std::mt19937_64 rng(o.seed * 7919 + (motion == PanelMotion::kMoved ? 1 : 0));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<LocalizationTrial> trials;
@@ -89,7 +86,9 @@ LocalizationSummary RunLocalizationStudy(PanelMotion motion, const LocalizationS
     if (motion == PanelMotion::kMoved) {
       Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
       move.linear() = Eigen::AngleAxisd(o.max_yaw_rad * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      move.translation() = Eigen::Vector3d(o.max_shift_m * unit(rng), o.max_shift_m * unit(rng), 0.0);
+      const double dx_m = o.max_shift_m * unit(rng);  // drawn in this order
+      const double dy_m = o.max_shift_m * unit(rng);
+      move.translation() = Eigen::Vector3d(dx_m, dy_m, 0.0);
       T_world_body = T_world_reference * move;  // in the panel's own plane
     }
     const perception::RgbdFrame live =

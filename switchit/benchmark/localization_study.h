@@ -64,7 +64,8 @@ struct LocalizationSummary {
 /// Throws std::invalid_argument naming the field for a bad option.
 void ValidateLocalizationStudyOptions(const LocalizationStudyOptions& options);
 
-/// Runs `options.trials` trials of `motion`. Deterministic for a seed. Throws
+/// Runs `options.trials` trials of `motion`. Deterministic for a seed on one toolchain (the
+/// standard library's distributions differ between implementations). Throws
 /// std::runtime_error when the reference capture does not show the tag.
 LocalizationSummary RunLocalizationStudy(PanelMotion motion, const LocalizationStudyOptions& options);
 

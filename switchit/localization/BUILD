@@ -8,10 +8,7 @@ pb_cc_library(
     name = "tag_detector",
     srcs = ["tag_detector.cc"],
     hdrs = ["tag_detector.h"],
-    visibility = [
-        "//switchit:__subpackages__",
-        "//tools:__subpackages__",
-    ],
+    visibility = ["//switchit:__subpackages__"],
     deps = [
         "//geometry:image_io",
         "//perception/camera:pinhole_camera",
@@ -24,10 +21,7 @@ pb_cc_library(
     name = "panel_localizer",
     srcs = ["panel_localizer.cc"],
     hdrs = ["panel_localizer.h"],
-    visibility = [
-        "//switchit:__subpackages__",
-        "//tools:__subpackages__",
-    ],
+    visibility = ["//switchit:__subpackages__"],
     deps = [
         ":tag_detector",
         "//geometry:image_io",

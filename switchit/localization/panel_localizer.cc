@@ -26,9 +26,9 @@ void ValidateCloudOptions(const PanelCloudOptions& o) {
 // tag's centre and the band about its plane.
 reconstruction::SurfaceCloud PanelCloud(const geometry::Image8& colour, const perception::DepthImage& depth,
                                         const perception::PinholeIntrinsics& K, const Eigen::Isometry3d& T_camera_tag,
-                                        const PanelCloudOptions& options) {
+                                        const PanelCloudOptions& options, const char* who) {
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(K.width_px) * K.height_px, 0);
-  reconstruction::CheckViewSizes(colour, depth, mask, K, "LocalizePanel");
+  reconstruction::CheckViewSizes(colour, depth, mask, K, who);
   const Eigen::Isometry3d T_tag_camera = T_camera_tag.inverse();
   for (int v = 0; v < K.height_px; ++v) {
     for (int u = 0; u < K.width_px; ++u) {
@@ -47,7 +47,7 @@ reconstruction::SurfaceCloud PanelCloud(const geometry::Image8& colour, const pe
   return reconstruction::ItemCloudFromView(colour, depth, mask, K, cloud);
 }
 
-std::optional<TagDetection> FindTag(const TagDetector& detector, const geometry::Image8& colour,
+std::optional<TagDetection> FindTag(TagDetector& detector, const geometry::Image8& colour,
                                     const perception::PinholeIntrinsics& K, int tag_id, double tag_size_m) {
   for (const auto& d : detector.Detect(colour, K, tag_size_m)) {
     if (d.id == tag_id) return d;
@@ -70,7 +70,7 @@ void ValidatePanelLocalizerOptions(const PanelLocalizerOptions& o) {
 
 PanelReference MakePanelReference(const geometry::Image8& colour, const perception::DepthImage& depth,
                                   const perception::PinholeIntrinsics& K, int tag_id, double tag_size_m,
-                                  const TagDetector& detector, const PanelCloudOptions& options) {
+                                  TagDetector& detector, const PanelCloudOptions& options) {
   ValidateCloudOptions(options);
   const auto tag = FindTag(detector, colour, K, tag_id, tag_size_m);
   if (!tag) {
@@ -80,8 +80,9 @@ PanelReference MakePanelReference(const geometry::Image8& colour, const percepti
   PanelReference reference;
   reference.tag_id = tag_id;
   reference.tag_size_m = tag_size_m;
-  reference.cloud_panel = reconstruction::Transformed(PanelCloud(colour, depth, K, tag->T_camera_tag, options),
-                                                      tag->T_camera_tag.inverse());
+  reference.T_camera_panel = tag->T_camera_tag;
+  reference.cloud_panel = reconstruction::Transformed(
+      PanelCloud(colour, depth, K, tag->T_camera_tag, options, "MakePanelReference"), tag->T_camera_tag.inverse());
   if (reference.cloud_panel.size() < kMinReferencePoints) {
     throw std::runtime_error("MakePanelReference: only " + std::to_string(reference.cloud_panel.size()) +
                              " points of the panel around tag " + std::to_string(tag_id) +
@@ -93,7 +94,7 @@ PanelReference MakePanelReference(const geometry::Image8& colour, const percepti
 
 PanelLocalization LocalizePanel(const PanelReference& reference, const geometry::Image8& colour,
                                 const perception::DepthImage& depth, const perception::PinholeIntrinsics& K,
-                                const TagDetector& detector, const PanelLocalizerOptions& options) {
+                                TagDetector& detector, const PanelLocalizerOptions& options) {
   ValidatePanelLocalizerOptions(options);
   PanelLocalization out;
   const auto tag = FindTag(detector, colour, K, reference.tag_id, reference.tag_size_m);
@@ -104,7 +105,7 @@ PanelLocalization LocalizePanel(const PanelReference& reference, const geometry:
   out.found = true;
   out.T_camera_panel_tag_only = out.T_camera_panel = tag->T_camera_tag;
   if (!options.refine) return out;
-  const reconstruction::SurfaceCloud live = PanelCloud(colour, depth, K, tag->T_camera_tag, options.cloud);
+  const reconstruction::SurfaceCloud live = PanelCloud(colour, depth, K, tag->T_camera_tag, options.cloud, "LocalizePanel");
   out.icp = reconstruction::RegisterIcp(live, reference.cloud_panel, tag->T_camera_tag, options.icp);
   if (!out.icp.ok) {
     out.failure = "ICP not used: " + out.icp.failure;

@@ -31,6 +31,8 @@ struct PanelCloudOptions {
 struct PanelReference {
   int tag_id = 0;
   double tag_size_m = 0.04;
+  /// The panel (the reference tag's frame) in the reference capture's camera frame.
+  Eigen::Isometry3d T_camera_panel = Eigen::Isometry3d::Identity();
   reconstruction::SurfaceCloud cloud_panel;
 };
 
@@ -78,12 +80,12 @@ struct PanelLocalization {
 /// in the capture or too few panel points have depth.
 PanelReference MakePanelReference(const geometry::Image8& colour, const perception::DepthImage& depth,
                                   const perception::PinholeIntrinsics& intrinsics, int tag_id, double tag_size_m,
-                                  const TagDetector& detector, const PanelCloudOptions& options = {});
+                                  TagDetector& detector, const PanelCloudOptions& options = {});
 
 /// The panel's pose in a live capture. Not finding the tag is a result (found false), not an
 /// exception. Throws std::invalid_argument for mismatched sizes or bad options.
 PanelLocalization LocalizePanel(const PanelReference& reference, const geometry::Image8& colour,
                                 const perception::DepthImage& depth, const perception::PinholeIntrinsics& intrinsics,
-                                const TagDetector& detector, const PanelLocalizerOptions& options = {});
+                                TagDetector& detector, const PanelLocalizerOptions& options = {});
 
 }  // namespace packbot::switchit

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -59,7 +60,7 @@ TagDetector::TagDetector(TagDetector&&) noexcept = default;
 TagDetector& TagDetector::operator=(TagDetector&&) noexcept = default;
 
 std::vector<TagDetection> TagDetector::Detect(const geometry::Image8& image,
-                                              const perception::PinholeIntrinsics& K, double tag_size_m) const {
+                                              const perception::PinholeIntrinsics& K, double tag_size_m) {
   perception::ValidateIntrinsics(K);
   if (image.width != K.width_px || image.height != K.height_px) {
     throw std::invalid_argument("TagDetector::Detect: the image is " + std::to_string(image.width) + " x " +
@@ -76,7 +77,9 @@ std::vector<TagDetection> TagDetector::Detect(const geometry::Image8& image,
   if (!(std::isfinite(tag_size_m) && tag_size_m > 0.0)) {
     throw std::invalid_argument("TagDetector::Detect: the tag size must be finite and > 0 m");
   }
-  image_u8_t* grey = image_u8_create(static_cast<unsigned>(image.width), static_cast<unsigned>(image.height));
+  std::unique_ptr<image_u8_t, void (*)(image_u8_t*)> grey_image(
+      image_u8_create(static_cast<unsigned>(image.width), static_cast<unsigned>(image.height)), image_u8_destroy);
+  image_u8_t* grey = grey_image.get();
   if (grey == nullptr) throw std::runtime_error("libapriltag: out of memory");
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -86,7 +89,11 @@ std::vector<TagDetection> TagDetector::Detect(const geometry::Image8& image,
                               : static_cast<std::uint8_t>(std::lround(0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]));
     }
   }
-  zarray_t* found = apriltag_detector_detect(impl_->detector, grey);
+  std::unique_ptr<zarray_t, void (*)(zarray_t*)> detections(apriltag_detector_detect(impl_->detector, grey),
+                                                             apriltag_detections_destroy);
+  zarray_t* found = detections.get();
+  // libapriltag puts pixel centres at i + 0.5, our camera model (PixelRay, the renderer) at i.
+  constexpr double kHalf = 0.5;
   std::vector<TagDetection> out;
   // The library's tag frame has y down the print and z into it; ours y up and z out.
   const Eigen::Matrix3d flip = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
@@ -100,9 +107,9 @@ std::vector<TagDetection> TagDetector::Detect(const geometry::Image8& image,
     d.id = det->id;
     d.hamming = det->hamming;
     d.decision_margin = det->decision_margin;
-    d.centre_px = Eigen::Vector2d(det->c[0], det->c[1]);
-    for (int c = 0; c < 4; ++c) d.corners_px[c] = Eigen::Vector2d(det->p[c][0], det->p[c][1]);
-    apriltag_detection_info_t info{det, tag_size_m, K.fx_px, K.fy_px, K.cx_px, K.cy_px};
+    d.centre_px = Eigen::Vector2d(det->c[0] - kHalf, det->c[1] - kHalf);
+    for (int c = 0; c < 4; ++c) d.corners_px[c] = Eigen::Vector2d(det->p[c][0] - kHalf, det->p[c][1] - kHalf);
+    apriltag_detection_info_t info{det, tag_size_m, K.fx_px, K.fy_px, K.cx_px + kHalf, K.cy_px + kHalf};
     apriltag_pose_t pose{nullptr, nullptr};
     d.pose_error_m2 = estimate_tag_pose(&info, &pose);
     Eigen::Matrix3d R;
@@ -120,8 +127,6 @@ std::vector<TagDetection> TagDetector::Detect(const geometry::Image8& image,
     if (!d.T_camera_tag.matrix().allFinite()) continue;
     out.push_back(d);
   }
-  apriltag_detections_destroy(found);
-  image_u8_destroy(grey);
   std::sort(out.begin(), out.end(), [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
   return out;
 }

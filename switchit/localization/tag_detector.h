@@ -62,11 +62,12 @@ class TagDetector {
   TagDetector& operator=(TagDetector&&) noexcept;
 
   /// The tags in `image` (1 or 3 channels; colour is converted to grey), their poses for a
-  /// printed black square of `tag_size_m` (edge, metres), sorted by id. Not thread-safe: one
-  /// detector per thread. Throws std::invalid_argument when the image's size is not the
+  /// printed black square of `tag_size_m` (edge, metres), sorted by id; pixel coordinates as
+  /// the camera model's (pixel centres at integers). Not const: libapriltag's detector keeps
+  /// working state, so one detector per thread. Throws std::invalid_argument when the image's size is not the
   /// intrinsics', the image has 2 or 4+ channels, or the size is not finite and positive.
   std::vector<TagDetection> Detect(const geometry::Image8& image, const perception::PinholeIntrinsics& intrinsics,
-                                   double tag_size_m) const;
+                                   double tag_size_m);
 
  private:
   struct Impl;

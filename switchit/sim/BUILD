@@ -7,10 +7,7 @@ pb_cc_library(
     name = "rendered_panel",
     srcs = ["rendered_panel.cc"],
     hdrs = ["rendered_panel.h"],
-    visibility = [
-        "//switchit:__subpackages__",
-        "//tools:__subpackages__",
-    ],
+    visibility = ["//switchit:__subpackages__"],
     deps = [
         "//geometry:mesh",
         "//geometry:primitives",

@@ -23,7 +23,7 @@ Eigen::Isometry3d Pose(double yaw_rad, const Eigen::Vector3d& t) {
 TEST(PanelLocalizer, IcpRefinesTheTagsPoseOfAMovedPanel) {
   const RenderedPanel scene;
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics();
-  const TagDetector detector;
+  TagDetector detector;
   // The reference: face on from 40 cm.
   const Eigen::Isometry3d T_world_panel_ref = Pose(0.0, {0.0, 0.0, 0.0});
   const Eigen::Isometry3d T_world_camera_ref = perception::CameraLookingAt({0.0, -0.01, 0.40}, {0.0, 0.0, 0.0});
@@ -61,7 +61,7 @@ TEST(PanelLocalizer, IcpRefinesTheTagsPoseOfAMovedPanel) {
 TEST(PanelLocalizer, WithoutTheTagThereIsNoPose) {
   const RenderedPanel scene;
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics(320);
-  const TagDetector detector;
+  TagDetector detector;
   const auto ref = scene.Render(Pose(0, {0, 0, 0}), perception::CameraLookingAt({0.0, -0.01, 0.40}, {0, 0, 0}), K);
   const PanelReference reference = MakePanelReference(ref.colour, ref.depth, K, 5, 0.04, detector);
   PanelReference other = reference;

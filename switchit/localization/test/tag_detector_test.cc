@@ -34,7 +34,7 @@ struct TaggedPanel {
 TEST(TagDetector, FindsTheTagsPoseOnARenderedPanel) {
   const TaggedPanel panel(7, 0.04);
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics();
-  const TagDetector detector;
+  TagDetector detector;
   Eigen::Isometry3d T_world_panel = Eigen::Isometry3d::Identity();
   T_world_panel.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_world_panel.translation() = Eigen::Vector3d(0.1, -0.05, 0.7);
@@ -59,8 +59,8 @@ TEST(TagDetector, FindsTheTagsPoseOnARenderedPanel) {
     const Eigen::Vector3d bl = truth * Eigen::Vector3d(-0.02, -0.02, 0), br = truth * Eigen::Vector3d(0.02, -0.02, 0);
     const Eigen::Vector2d bl_px(K.fx_px * bl.x() / bl.z() + K.cx_px, K.fy_px * bl.y() / bl.z() + K.cy_px);
     const Eigen::Vector2d br_px(K.fx_px * br.x() / br.z() + K.cx_px, K.fy_px * br.y() / br.z() + K.cy_px);
-    EXPECT_LT((found[0].corners_px[0] - bl_px).norm(), 1.5);
-    EXPECT_LT((found[0].corners_px[1] - br_px).norm(), 1.5);
+    EXPECT_LT((found[0].corners_px[0] - bl_px).norm(), 0.5);
+    EXPECT_LT((found[0].corners_px[1] - br_px).norm(), 0.5);
   }
 }
 
@@ -95,7 +95,7 @@ TEST(TagDetector, RejectsBadInput) {
   bad = {};
   bad.max_hamming = 4;
   EXPECT_THROW(TagDetector{bad}, std::invalid_argument);
-  const TagDetector detector;
+  TagDetector detector;
   const perception::PinholeIntrinsics K = perception::Sr300LikeIntrinsics(320);
   EXPECT_THROW(detector.Detect(geometry::Image8(100, 100, 3), K, 0.04), std::invalid_argument);
   EXPECT_THROW(detector.Detect(geometry::Image8(320, 240, 2), K, 0.04), std::invalid_argument);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "switchit/localization/tag_detector.h"
@@ -27,8 +28,16 @@ TEST(RenderedPanel, ShowsItsTagWhereTheBodyFrameSaysAndItsButtonsStandOff) {
   std::vector<int> pixels(panel.parts().size() + 1, 0);
   for (auto label : frame.labels) ++pixels[label];
   for (size_t k = 1; k < pixels.size(); ++k) EXPECT_GT(pixels[k], 20) << panel.parts()[k - 1].name;
+  // Each press point is on its button's front face: the pixel it projects to shows that
+  // button (parts after the plate, in order) at its depth.
   ASSERT_EQ(panel.button_points_body().size(), 3u);
-  for (const auto& b : panel.button_points_body()) EXPECT_GT(b.z(), 0.005);
+  for (size_t k = 0; k < panel.button_points_body().size(); ++k) {
+    const Eigen::Vector3d p = T_world_camera.inverse() * T_world_body * panel.button_points_body()[k];
+    const int u = static_cast<int>(std::lround(K.fx_px * p.x() / p.z() + K.cx_px));
+    const int v = static_cast<int>(std::lround(K.fy_px * p.y() / p.z() + K.cy_px));
+    EXPECT_EQ(frame.Label(u, v), k + 2) << panel.parts()[k + 1].name;
+    EXPECT_NEAR(frame.depth(u, v), p.z(), 0.002) << panel.parts()[k + 1].name;
+  }
   // Noise is drawn from the seed.
   const PanelSensorNoise noise;
   const auto a = panel.RenderNoisy(T_world_body, T_world_camera, K, noise, 3);
