@@ -68,6 +68,7 @@ sh_test(
         "$(location //tools:bench_robustness)",
     ],
     data = [
+        "cli_expect.sh",
         "//tools:bench_execution",
         "//tools:bench_grasps",
         "//tools:bench_offline",
@@ -144,7 +145,10 @@ sh_test(
     size = "medium",
     srcs = ["bench_scanning_cli_test.sh"],
     args = ["$(location //tools:bench_scanning)"],
-    data = ["//tools:bench_scanning"],
+    data = [
+        "cli_expect.sh",
+        "//tools:bench_scanning",
+    ],
 )
 
 sh_test(
@@ -152,7 +156,10 @@ sh_test(
     size = "medium",
     srcs = ["bench_switchit_cli_test.sh"],
     args = ["$(location //tools:bench_switchit)"],
-    data = ["//tools:bench_switchit"],
+    data = [
+        "cli_expect.sh",
+        "//tools:bench_switchit",
+    ],
 )
 
 sh_test(

@@ -2,23 +2,16 @@
 # The bench binaries' command lines: --help documents the exit status, bad inputs exit 2 with
 # a message naming what is wrong (the benches themselves are run by hand, optimised).
 set -uo pipefail
+source "${BASH_SOURCE[0]%/*}/cli_expect.sh" || { echo "FAIL: cli_expect.sh not found" >&2; exit 1; }
 bench_execution="$1"
 bench_grasps="$2"
 bench_offline="$3"
 bench_robustness="$4"
-fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp="$TEST_TMPDIR"
 
 for b in "$bench_execution" "$bench_grasps" "$bench_offline" "$bench_robustness"; do
   grep -q "Exit status" <<<"$("$b" --help)" || fail "$b --help does not document the exit status"
 done
-expect_2() {  # expect_2 NAME PATTERN CMD...
-  local name="$1" pattern="$2"; shift 2
-  "$@" > "$tmp/$name.out" 2> "$tmp/$name.err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2"
-  grep -q -- "$pattern" "$tmp/$name.err" || fail "$name: message lacks '$pattern': $(cat "$tmp/$name.err")"
-}
 expect_2 grasps_container "NOPE" "$bench_grasps" --container NOPE
 expect_2 grasps_radius "min_curvature_radius_m" "$bench_grasps" --min-radius -1
 expect_2 exec_cup "strict or compliant" "$bench_execution" --cup soft --orders 1

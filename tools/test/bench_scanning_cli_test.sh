@@ -2,17 +2,10 @@
 # bench_scanning's command line: --help, bad arguments exit 2 naming the problem, and a tiny
 # run (one 6-frame sub-sequence at 64 x 48) prints the table with every method.
 set -uo pipefail
+source "${BASH_SOURCE[0]%/*}/cli_expect.sh" || { echo "FAIL: cli_expect.sh not found" >&2; exit 1; }
 bench="$1"
-fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp="$TEST_TMPDIR"
 grep -q "Exit status" <<<"$("$bench" --help)" || fail "--help does not document the exit status"
-expect_2() {  # expect_2 NAME PATTERN CMD...
-  local name="$1" pattern="$2"; shift 2
-  "$@" > "$tmp/$name.out" 2> "$tmp/$name.err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2"
-  grep -q -- "$pattern" "$tmp/$name.err" || fail "$name: message lacks '$pattern': $(cat "$tmp/$name.err")"
-}
 expect_2 method "unknown method 'osvos'" "$bench" --methods backflow,osvos
 expect_2 sequence "not a default sequence" "$bench" --sequences ycb_999_nothing
 expect_2 width "multiple of 4" "$bench" --width 30
