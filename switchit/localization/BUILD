@@ -5,11 +5,23 @@ load("//tools/skylark:cc.bzl", "pb_cc_library")
 package(default_visibility = ["//visibility:private"])
 
 pb_cc_library(
+    name = "tag_image",
+    srcs = ["tag_image.cc"],
+    hdrs = ["tag_image.h"],
+    visibility = ["//switchit:__subpackages__"],
+    deps = [
+        "//geometry:image_io",
+        "//third_party/apriltag",
+    ],
+)
+
+pb_cc_library(
     name = "tag_detector",
     srcs = ["tag_detector.cc"],
     hdrs = ["tag_detector.h"],
     visibility = ["//switchit:__subpackages__"],
     deps = [
+        ":tag_image",
         "//geometry:image_io",
         "//perception/camera:pinhole_camera",
         "//third_party/apriltag",

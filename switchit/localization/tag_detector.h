@@ -18,6 +18,7 @@
 
 #include "geometry/image_io.h"
 #include "perception/camera/pinhole_camera.h"
+#include "switchit/localization/tag_image.h"
 
 namespace packbot::switchit {
 
@@ -74,11 +75,5 @@ class TagDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The tag36h11 tag `id` as a grey image, one pixel per bit (10 x 10: a white border one bit
-/// wide, then the black square of kTag36h11SquareBits bits with the data inside), for
-/// printing or rendering. Throws std::invalid_argument for an id outside [0, 586].
-geometry::Image8 Tag36h11Image(int id);
-/// Bits across a tag36h11 tag's black square: the printed tag size is this many bits.
-inline constexpr int kTag36h11SquareBits = 8;
 
 }  // namespace packbot::switchit

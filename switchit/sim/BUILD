@@ -15,7 +15,7 @@ pb_cc_library(
         "//perception/camera:depth_noise",
         "//perception/camera:pinhole_camera",
         "//perception/synthetic:depth_renderer",
-        "//switchit/localization:tag_detector",
+        "//switchit/localization:tag_image",
         "//third_party/eigen",
     ],
 )

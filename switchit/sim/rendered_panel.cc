@@ -6,7 +6,7 @@
 
 #include "geometry/primitives.h"
 #include "perception/camera/colour_noise.h"
-#include "switchit/localization/tag_detector.h"
+#include "switchit/localization/tag_image.h"
 
 namespace packbot::switchit {
 namespace {
