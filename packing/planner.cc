@@ -193,6 +193,22 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// A plan's stage times (plan.stats "time_*_s"; the physics entries only where the plan has
+// them, i.e. a physics check ran).
+void WriteStageStats(const StageTimes& times, std::map<std::string, double>* stats) {
+  (*stats)["time_orientations_s"] = times.orientations_s;
+  (*stats)["time_candidates_s"] = times.candidates_s;
+  (*stats)["time_scoring_s"] = times.scoring_s;
+  (*stats)["time_grasps_s"] = times.grasps_s;
+  (*stats)["time_reach_s"] = times.reach_s;
+  (*stats)["time_stability_s"] = times.stability_s;
+  (*stats)["time_refine_s"] = times.refine_s;
+  if (stats->count("physics_calls")) {
+    (*stats)["time_physics_s"] = times.physics_s;
+    (*stats)["physics_calls"] = times.physics_calls;
+  }
+}
+
 // Per-product data, computed once per Planner.
 struct Product {
   std::vector<ItemOrientation> orientations;  // planar-stable (roll, pitch) x yaws
@@ -1048,13 +1064,7 @@ struct Planner::Impl {
     stats["planning_time_s"] = result.planning_time_s;
     stats["fallback_items"] = result.fallback_items;
     stats["robust_margin_m"] = robust_delta_m;
-    stats["time_orientations_s"] = result.times.orientations_s;
-    stats["time_candidates_s"] = result.times.candidates_s;
-    stats["time_scoring_s"] = result.times.scoring_s;
-    stats["time_grasps_s"] = result.times.grasps_s;
-    stats["time_reach_s"] = result.times.reach_s;
-    stats["time_stability_s"] = result.times.stability_s;
-    stats["time_refine_s"] = result.times.refine_s;
+    WriteStageStats(result.times, &stats);
     if (options.verifier && options.constraints == ConstraintLevel::kAll) {
       int unverified = 0;
       for (const auto& [id, counts] : result.rejections) unverified += counts.unverified;
@@ -1108,18 +1118,7 @@ struct Planner::Impl {
     result.restarts = restarts;
     // The work of every replan, not only the returned plan's.
     result.times = times;
-    auto& stats = result.plan.stats;
-    stats["time_orientations_s"] = times.orientations_s;
-    stats["time_candidates_s"] = times.candidates_s;
-    stats["time_scoring_s"] = times.scoring_s;
-    stats["time_grasps_s"] = times.grasps_s;
-    stats["time_reach_s"] = times.reach_s;
-    stats["time_stability_s"] = times.stability_s;
-    stats["time_refine_s"] = times.refine_s;
-    if (stats.count("physics_calls")) {
-      stats["time_physics_s"] = times.physics_s;
-      stats["physics_calls"] = times.physics_calls;
-    }
+    WriteStageStats(times, &result.plan.stats);
     return result;
   }
 };
@@ -1191,6 +1190,7 @@ ContainerChoice PackSmallestContainer(const std::vector<PackItem>& items,
   for (const auto& item : items) volume += item.volume_m3;
   ContainerChoice choice;
   double total_s = 0.0;
+  StageTimes times;
   for (const auto& c : sorted) {
     if (c.Volume_m3() < volume) {
       choice.tried.emplace_back(c.id, true);
@@ -1200,14 +1200,18 @@ ContainerChoice PackSmallestContainer(const std::vector<PackItem>& items,
     if (on_container) on_container(c);
     choice.result = Planner(c, options).Pack(items);
     total_s += choice.result.planning_time_s;
+    times += choice.result.times;
     if (choice.result.success) {
       choice.container = c;
       break;
     }
     if (choice.result.fails_in_any_container) break;  // no box helps
   }
+  // The work of every container tried, as the time is.
   choice.result.planning_time_s = total_s;
   choice.result.plan.stats["planning_time_s"] = total_s;
+  choice.result.times = times;
+  WriteStageStats(times, &choice.result.plan.stats);
   return choice;
 }
 

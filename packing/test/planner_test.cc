@@ -501,6 +501,9 @@ TEST(Planner, ContainerOptimisationPicksTheCheapestBoxThatWorks) {
   for (const auto& [id, skipped] : too_long.tried) EXPECT_FALSE(skipped) << id;
   EXPECT_TRUE(too_long.result.failed_fast);
   EXPECT_FALSE(too_long.result.fails_in_any_container);
+  // Its stage times are those of every box tried, in the result and in the plan's stats.
+  EXPECT_GT(too_long.result.times.orientations_s, 0.0);
+  EXPECT_EQ(too_long.result.plan.stats.at("time_orientations_s"), too_long.result.times.orientations_s);
   // An item with no grasp in any orientation: no box helps, so only the first is tried.
   const std::vector<PackItem> ball = {MakePackItem("ball", geometry::MakeSphere(0.04, 32, 16), 0.1)};
   const auto no_grasp = PackSmallestContainer(ball, Catalog(), Fast());
