@@ -133,6 +133,7 @@ void ValidatePlannerOptions(const PlannerOptions& o) {
   if (!(o.cup.smoothness_tolerance_m > 0.0)) fail("cup.smoothness_tolerance_m must be > 0");
   if (o.verifier && o.verify_candidates < 1) fail("verify_candidates must be >= 1");
   if (o.verifier && o.verify_item_budget < 1) fail("verify_item_budget must be >= 1");
+  if (o.unverified_restarts < 0) fail("unverified_restarts must be >= 0");
   ValidateStabilityOptions(o.stability);
 }
 
@@ -1071,6 +1072,7 @@ struct Planner::Impl {
       stats["time_physics_s"] = result.times.physics_s;
       stats["physics_calls"] = result.times.physics_calls;
       stats["physics_unverified_items"] = unverified;
+      result.unverified_items = unverified;
       stats["physics_fallback_only"] = options.verify_scope == VerifyScope::kFallbackOnly ? 1.0 : 0.0;
     }
     return result;
@@ -1089,6 +1091,7 @@ struct Planner::Impl {
     double total_s = 0.0;
     StageTimes times;
     int restarts = 0;
+    std::vector<std::string> result_first = next;
     for (int k = 0; k <= steps; ++k) {
       const double delta = steps == 0 ? 0.0 : options.robust_margin_m * (1.0 - static_cast<double>(k) / steps);
       std::vector<std::string> first = next;
@@ -1096,6 +1099,7 @@ struct Planner::Impl {
       // made again, up to failed_first_restarts times per margin.
       for (int r = 0;; ++r) {
         result = Run(items, fixed, prior, first, obstacle, delta);
+        result_first = first;
         total_s += result.planning_time_s;
         times += result.times;
         if (result.success || result.failed_fast || r >= options.failed_first_restarts) break;
@@ -1112,10 +1116,36 @@ struct Planner::Impl {
       }
       if (result.success || result.failed_fast) break;
     }
+    // A plan with items placed unverified: replan with them first, keep the fewest.
+    int unverified_restarts = 0;
+    if (result.success && options.verifier && options.constraints == ConstraintLevel::kAll) {
+      // The front the plan was found with (`next`, then failed-first items), then its
+      // unverified items in loading order.
+      std::vector<std::string> first = result_first;
+      for (int r = 0; r < options.unverified_restarts && result.unverified_items > 0; ++r) {
+        bool promoted = false;
+        for (const auto& p : result.plan.placements) {
+          const auto it = result.rejections.find(p.item);
+          if (it == result.rejections.end() || it->second.unverified == 0) continue;
+          if (std::find(first.begin(), first.end(), p.item) == first.end()) {
+            first.push_back(p.item);
+            promoted = true;
+          }
+        }
+        if (!promoted) break;  // every unverified item is at the front already
+        PlannerResult again = Run(items, fixed, prior, first, obstacle, result.robust_margin_used_m);
+        total_s += again.planning_time_s;
+        times += again.times;
+        ++unverified_restarts;
+        if (again.success && again.unverified_items < result.unverified_items) result = std::move(again);
+      }
+    }
     result.planning_time_s = total_s;
     result.plan.stats["planning_time_s"] = total_s;
     if (options.failed_first_restarts > 0) result.plan.stats["restarts"] = restarts;
+    if (options.unverified_restarts > 0) result.plan.stats["physics_restarts"] = unverified_restarts;
     result.restarts = restarts;
+    result.unverified_restarts = unverified_restarts;
     // The work of every replan, not only the returned plan's.
     result.times = times;
     WriteStageStats(times, &result.plan.stats);

@@ -214,6 +214,13 @@ struct PlannerOptions {
   int verify_item_budget = 16;
   UnverifiedPolicy unverified_policy = UnverifiedPolicy::kPlaceLeastSevere;
   VerifyScope verify_scope = VerifyScope::kEveryStep;
+  /// With a verifier: when a plan is found but some of its items were placed unverified, the
+  /// plan is made again with those items moved to the front (after OfflinePack's `next`
+  /// items and any failed-first items, in loading order), at most this many times; the plan
+  /// with the fewest unverified items is returned (the earliest among equals). An item that
+  /// no candidate of which survives the drop onto a full box often has a verified place on a
+  /// lower pile. 0: off.
+  int unverified_restarts = 0;
   /// Called after each item when set (from the calling thread).
   std::function<void(const ItemProgress&)> progress;
   /// Called at the start of every Pack and OfflinePack call when set (from the calling
@@ -280,6 +287,10 @@ struct PlannerResult {
   int fallback_items = 0;
   /// Replans with failed items moved to the front (PlannerOptions::failed_first_restarts).
   int restarts = 0;
+  /// Replans with unverified items moved to the front (PlannerOptions::unverified_restarts).
+  int unverified_restarts = 0;
+  /// Items of the returned plan placed unverified (RejectionCounts::unverified summed).
+  int unverified_items = 0;
   /// The order failed before any search (fast failure): an item none of whose searched
   /// orientations (its stable poses and, with the fallback, the fallback's tilts, each with
   /// every yaw) fits the container with a grasp; `plan.unplaced` says which and why, no item

@@ -421,7 +421,7 @@ int Run(int argc, char** argv) {
       disturbance, toppling_margin * 1e3, robust_margin * 1e3, robust_weight, robust_steps, min_clearance * 1e3,
       prefer_supported ? "on" : "off", restarts, physics ? ("on (" + std::to_string(physics_flags.candidates) + " candidates per step, " +
                  std::to_string(physics_flags.budget) + " per item, unverified: " + physics_flags.unverified + ", scope: " + physics_flags.scope +
-                 ", offsets " + std::to_string(physics_flags.offset_m * 1e3).substr(0, 4) + " mm)")
+                 ", restarts " + std::to_string(physics_flags.restarts) + ", offsets " + std::to_string(physics_flags.offset_m * 1e3).substr(0, 4) + " mm)")
                     .c_str()
               : "off",
       exec.execution.world.friction, exec.execution.world.rolling_friction,

@@ -27,6 +27,10 @@ void AddPhysicsFlags(CLI::App& app, PhysicsFlags* flags, bool with_budget) {
                  "with --physics: simulate candidates at every step (every-step) or only those of "
                  "the 5D fallback's tilted orientations (fallback)")
       ->capture_default_str();
+  app.add_option("--physics-restarts", flags->restarts,
+                 "with --physics: replans of a plan with unverified items, those items moved to "
+                 "the front; the plan with the fewest is kept (PlannerOptions::unverified_restarts)")
+      ->capture_default_str();
 }
 
 void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::PhysicsVerifierOptions verifier_options,
@@ -39,6 +43,7 @@ void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::Phy
   options->verify_scope = packing::VerifyScopeByName(flags.scope);
   options->verifier = std::make_shared<packing::PhysicsVerifier>(verifier_options, cache_dir);
   options->verify_candidates = flags.candidates;
+  options->unverified_restarts = flags.restarts;
   if (with_budget) options->verify_item_budget = flags.budget;
 }
 

@@ -19,15 +19,17 @@ struct PhysicsFlags {
   double offset_m = 0.0;
   std::string unverified = "place";
   std::string scope = "every-step";
+  int restarts = 0;
 };
 
-/// Adds --physics-candidates, --physics-offset, --physics-unverified, --physics-scope and,
+/// Adds --physics-candidates, --physics-offset, --physics-unverified, --physics-scope,
+/// --physics-restarts and,
 /// with `with_budget`, --physics-budget.
 void AddPhysicsFlags(CLI::App& app, PhysicsFlags* flags, bool with_budget);
 
 /// Gives `options` a PhysicsVerifier (`verifier_options` with the flags' release offsets,
 /// decompositions cached in `cache_dir`), the candidates per step, the policy and, with
-/// `with_budget`, the budget per item. Throws std::invalid_argument for a negative or
+/// `with_budget`, the budget per item, and the unverified-first restarts. Throws std::invalid_argument for a negative or
 /// non-finite --physics-offset or an unknown --physics-unverified or --physics-scope (the
 /// counts are checked by ValidatePlannerOptions).
 void ApplyPhysicsFlags(const PhysicsFlags& flags, bool with_budget, packing::PhysicsVerifierOptions verifier_options,

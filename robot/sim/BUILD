@@ -65,6 +65,7 @@ pb_cc_library(
     visibility = SIM_USERS,
     deps = [
         ":convex_decomposition",
+        ":convex_piece",
         "//geometry:check",
         "//geometry:mesh",
         "//third_party/bullet",

@@ -100,4 +100,65 @@ std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vecto
   return planes;
 }
 
+std::vector<Eigen::Vector3d> SimplifiedHullVertices(const std::vector<Eigen::Vector3d>& points_m, double tolerance_m) {
+  if (!std::isfinite(tolerance_m)) throw std::invalid_argument("SimplifiedHullVertices: the tolerance must be finite");
+  const std::vector<Eigen::Vector3d> hull = HullOfPoints(points_m).vertices_m;
+  if (tolerance_m <= 0.0 || hull.size() <= 8) return hull;
+  const int n = static_cast<int>(hull.size());
+  std::vector<char> kept(n, 0);
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const Eigen::Vector3d direction(dx, dy, dz);
+        int best = 0;
+        for (int i = 1; i < n; ++i) {
+          if (hull[i].dot(direction) > hull[best].dot(direction)) best = i;
+        }
+        kept[best] = 1;
+      }
+    }
+  }
+  auto subset = [&] {
+    std::vector<Eigen::Vector3d> out;
+    for (int i = 0; i < n; ++i) {
+      if (kept[i]) out.push_back(hull[i]);
+    }
+    return out;
+  };
+  for (int round = 0; round < n; ++round) {
+    const std::vector<Eigen::Vector4d> planes = ConvexHullHalfspaces(subset());
+    if (planes.empty()) return hull;  // a flat seed: keep every vertex
+    // Per facet, the point farthest beyond it (each point counted for the facet it is
+    // farthest beyond).
+    std::vector<std::pair<double, int>> farthest(planes.size(), {tolerance_m, -1});
+    for (int i = 0; i < n; ++i) {
+      if (kept[i]) continue;
+      size_t worst = 0;
+      double excess = -std::numeric_limits<double>::infinity();
+      for (size_t j = 0; j < planes.size(); ++j) {
+        const double e = planes[j].head<3>().dot(hull[i]) - planes[j].w();
+        if (e > excess) {
+          excess = e;
+          worst = j;
+        }
+      }
+      if (excess > farthest[worst].first) farthest[worst] = {excess, i};
+    }
+    // Only the points at least half as far out as the farthest: adding every facet's
+    // farthest point at once would keep many that a neighbour's addition covers.
+    double largest = 0.0;
+    for (const auto& f : farthest) largest = std::max(largest, f.first);
+    bool added = false;
+    for (const auto& [excess, i] : farthest) {
+      if (i >= 0 && excess >= 0.5 * largest) {
+        kept[i] = 1;
+        added = true;
+      }
+    }
+    if (!added) break;
+  }
+  return subset();
+}
+
 }  // namespace packbot::robot::sim

@@ -25,4 +25,16 @@ double ConvexHullVolume_m3(const std::vector<Eigen::Vector3d>& points_m);
 /// 4 non-coplanar points.
 std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vector3d>& points_m);
 
+/// Fewer vertices for a convex piece: a subset of the hull vertices of `points_m` whose
+/// convex hull leaves no point of `points_m` more than `tolerance_m` beyond any of its facet
+/// planes (so the simplified piece lies inside the original, at most about `tolerance_m`
+/// from its surface). Greedy and deterministic: from the extreme points in 26 directions
+/// (the faces, edges and corners of a cube), each round adds, for every facet, the point
+/// farthest beyond it, until none is farther than the tolerance. The simulator's support
+/// mapping costs a pass over a piece's vertices, and a smooth convex item (a ball's 722
+/// hull vertices) needs only a hundred at half a millimetre. Returns the hull vertices
+/// unchanged for `tolerance_m` <= 0 and for flat or tiny sets; throws std::invalid_argument
+/// for a non-finite tolerance.
+std::vector<Eigen::Vector3d> SimplifiedHullVertices(const std::vector<Eigen::Vector3d>& points_m, double tolerance_m);
+
 }  // namespace packbot::robot::sim

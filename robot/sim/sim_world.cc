@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "geometry/check.h"
+#include "robot/sim/convex_piece.h"
 
 namespace packbot::robot::sim {
 namespace {
@@ -80,8 +81,9 @@ struct Body {
 };
 
 // A convex piece shrunk by `margin` so that piece + margin is the original hull.
-std::unique_ptr<btConvexHullShape> MakeHullShape(const std::vector<Eigen::Vector3d>& points,
-                                                 double margin) {
+std::unique_ptr<btConvexHullShape> MakeHullShape(const std::vector<Eigen::Vector3d>& all_points,
+                                                 double margin, double tolerance_m) {
+  const std::vector<Eigen::Vector3d> points = SimplifiedHullVertices(all_points, tolerance_m);
   std::vector<double> coords;
   coords.reserve(points.size() * 3);
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
@@ -124,6 +126,9 @@ void ValidateOptions(const SimWorldOptions& o) {
   if (o.solver_iterations < 1) fail("solver_iterations must be >= 1");
   if (!positive(o.collision_margin_m) || o.collision_margin_m > 0.01) {
     fail("collision_margin_m must be in (0, 0.01]");
+  }
+  if (!std::isfinite(o.hull_tolerance_m) || o.hull_tolerance_m < 0.0 || o.hull_tolerance_m > 0.01) {
+    fail("hull_tolerance_m must be in [0, 0.01] (metres; 0 keeps every hull vertex)");
   }
   if (!positive(o.gripper_length_m)) fail("gripper_length_m must be finite and > 0");
   if (!positive(o.gripper_radius_m)) fail("gripper_radius_m must be finite and > 0");
@@ -391,7 +396,7 @@ ItemId SimWorld::AddItem(const SimItemSpec& spec, const Eigen::Isometry3d& T_wor
     auto compound = std::make_unique<btCompoundShape>();
     const btTransform T_body_item = ToBt(body->T_body_item);
     for (const auto& hull : hulls) {
-      auto child = MakeHullShape(hull.vertices_m, margin);
+      auto child = MakeHullShape(hull.vertices_m, margin, w.options.hull_tolerance_m);
       compound->addChildShape(T_body_item, child.get());
       body->children.push_back(std::move(child));
     }

@@ -89,6 +89,12 @@ struct SimWorldOptions {
   /// cache; the decomposition is then recomputed for every AddItem).
   ConvexDecompositionOptions decomposition;
   std::filesystem::path decomposition_cache_dir;
+  /// Convex pieces (of the decomposition and of kConvexHull items) keep only the hull
+  /// vertices needed to stay within this distance (metres) of every vertex's facet planes
+  /// (SimplifiedHullVertices): Bullet's support mapping is a pass over a piece's vertices,
+  /// and a tessellated ball's 722 are mostly in the way. The piece shrinks inwards by at
+  /// most this much. 0: every hull vertex.
+  double hull_tolerance_m = 0.0005;
   /// The gripper: a cylinder standing on its tip, axis along the gripper frame's z axis.
   /// 0.30 m long and 2 cm in diameter (radius 0.01 m).
   double gripper_length_m = 0.30;

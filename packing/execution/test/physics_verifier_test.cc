@@ -289,6 +289,66 @@ TEST(PlannerWithVerifier, DeferredItemsWaitForThePileAndPlaceUnverifiedOnlyAsALa
 }
 
 // Accepts everything and records which items it was asked about.
+// Accepts every candidate of every item but `needy`, and those of `needy` only on a pile of
+// at most `max_pile` items.
+class NeedsAnEmptyBox : public PlacementVerifier {
+ public:
+  NeedsAnEmptyBox(std::string needy, size_t max_pile) : needy_(std::move(needy)), max_pile_(max_pile) {}
+  PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>& pile,
+                          const VerifiedBody& next) const override {
+    PlacementVerdict v;
+    v.accepted = next.item->instance_id != needy_ || pile.size() <= max_pile_;
+    v.severity = v.accepted ? 0.0 : 2.0;
+    if (!v.accepted) v.reason = "the pile is too high";
+    return v;
+  }
+
+ private:
+  std::string needy_;
+  size_t max_pile_;
+};
+
+TEST(PlannerWithVerifier, UnverifiedRestartsMoveUnverifiedItemsFirstAndKeepTheFewest) {
+  // By volume the big box comes first; the small one is accepted only in the empty box.
+  const std::vector<PackItem> items = {MakePackItem("big", geometry::MakeBox({0.12, 0.12, 0.06}), 0.5),
+                                       MakePackItem("small", geometry::MakeBox({0.05, 0.05, 0.05}), 0.1)};
+  PlannerOptions o = Fast();
+  o.verifier = std::make_shared<NeedsAnEmptyBox>("small", 0);
+  o.verify_candidates = 2;
+  o.verify_item_budget = 8;
+  EXPECT_EQ(o.unverified_restarts, 0) << "off by default";
+  const PlannerResult once = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(once.success);
+  EXPECT_EQ(once.plan.placements[0].item, "big");
+  EXPECT_EQ(once.unverified_items, 1);
+  EXPECT_EQ(once.unverified_restarts, 0);
+  EXPECT_EQ(once.plan.stats.count("physics_restarts"), 0u);
+
+  o.unverified_restarts = 3;
+  const PlannerResult again = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(again.success);
+  ASSERT_EQ(again.plan.placements.size(), 2u);
+  EXPECT_EQ(again.plan.placements[0].item, "small") << "moved to the front, where it is verified";
+  EXPECT_EQ(again.unverified_items, 0);
+  EXPECT_EQ(again.plan.stats.at("physics_unverified_items"), 0.0);
+  EXPECT_EQ(again.unverified_restarts, 1) << "nothing left to verify: no second restart";
+  EXPECT_EQ(again.plan.stats.at("physics_restarts"), 1.0);
+  // The replan's drops are counted with the first run's.
+  EXPECT_GT(again.times.physics_calls, once.times.physics_calls);
+
+  // Nothing accepted: the restart changes nothing, so the first plan is kept, and a second
+  // restart is not made (the item is at the front already).
+  o.verifier = std::make_shared<XThreshold>(10.0);
+  const PlannerResult kept = Planner(Cube(), o).Pack(items);
+  ASSERT_TRUE(kept.success);
+  EXPECT_EQ(kept.plan.placements[0].item, "big") << "the first of equally unverified plans";
+  EXPECT_EQ(kept.unverified_items, 2);
+  EXPECT_EQ(kept.unverified_restarts, 1);
+
+  o.unverified_restarts = -1;
+  EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
+}
+
 class Recorder : public PlacementVerifier {
  public:
   PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>&,

@@ -12,6 +12,7 @@ pb_cc_test(
         "//geometry/shapes:extrusion",
         "//geometry/shapes:lathe_profiles",
         "//robot/sim:convex_decomposition",
+        "//robot/sim:convex_piece",
         "//robot/sim:decomposition_fidelity",
         "//third_party/eigen",
     ],

@@ -2,15 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "geometry/mass_properties.h"
 #include "geometry/primitives.h"
 #include "geometry/shapes/extrusion.h"
 #include "geometry/shapes/lathe_profiles.h"
+#include "robot/sim/convex_piece.h"
 #include "robot/sim/decomposition_fidelity.h"
 
 namespace packbot::robot::sim {
@@ -182,6 +187,59 @@ TEST(ConvexHullHalfspacesTest, EveryVertexOfABigHullIsInside) {
     for (const Eigen::Vector4d& p : planes) ASSERT_LE(p.head<3>().dot(v) - p.w(), 1e-9);
   }
   EXPECT_NEAR(ConvexHullVolume_m3(points), ConvexHullVolume_m3(cylinder.vertices_m), 1e-9);
+}
+
+// The largest distance of any of `points` beyond a facet plane of the hull of `kept`.
+double LargestExcess(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& kept) {
+  const std::vector<Eigen::Vector4d> planes = ConvexHullHalfspaces(kept);
+  double worst = 0.0;
+  for (const auto& v : points) {
+    for (const auto& p : planes) worst = std::max(worst, p.head<3>().dot(v) - p.w());
+  }
+  return worst;
+}
+
+TEST(SimplifiedHullVerticesTest, ABallKeepsAFewVerticesWithinTheTolerance) {
+  const TriangleMesh ball = geometry::MakeSphere(0.035, 40, 20);
+  const std::vector<Eigen::Vector3d> all = HullOfPoints(ball.vertices_m).vertices_m;
+  ASSERT_GT(all.size(), 700u);
+  for (const double tolerance : {0.0005, 0.001, 0.002}) {
+    const std::vector<Eigen::Vector3d> kept = SimplifiedHullVertices(ball.vertices_m, tolerance);
+    EXPECT_LT(kept.size(), all.size() / 2) << tolerance;
+    std::printf("tolerance %g: %zu of %zu\n", tolerance, kept.size(), all.size());
+    EXPECT_LE(LargestExcess(ball.vertices_m, kept), tolerance + 1e-12) << tolerance;
+    // A subset of the hull's vertices: inside the original, shrunk by at most the tolerance.
+    for (const auto& v : kept) {
+      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const Eigen::Vector3d& a) { return a == v; }));
+    }
+    const double volume = ConvexHullVolume_m3(ball.vertices_m);
+    const double area = 4.0 * std::numbers::pi * 0.035 * 0.035;
+    EXPECT_LE(ConvexHullVolume_m3(kept), volume);
+    EXPECT_GE(ConvexHullVolume_m3(kept), volume - area * tolerance);
+  }
+  EXPECT_LT(SimplifiedHullVertices(ball.vertices_m, 0.002).size(),
+            SimplifiedHullVertices(ball.vertices_m, 0.0005).size());
+  EXPECT_EQ(SimplifiedHullVertices(ball.vertices_m, 0.0005), SimplifiedHullVertices(ball.vertices_m, 0.0005))
+      << "deterministic";
+}
+
+TEST(SimplifiedHullVerticesTest, ABoxKeepsItsCornersAndZeroKeepsEverything) {
+  // A box with points all over its faces: only the eight corners matter.
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 10; ++i) {
+    for (int j = 0; j <= 10; ++j) {
+      for (int k = 0; k <= 10; ++k) {
+        if (i % 10 && j % 10 && k % 10) continue;  // the surface only
+        points.emplace_back(0.01 * i, 0.008 * j, 0.005 * k);
+      }
+    }
+  }
+  const std::vector<Eigen::Vector3d> corners = SimplifiedHullVertices(points, 0.0005);
+  EXPECT_EQ(corners.size(), 8u);
+  EXPECT_NEAR(ConvexHullVolume_m3(corners), 0.1 * 0.08 * 0.05, 1e-12);
+  const TriangleMesh ball = geometry::MakeSphere(0.035, 40, 20);
+  EXPECT_EQ(SimplifiedHullVertices(ball.vertices_m, 0.0).size(), HullOfPoints(ball.vertices_m).vertices_m.size());
+  EXPECT_THROW(SimplifiedHullVertices(ball.vertices_m, std::nan("")), std::invalid_argument);
 }
 
 }  // namespace
