@@ -19,3 +19,22 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+# The panel's switches and the fingertip in the physics simulator (Bullet): what a primitive
+# does to a switch, simulated.
+pb_cc_library(
+    name = "physical_panel",
+    srcs = ["physical_panel.cc"],
+    hdrs = ["physical_panel.h"],
+    visibility = ["//switchit:__subpackages__"],
+    deps = [
+        ":rendered_panel",
+        "//geometry:primitives",
+        "//switchit/arm:tip_calibration",
+        "//switchit/model:button_type",
+        "//switchit/model:force_stroke",
+        "//switchit/primitives:arm_device",
+        "//third_party/bullet",
+        "//third_party/eigen",
+    ],
+)

@@ -59,15 +59,28 @@ RenderedPanel::RenderedPanel(const RenderedPanelOptions& options) : options_(opt
                     Eigen::Vector3d(-0.4 * sx, -0.55 * sy, 0.02)};
 }
 
-perception::RgbdFrame RenderedPanel::Render(const Eigen::Isometry3d& T_world_body,
-                                            const Eigen::Isometry3d& T_world_camera,
-                                            const perception::PinholeIntrinsics& intrinsics) const {
+perception::RgbdFrame RenderPanelParts(const std::vector<PanelPart>& parts, const Eigen::Isometry3d& T_world_body,
+                                       const Eigen::Isometry3d& T_world_camera,
+                                       const perception::PinholeIntrinsics& intrinsics) {
   std::vector<perception::TexturedSceneMesh> scene;
-  for (size_t k = 0; k < parts_.size(); ++k) {
-    scene.push_back({{&parts_[k].mesh, T_world_body * parts_[k].T_body_part}, parts_[k].texture,
+  for (size_t k = 0; k < parts.size(); ++k) {
+    scene.push_back({{&parts[k].mesh, T_world_body * parts[k].T_body_part}, parts[k].texture,
                      static_cast<std::uint8_t>(k + 1)});
   }
   return perception::RenderRgbd(scene, intrinsics, T_world_camera);
+}
+
+void AddPanelSensorNoise(const PanelSensorNoise& noise, std::uint64_t seed, perception::RgbdFrame* frame) {
+  frame->depth = perception::ApplySurfaceDropout(frame->depth, frame->incidence_cos, frame->albedo_luma, noise.dropout,
+                                                 seed * 3 + 1);
+  frame->depth = perception::ApplyDepthNoise(frame->depth, noise.depth, seed * 3 + 2);
+  frame->colour = perception::ApplyColourNoise(frame->colour, noise.colour_sigma, seed * 3 + 3);
+}
+
+perception::RgbdFrame RenderedPanel::Render(const Eigen::Isometry3d& T_world_body,
+                                            const Eigen::Isometry3d& T_world_camera,
+                                            const perception::PinholeIntrinsics& intrinsics) const {
+  return RenderPanelParts(parts_, T_world_body, T_world_camera, intrinsics);
 }
 
 perception::RgbdFrame RenderedPanel::RenderNoisy(const Eigen::Isometry3d& T_world_body,
@@ -75,10 +88,7 @@ perception::RgbdFrame RenderedPanel::RenderNoisy(const Eigen::Isometry3d& T_worl
                                                  const perception::PinholeIntrinsics& intrinsics,
                                                  const PanelSensorNoise& noise, std::uint64_t seed) const {
   perception::RgbdFrame frame = Render(T_world_body, T_world_camera, intrinsics);
-  frame.depth = perception::ApplySurfaceDropout(frame.depth, frame.incidence_cos, frame.albedo_luma, noise.dropout,
-                                                seed * 3 + 1);
-  frame.depth = perception::ApplyDepthNoise(frame.depth, noise.depth, seed * 3 + 2);
-  frame.colour = perception::ApplyColourNoise(frame.colour, noise.colour_sigma, seed * 3 + 3);
+  AddPanelSensorNoise(noise, seed, &frame);
   return frame;
 }
 

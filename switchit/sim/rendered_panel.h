@@ -41,6 +41,15 @@ struct PanelSensorNoise {
   double colour_sigma = 0.01;
 };
 
+/// Renders `parts` (poses in the body frame) with the body at T_world_body, seen from
+/// T_world_camera; part k's pixels get label k + 1.
+perception::RgbdFrame RenderPanelParts(const std::vector<PanelPart>& parts, const Eigen::Isometry3d& T_world_body,
+                                       const Eigen::Isometry3d& T_world_camera,
+                                       const perception::PinholeIntrinsics& intrinsics);
+/// The sensor's noise drawn from `seed` on a clean frame: surface dropout, depth noise,
+/// colour noise.
+void AddPanelSensorNoise(const PanelSensorNoise& noise, std::uint64_t seed, perception::RgbdFrame* frame);
+
 class RenderedPanel {
  public:
   /// Throws std::invalid_argument for a tag id outside tag36h11's, a non-positive size, or a

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -206,7 +205,6 @@ TEST(SimplifiedHullVerticesTest, ABallKeepsAFewVerticesWithinTheTolerance) {
   for (const double tolerance : {0.0005, 0.001, 0.002}) {
     const std::vector<Eigen::Vector3d> kept = SimplifiedHullVertices(ball.vertices_m, tolerance);
     EXPECT_LT(kept.size(), all.size() / 2) << tolerance;
-    std::printf("tolerance %g: %zu of %zu\n", tolerance, kept.size(), all.size());
     EXPECT_LE(LargestExcess(ball.vertices_m, kept), tolerance + 1e-12) << tolerance;
     // A subset of the hull's vertices: inside the original, shrunk by at most the tolerance.
     for (const auto& v : kept) {

@@ -5,6 +5,7 @@ package(default_visibility = ["//visibility:private"])
 pb_cc_library(
     name = "panel_in_front",
     testonly = True,
+    visibility = ["//switchit:__subpackages__"],
     hdrs = ["panel_in_front.h"],
     deps = ["//third_party/eigen"],
 )

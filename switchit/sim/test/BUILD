@@ -10,3 +10,17 @@ pb_cc_test(
         "//switchit/sim:rendered_panel",
     ],
 )
+
+pb_cc_test(
+    name = "physical_panel_test",
+    srcs = ["physical_panel_test.cc"],
+    deps = [
+        "//perception/camera:pinhole_camera",
+        "//switchit/primitives:executor",
+        "//switchit/primitives:primitives",
+        "//switchit/primitives/test:panel_in_front",
+        "//switchit/sim:physical_panel",
+        "//switchit/sim:rendered_panel",
+        "//switchit/state:two_halves",
+    ],
+)
