@@ -47,6 +47,7 @@ pb_cc_binary(
     deps = [
         "//reconstruction:icp_registration",
         "//switchit/benchmark:localization_study",
+        "//switchit/benchmark:operation_study",
         "//third_party/cli11",
     ],
 )

@@ -18,3 +18,25 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_library(
+    name = "operation_study",
+    srcs = ["operation_study.cc"],
+    hdrs = ["operation_study.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//perception/camera:pinhole_camera",
+        "//switchit/localization:panel_localizer",
+        "//switchit/model:button_survey",
+        "//switchit/model:button_type",
+        "//switchit/primitives:executor",
+        "//switchit/primitives:primitives",
+        "//switchit/sim:physical_panel",
+        "//switchit/state:two_halves",
+        "//switchit/state:zone_sampling",
+        "//third_party/eigen",
+    ],
+)

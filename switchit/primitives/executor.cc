@@ -57,13 +57,17 @@ PrimitiveRun ExecutePath(const std::vector<Waypoint>& path, const CalibratedArm&
         const bool behind = ik.joints->extension_m - measured.extension_m > o.lag_m;
         if (behind && stall.Update(device->NowS(), measured.extension_m)) stalled = true;
         if (!behind) stall.Reset();
-        // Hold the last target while waiting for a stall or for the actuator to catch up.
+        // Hold the last target while waiting for a stall or for the actuator to catch up; an
+        // actuator that does neither within the settle timeout (held back but not still: a
+        // tip trembling on a lever) has stopped making progress, which ends the segment as
+        // a stall does.
+        const double hold_start_s = device->NowS();
         while (k == steps && behind && !stalled) {
           device->WaitS(o.step_time_s);
           const ArmJoints m = device->Measured();
           run.min_tip_z_m = std::min(run.min_tip_z_m, tip_panel(m).z());
           if (ik.joints->extension_m - m.extension_m <= o.lag_m) break;
-          stalled = stall.Update(device->NowS(), m.extension_m);
+          stalled = stall.Update(device->NowS(), m.extension_m) || device->NowS() - hold_start_s > o.settle_timeout_s;
         }
       }
       // A stall ends this segment where the actuator stopped (a hard stop, a lever's top);

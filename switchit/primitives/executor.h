@@ -24,7 +24,8 @@ struct ExecutorOptions {
   double stall_tolerance_m = 0.0002;
   double lag_m = 0.0005;
   /// A free segment must arrive (within lag_m and 2 mrad) this long after its last step,
-  /// else the arm is blocked where nothing should touch it: halt.
+  /// else the arm is blocked where nothing should touch it: halt. A guarded segment whose
+  /// actuator neither arrives nor stalls within it ends as if it had stalled.
   double settle_timeout_s = 2.0;
 };
 

@@ -48,6 +48,11 @@ perception::SurfaceTexture Solid(const Eigen::Vector3d& rgb) {
 
 constexpr btScalar kMargin = 0.0005;
 constexpr int kGroupPanel = 1, kGroupTip = 2, kGroupCarrier = 4;
+// The arm's compliance across the actuator's axis: stiffness (N/m), damping (N s/m), and the
+// most it gives (m).
+constexpr double kLateralStiffnessNPerM = 5000.0;
+constexpr double kLateralDampingNSPerM = 5.0;
+constexpr btScalar kLateralPlayM = 0.004f;
 
 }  // namespace
 
@@ -216,6 +221,9 @@ struct PhysicalPanelWorld::Impl {
         slider->setUpperLinLimit(static_cast<btScalar>(spec.curve.total_travel_m));
         slider->setLowerAngLimit(0);
         slider->setUpperAngLimit(0);
+        // The stops do not bounce (Bullet's default restitution is 0.7).
+        slider->setRestitutionLimLin(0.0);
+        slider->setRestitutionLimAng(0.0);
         b.slider = slider.get();
         b.joint = std::move(slider);
         break;
@@ -432,8 +440,16 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
   w.carrier->setCollisionFlags(w.carrier->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   w.actuator = std::make_unique<btGeneric6DofSpring2Constraint>(*w.carrier, *w.tip, btTransform::getIdentity(),
                                                                 btTransform::getIdentity());
-  w.actuator->setLinearLowerLimit(btVector3(0, 0, 0));
-  w.actuator->setLinearUpperLimit(btVector3(static_cast<btScalar>(truth.geometry.max_extension_m), 0, 0));
+  w.actuator->setLinearLowerLimit(btVector3(0, -kLateralPlayM, -kLateralPlayM));
+  w.actuator->setLinearUpperLimit(btVector3(static_cast<btScalar>(truth.geometry.max_extension_m), kLateralPlayM, kLateralPlayM));
+  // A printed arm is not rigid: across its axis the tip gives like a stiff spring (without
+  // it, a tip pressing a cap a little off its axis wedges it in its guide like a drawer).
+  for (int axis = 1; axis <= 2; ++axis) {
+    w.actuator->enableSpring(axis, true);
+    w.actuator->setStiffness(axis, static_cast<btScalar>(kLateralStiffnessNPerM));
+    w.actuator->setDamping(axis, static_cast<btScalar>(kLateralDampingNSPerM));
+    w.actuator->setEquilibriumPoint(axis, 0);
+  }
   w.actuator->setAngularLowerLimit(btVector3(0, 0, 0));
   w.actuator->setAngularUpperLimit(btVector3(0, 0, 0));
   w.actuator->enableMotor(0, true);

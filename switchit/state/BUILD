@@ -13,3 +13,16 @@ pb_cc_library(
     ],
     deps = ["//third_party/eigen"],
 )
+
+pb_cc_library(
+    name = "zone_sampling",
+    srcs = ["zone_sampling.cc"],
+    hdrs = ["zone_sampling.h"],
+    visibility = ["//switchit:__subpackages__"],
+    deps = [
+        "//geometry:image_io",
+        "//perception/camera:depth_image",
+        "//perception/camera:pinhole_camera",
+        "//third_party/eigen",
+    ],
+)

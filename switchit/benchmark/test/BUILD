@@ -7,3 +7,10 @@ pb_cc_test(
     srcs = ["localization_study_test.cc"],
     deps = ["//switchit/benchmark:localization_study"],
 )
+
+pb_cc_test(
+    name = "operation_study_test",
+    size = "medium",
+    srcs = ["operation_study_test.cc"],
+    deps = ["//switchit/benchmark:operation_study"],
+)

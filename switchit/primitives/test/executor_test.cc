@@ -58,6 +58,36 @@ TEST(Primitives, AnUnreachableButtonStopsTheArmWithTheReason) {
   EXPECT_EQ(r.sim.halts(), 1);
 }
 
+// A device whose measured extension trembles by half a millimetre: held back at a hard stop
+// it is never still, so the stall detector never fires.
+class Trembling : public ArmDevice {
+ public:
+  explicit Trembling(ArmDevice* inner) : inner_(inner) {}
+  void Command(const ArmJoints& j) override { inner_->Command(j); }
+  ArmJoints Measured() override {
+    ArmJoints m = inner_->Measured();
+    m.extension_m += (++calls_ % 2 == 0 ? 0.0005 : -0.0005);
+    return m;
+  }
+  void Halt() noexcept override { inner_->Halt(); }
+  double NowS() override { return inner_->NowS(); }
+  void WaitS(double s) override { inner_->WaitS(s); }
+
+ private:
+  ArmDevice* inner_;
+  long calls_ = 0;
+};
+
+TEST(Primitives, AGuardedSegmentThatNeitherArrivesNorStallsEndsAfterTheTimeout) {
+  Rig r;
+  Trembling device(&r.sim);
+  ExecutorOptions o;
+  const PrimitiveRun run = ExecutePath(PushPath({0.0, 0.0}), r.arm, PanelPose(), &device, o);
+  ASSERT_TRUE(run.completed) << run.error;
+  EXPECT_EQ(run.stalls, 1) << "ended as a stall";
+  EXPECT_LT(r.sim.NowS(), 10.0) << "not held forever";
+}
+
 // A device that fails after a few commands, as a servo that overloads mid-press.
 class Faulty : public ArmDevice {
  public:

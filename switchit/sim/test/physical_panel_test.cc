@@ -67,8 +67,12 @@ TEST(PhysicalPanel, AMomentaryPushIsOnOnlyWhilePressedAndStallsAtItsHardStop) {
 }
 
 TEST(PhysicalPanel, ALatchingPushLatchesItsLedAndTheSecondPressReleasesIt) {
+  for (const TipShape tip : {TipShape::kCylinder, TipShape::kScallop}) {
+  SCOPED_TRACE(TipShapeName(tip));
   const CalibratedArm arm;
-  PhysicalPanelWorld world(arm, PanelPose(), {Push("lamp", Operation::kLatching, true, {0.02, 0.01})});
+  PhysicalPanelOptions o;
+  o.tip_shape = tip;
+  PhysicalPanelWorld world(arm, PanelPose(), {Push("lamp", Operation::kLatching, true, {0.02, 0.01})}, o);
   ASSERT_TRUE(ExecutePath(PushPath({0.02, 0.01}), arm, PanelPose(), &world).completed);
   PhysicalButtonState s = world.State(world.ButtonIndex("lamp"));
   EXPECT_TRUE(s.on);
@@ -79,6 +83,7 @@ TEST(PhysicalPanel, ALatchingPushLatchesItsLedAndTheSecondPressReleasesIt) {
   EXPECT_FALSE(s.on);
   EXPECT_FALSE(s.led_on);
   EXPECT_EQ(s.changes, 2);
+  }
 }
 
 TEST(PhysicalPanel, AnActuatorWeakerThanTheOperatingForceStallsBeforeTheSwitchChanges) {
@@ -114,8 +119,10 @@ TEST(PhysicalPanel, TheScallopedTipDragsAToggleOverEitherWay) {
     PhysicalPanelWorld world(arm, PanelPose(), {spec}, o);
     ASSERT_EQ(world.State(0).on, up);
     const double from = up ? 1.0 : -1.0;
+    // Dragged past the other side's zone: the arm gives a little across its axis.
     const PrimitiveRun run = ExecutePath(
-        DragPath(LeverEnd(spec, from), LeverEnd(spec, -from), spec.lever_length_m, 1.0, Near()), arm, PanelPose(), &world);
+        DragPath(LeverEnd(spec, from), LeverEnd(spec, -2 * from), spec.lever_length_m, 1.0, Near()), arm, PanelPose(),
+        &world);
     ASSERT_TRUE(run.completed) << run.error;
     world.WaitS(0.5);
     EXPECT_EQ(world.State(0).on, !up) << "angle " << world.State(0).position;
