@@ -41,6 +41,15 @@ simulator. Every attempt counts, failures with their cause (--verbose lists them
 
 Exit status: 0 ok (whatever the figures), 1 the bench could not run, 2 bad arguments.)";
 
+enum class Study { kLocalisation, kOperation, kBoth };
+
+Study StudyByName(const std::string& name) {
+  if (name == "localisation") return Study::kLocalisation;
+  if (name == "operation") return Study::kOperation;
+  if (name == "both") return Study::kBoth;
+  throw std::invalid_argument("--study must be localisation, operation or both, not '" + name + "'");
+}
+
 void PrintOperation(const OperationSummary& s, bool verbose) {
   std::printf("%-22s %8s %8s %9s %11s %9s\n", "switch", "attempts", "operated", "operated%", "states read", "read%");
   auto row = [](const char* name, const OperationTally& t) {
@@ -79,9 +88,10 @@ int Run(int argc, char** argv) {
   CLI::App app{kDescription, "bench_switchit"};
   LocalizationStudyOptions o;
   OperationStudyOptions op;
-  std::string study = "localisation";
+  Study study = Study::kLocalisation;
+  std::string study_name = "localisation";
   bool verbose = false;
-  app.add_option("--study", study, "localisation, operation or both")->capture_default_str();
+  app.add_option("--study", study_name, "localisation, operation or both")->capture_default_str();
   app.add_option("--trials", o.trials, "trials per condition")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the noise and the moves")->capture_default_str();
   app.add_option("--width", o.width_px, "image width (px; height 3/4 of it)")->capture_default_str();
@@ -94,9 +104,7 @@ int Run(int argc, char** argv) {
   app.add_flag("--verbose", verbose, "print every refused refinement");
   try {
     app.parse(argc, argv);
-    if (study != "localisation" && study != "operation" && study != "both") {
-      throw std::invalid_argument("--study must be localisation, operation or both, not '" + study + "'");
-    }
+    study = StudyByName(study_name);
     ValidateLocalizationStudyOptions(o);
     op.trials = o.trials;
     op.seed = o.seed;
@@ -109,7 +117,7 @@ int Run(int argc, char** argv) {
     return 2;
   }
   reconstruction::SilencePclMessages();
-  const bool localisation = study != "operation", operation = study != "localisation";
+  const bool localisation = study != Study::kOperation, operation = study != Study::kLocalisation;
   try {
     if (localisation) {
       std::printf("bench_switchit: localisation, %d trials per condition, seed %llu, %d px wide, camera %.2f m away, "

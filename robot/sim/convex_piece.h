@@ -27,12 +27,13 @@ std::vector<Eigen::Vector4d> ConvexHullHalfspaces(const std::vector<Eigen::Vecto
 
 /// Fewer vertices for a convex piece: a subset of the hull vertices of `points_m` whose
 /// convex hull leaves no point of `points_m` more than `tolerance_m` beyond any of its facet
-/// planes (so the simplified piece lies inside the original, at most about `tolerance_m`
-/// from its surface). Greedy and deterministic: from the extreme points in 26 directions
-/// (the faces, edges and corners of a cube), each round adds, for every facet, the point
-/// farthest beyond it, until none is farther than the tolerance. The simulator's support
-/// mapping costs a pass over a piece's vertices, and a smooth convex item (a ball's 722
-/// hull vertices) needs only a hundred at half a millimetre. Returns the hull vertices
+/// planes (the simplified piece lies inside the original; a facet plane's bound, so near a
+/// sharp corner the distance to the surface can exceed the tolerance). Greedy and
+/// deterministic: from the extreme points in 26 directions (the faces, edges and corners of a
+/// cube), each round adds, for every facet, the point farthest beyond it when it is at least
+/// half as far out as the farthest of all, until none is farther than the tolerance. The
+/// simulator's support mapping costs a pass over a piece's vertices, and a tessellated ball's
+/// 722 hull vertices become about 300 at half a millimetre. Returns the hull vertices
 /// unchanged for `tolerance_m` <= 0 and for flat or tiny sets; throws std::invalid_argument
 /// for a non-finite tolerance.
 std::vector<Eigen::Vector3d> SimplifiedHullVertices(const std::vector<Eigen::Vector3d>& points_m, double tolerance_m);

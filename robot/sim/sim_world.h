@@ -92,8 +92,9 @@ struct SimWorldOptions {
   /// Convex pieces (of the decomposition and of kConvexHull items) keep only the hull
   /// vertices needed to stay within this distance (metres) of every vertex's facet planes
   /// (SimplifiedHullVertices): Bullet's support mapping is a pass over a piece's vertices,
-  /// and a tessellated ball's 722 are mostly in the way. The piece shrinks inwards by at
-  /// most this much. 0: every hull vertex.
+  /// and a tessellated ball's 722 are mostly in the way. No vertex of the piece lies more
+  /// than this beyond a facet plane of its simplification (which lies inside it). 0: every
+  /// hull vertex.
   double hull_tolerance_m = 0.0005;
   /// The gripper: a cylinder standing on its tip, axis along the gripper frame's z axis.
   /// 0.30 m long and 2 cm in diameter (radius 0.01 m).

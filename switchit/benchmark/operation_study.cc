@@ -109,6 +109,11 @@ void ValidateOperationStudyOptions(const OperationStudyOptions& o) {
     fail("max_shift_m and max_yaw_rad must be finite and >= 0");
   }
   if (!(o.settle_s >= 0.0) || !std::isfinite(o.settle_s)) fail("settle_s must be finite and >= 0");
+  // The simulator's, the executor's and the noise's options are checked here, so that a bad
+  // value is a bad argument rather than every switch failing with an exception.
+  ValidatePhysicalPanelOptions(o.physics);
+  ValidateExecutorOptions(o.executor);
+  if (!(o.noise.colour_sigma >= 0.0) || !std::isfinite(o.noise.colour_sigma)) fail("noise.colour_sigma must be finite and >= 0");
   ValidatePanelLocalizerOptions(o.localizer);
   ValidatePrimitiveOptions(o.primitives);
 }
@@ -195,7 +200,6 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
         }
         *T_camera_tag = loc.T_camera_panel;
         const PhysicalButtonSpec& s = specs[k];
-        const Eigen::Vector2d c = tag.At(s.centre_m);
         if (k == 0) return false;  // momentary: nothing to read
         if (k == 1) {
           return LedIsOn(SampleZone(live.colour, live.depth, K, loc.T_camera_panel, led_zone).rgb, led_reference);
@@ -203,8 +207,9 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
         // Two halves along y: half A above the centre, half B below.
         Eigen::Vector2d half = k == 2 ? Eigen::Vector2d(0.006, 0.5 * (s.lever_length_m * std::sin(s.throw_rad) + 0.005))
                                       : Eigen::Vector2d(0.5 * s.rocker_size_m.x() - 0.002, 0.25 * s.rocker_size_m.y());
-        const PanelRect a = RectAround(c + Eigen::Vector2d(0, half.y()), half);
-        const PanelRect b = RectAround(c - Eigen::Vector2d(0, half.y()), half);
+        // (The halves' centres are placed along the panel's y, then carried to the tag frame.)
+        const PanelRect a = RectAround(tag.At(s.centre_m + Eigen::Vector2d(0, half.y())), half);
+        const PanelRect b = RectAround(tag.At(s.centre_m - Eigen::Vector2d(0, half.y())), half);
         const TwoHalvesResult r =
             DetectTwoHalvesState(SampleZone(live.colour, live.depth, K, loc.T_camera_panel, a).points_panel_m,
                                  SampleZone(live.colour, live.depth, K, loc.T_camera_panel, b).points_panel_m, Plane{});
@@ -244,14 +249,15 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
           const Eigen::Vector2d end(0.0, s.lever_length_m * std::sin(s.throw_rad));
           // From over the lever's end to past the other side's (the arm gives a little
           // across its axis, so a drag that stops at the other side leaves the lever short).
-          const Eigen::Vector2d sign = Eigen::Vector2d::Constant(*state ? 1.0 : -1.0);
-          const Eigen::Vector2d from = c + sign.cwiseProduct(end);
-          const Eigen::Vector2d to = c - 2.0 * sign.cwiseProduct(end);
+          const double sign = *state ? 1.0 : -1.0;
+          const Eigen::Vector2d from = tag.At(s.centre_m + sign * end);
+          const Eigen::Vector2d to = tag.At(s.centre_m - 2.0 * sign * end);
           path = DragPath(from, to, s.lever_length_m, 1.0, o.primitives);
         } else {
           // Press the raised end: from the pressed end's zone across to it.
           const Eigen::Vector2d end(0.0, 0.3 * s.rocker_size_m.y());
-          path = *state ? RockerPath(c + end, c - end, o.primitives) : RockerPath(c - end, c + end, o.primitives);
+          const Eigen::Vector2d plus = tag.At(s.centre_m + end), minus = tag.At(s.centre_m - end);
+          path = *state ? RockerPath(plus, minus, o.primitives) : RockerPath(minus, plus, o.primitives);
         }
         const PrimitiveRun run = ExecutePath(path, arm, T_camera_tag, &world, o.executor);
         op.stalls = run.stalls;
@@ -260,7 +266,9 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
         op.truth_after = after.on;
         const int changes = after.changes - before.changes;
         op.operated = run.completed && (k == 0 ? changes >= 2 && !after.on : after.on != before.on);
-        if (!run.completed) {
+        if (op.has_state && *state != op.truth_before) {
+          op.failure = "misread before operating (the primitive went the wrong way)";
+        } else if (!run.completed) {
           op.failure = "the arm halted: " + run.error;
         } else if (!op.operated) {
           op.failure = k == 0 ? "not pressed past its operating point" : "the state did not change";

@@ -3,7 +3,8 @@
 // Table 6.2 (Sec. 6.5): a panel of jointed switches (a momentary push button, a latching
 // push button with an LED, a toggle, a rocker; switchit/sim:physical_panel) stands in front
 // of the arm, seen by the arm's RGB-D camera. Per trial the switches' forces are drawn from
-// Table 6.1's ranges and their starting states at random; the panel's reference capture is
+// Table 6.1's ranges and the toggle's and rocker's starting states at random (the latching
+// button starts unlatched: its LED's reference brightness is the unlit one); the panel's reference capture is
 // taken and the buttons' calibration zones laid out in the reference tag's frame (as a user
 // draws them on the reference image); then the panel moves a little, and for each button in
 // turn a live capture localises the panel (tag + ICP), the state is read (the two-halves test

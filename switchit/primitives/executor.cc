@@ -9,12 +9,21 @@
 
 namespace packbot::switchit {
 
+void ValidateExecutorOptions(const ExecutorOptions& o) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  auto fail = [](const std::string& what) { throw std::invalid_argument("ExecutorOptions: " + what); };
+  if (!positive(o.step_m)) fail("step_m must be finite and > 0 (m)");
+  if (!positive(o.step_time_s)) fail("step_time_s must be finite and > 0 (s)");
+  if (!positive(o.stall_time_s)) fail("stall_time_s must be finite and > 0 (s)");
+  if (!positive(o.stall_tolerance_m)) fail("stall_tolerance_m must be finite and > 0 (m)");
+  if (!(o.lag_m >= 0.0) || !std::isfinite(o.lag_m)) fail("lag_m must be finite and >= 0 (m)");
+  if (!positive(o.settle_timeout_s)) fail("settle_timeout_s must be finite and > 0 (s)");
+}
+
 PrimitiveRun ExecutePath(const std::vector<Waypoint>& path, const CalibratedArm& arm,
                          const Eigen::Isometry3d& T_camera_panel, ArmDevice* device, const ExecutorOptions& o) {
   if (device == nullptr) throw std::invalid_argument("ExecutePath: no device");
-  if (!(o.step_m > 0.0) || !(o.step_time_s > 0.0) || !(o.stall_time_s > 0.0)) {
-    throw std::invalid_argument("ExecutorOptions: step_m, step_time_s and stall_time_s must be > 0");
-  }
+  ValidateExecutorOptions(o);
   PrimitiveRun run;
   const Eigen::Isometry3d T_panel_camera = T_camera_panel.inverse();
   auto tip_panel = [&](const ArmJoints& j) { return T_panel_camera * arm.TipInCamera(j); };
@@ -61,13 +70,22 @@ PrimitiveRun ExecutePath(const std::vector<Waypoint>& path, const CalibratedArm&
         // actuator that does neither within the settle timeout (held back but not still: a
         // tip trembling on a lever) has stopped making progress, which ends the segment as
         // a stall does.
-        const double hold_start_s = device->NowS();
+        double progress_s = device->NowS(), progress_m = measured.extension_m;
         while (k == steps && behind && !stalled) {
           device->WaitS(o.step_time_s);
           const ArmJoints m = device->Measured();
           run.min_tip_z_m = std::min(run.min_tip_z_m, tip_panel(m).z());
           if (ik.joints->extension_m - m.extension_m <= o.lag_m) break;
-          stalled = stall.Update(device->NowS(), m.extension_m) || device->NowS() - hold_start_s > o.settle_timeout_s;
+          // The timeout runs from the last real progress, not from the last step.
+          if (m.extension_m - progress_m > o.stall_tolerance_m) {
+            progress_s = device->NowS();
+            progress_m = m.extension_m;
+          }
+          stalled = stall.Update(device->NowS(), m.extension_m);
+          if (!stalled && device->NowS() - progress_s > o.settle_timeout_s) {
+            stalled = true;
+            ++run.hold_timeouts;
+          }
         }
       }
       // A stall ends this segment where the actuator stopped (a hard stop, a lever's top);

@@ -25,13 +25,20 @@ struct ExecutorOptions {
   double lag_m = 0.0005;
   /// A free segment must arrive (within lag_m and 2 mrad) this long after its last step,
   /// else the arm is blocked where nothing should touch it: halt. A guarded segment whose
-  /// actuator neither arrives nor stalls within it ends as if it had stalled.
+  /// actuator neither arrives nor stalls, and makes no progress, for this long ends as if it
+  /// had stalled (PrimitiveRun::hold_timeouts).
   double settle_timeout_s = 2.0;
 };
+
+/// Throws std::invalid_argument naming the field for a non-positive or non-finite value.
+void ValidateExecutorOptions(const ExecutorOptions& options);
 
 struct PrimitiveRun {
   bool completed = false;  // every waypoint done (guarded segments may have stalled)
   int stalls = 0;
+  /// Of the stalls, guarded holds that ended after the settle timeout without progress
+  /// (a tip trembling on a lever) rather than on the stall detector.
+  int hold_timeouts = 0;
   /// Index of the waypoint where the run stopped (== path size when completed).
   int stopped_at = 0;
   /// The measured tip at the end, panel frame.

@@ -70,6 +70,19 @@ TipShape TipShapeByName(const std::string& name) {
   throw std::invalid_argument("unknown tip shape '" + name + "' (cylinder or scallop)");
 }
 
+void ValidatePhysicalPanelOptions(const PhysicalPanelOptions& o) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("PhysicalPanelOptions: " + what); };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(o.time_step_s) || o.time_step_s > 0.005) fail("time_step_s must lie in (0, 0.005] s");
+  if (o.solver_iterations < 1) fail("solver_iterations must be >= 1");
+  if (!positive(o.actuator_speed_m_s)) fail("actuator_speed_m_s must be finite and > 0");
+  if (!positive(o.actuator_force_n)) fail("actuator_force_n must be finite and > 0");
+  if (!positive(o.servo_speed_rad_s)) fail("servo_speed_rad_s must be finite and > 0");
+  if (!positive(o.tip_radius_m) || !positive(o.tip_length_m)) fail("tip_radius_m and tip_length_m must be finite and > 0");
+  if (!(o.tip_friction >= 0.0) || !std::isfinite(o.tip_friction)) fail("tip_friction must be finite and >= 0");
+  if (!(o.button_friction >= 0.0) || !std::isfinite(o.button_friction)) fail("button_friction must be finite and >= 0");
+}
+
 struct PhysicalPanelWorld::Impl {
   struct Button {
     PhysicalButtonSpec spec;
@@ -84,7 +97,7 @@ struct PhysicalPanelWorld::Impl {
     double centre_travel_m = 0.0;          // toggle / rocker: the arc from a rest to the centre
     bool on = false, latched = false, armed = true;
     int changes = 0;
-    double position = 0.0;
+    double travel_m = 0.0, angle_rad = 0.0;
   };
 
   CalibratedArm truth;
@@ -114,6 +127,8 @@ struct PhysicalPanelWorld::Impl {
   btJointFeedback feedback;
 
   ArmJoints joints, target;
+  double owed_s = 0.0;  // simulated time asked for but not yet stepped
+  double recess_m = 0.0;  // the scalloped tip's face behind its pins
   double time_s = 0.0, peak_force_n = 0.0;
   int halts = 0;
 
@@ -154,7 +169,7 @@ struct PhysicalPanelWorld::Impl {
 
   std::unique_ptr<btRigidBody> AddBody(btCollisionShape* shape, double mass_kg, const Eigen::Isometry3d& pose,
                                        std::unique_ptr<btDefaultMotionState>* motion, double friction, int group,
-                                       int mask) {
+                                       int mask, int collision_flags = 0) {
     btVector3 inertia(0, 0, 0);
     if (mass_kg > 0) shape->calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
     *motion = std::make_unique<btDefaultMotionState>(Bt(pose));
@@ -162,6 +177,7 @@ struct PhysicalPanelWorld::Impl {
     info.m_friction = static_cast<btScalar>(friction);
     auto body = std::make_unique<btRigidBody>(info);
     body->setActivationState(DISABLE_DEACTIVATION);
+    body->setCollisionFlags(body->getCollisionFlags() | collision_flags);
     world->addRigidBody(body.get(), group, mask);
     return body;
   }
@@ -176,7 +192,10 @@ struct PhysicalPanelWorld::Impl {
     const Eigen::Vector3d& plate_size = options.plate.plate_size_m;
     if (!spec.centre_m.allFinite() || std::abs(spec.centre_m.x()) > 0.5 * plate_size.x() ||
         std::abs(spec.centre_m.y()) > 0.5 * plate_size.y()) {
-      throw std::invalid_argument(where + "the centre lies off the plate");
+      throw std::invalid_argument(where + "centre_m (" + std::to_string(spec.centre_m.x()) + ", " +
+                                  std::to_string(spec.centre_m.y()) + ") lies off the plate (|x| <= " +
+                                  std::to_string(0.5 * plate_size.x()) + ", |y| <= " + std::to_string(0.5 * plate_size.y()) +
+                                  " m)");
     }
     Button b;
     b.spec = spec;
@@ -284,7 +303,7 @@ struct PhysicalPanelWorld::Impl {
         hinge->setLimit(static_cast<btScalar>(-spec.throw_rad), static_cast<btScalar>(spec.throw_rad));
         b.joint = std::move(hinge);
         b.on = spec.start_up;
-        b.position = angle;
+        b.angle_rad = angle;
         break;
       }
       default:
@@ -310,7 +329,7 @@ struct PhysicalPanelWorld::Impl {
     for (auto& b : buttons) {
       if (b.spec.type == ButtonType::kPush) {
         const double travel = b.slider->getLinearPos();
-        b.position = travel;
+        b.travel_m = travel;
         b.body->applyCentralForce(btVector3(0, 0, static_cast<btScalar>(ForceAt(b.spec.curve, travel))));
         const double ot = b.spec.curve.operating_travel_m;
         bool on = b.on;
@@ -331,12 +350,14 @@ struct PhysicalPanelWorld::Impl {
         continue;
       }
       const double angle = Angle(b);
-      b.position = angle;
+      b.angle_rad = angle;
       const double side = angle >= 0.0 ? 1.0 : -1.0;
       const double arc = std::clamp((b.spec.throw_rad - std::abs(angle)) * b.arm_m, 0.0, b.centre_travel_m);
       // Over-centre: the spring holds the switch on its side with the force-stroke curve's
       // force at the lever's end, and snaps it over once it passes the centre.
-      const double torque = ForceAt(b.spec.curve, arc) * b.arm_m;
+      // The hinge's limits are its stops: the curve's hard stop (a cap bottoming out) does
+      // not apply to a lever.
+      const double torque = ForceAt(b.spec.curve, std::min(arc, b.spec.curve.total_travel_m)) * b.arm_m;
       b.body->applyTorque(btVector3(static_cast<btScalar>(-side * torque), 0, 0));
       // The contacts change over at the snap: a lever held near the centre keeps its state
       // until it is a quarter of its throw onto the other side.
@@ -370,18 +391,7 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
                                        const PhysicalPanelOptions& options, const ArmJoints& start)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(options.time_step_s) || options.time_step_s > 0.005 || options.solver_iterations < 1) {
-    throw std::invalid_argument("PhysicalPanelOptions: time_step_s must lie in (0, 0.005] and solver_iterations be >= 1");
-  }
-  if (!positive(options.actuator_speed_m_s) || !positive(options.actuator_force_n) ||
-      !positive(options.servo_speed_rad_s) || !positive(options.tip_radius_m) || !positive(options.tip_length_m)) {
-    throw std::invalid_argument(
-        "PhysicalPanelOptions: the actuator's speed and force, the servos' speed and the tip's size must be > 0");
-  }
-  if (!(options.tip_friction >= 0.0) || !(options.button_friction >= 0.0)) {
-    throw std::invalid_argument("PhysicalPanelOptions: frictions must be >= 0");
-  }
+  ValidatePhysicalPanelOptions(options);
   ValidateArmGeometry(truth.geometry);
   w.truth = truth;
   w.T_panel_camera = T_camera_panel.inverse();
@@ -414,6 +424,7 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
   w.tip_shape = std::make_unique<btCompoundShape>();
   const double r = options.tip_radius_m, length = options.tip_length_m;
   const double recess = options.tip_shape == TipShape::kScallop ? 0.008 : 0.0;
+  w.recess_m = recess;
   auto cylinder = std::make_unique<btCylinderShapeX>(
       btVector3(static_cast<btScalar>(0.5 * length), static_cast<btScalar>(r), static_cast<btScalar>(r)));
   cylinder->setMargin(kMargin);
@@ -436,8 +447,8 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
   tip_pose.translation() += carrier_pose.linear().col(0) * w.joints.extension_m;
   w.tip = w.AddBody(w.tip_shape.get(), 0.02, tip_pose, &w.tip_motion, options.tip_friction, kGroupTip, kGroupPanel);
   w.carrier_shape = std::make_unique<btSphereShape>(0.001f);
-  w.carrier = w.AddBody(w.carrier_shape.get(), 0.0, carrier_pose, &w.carrier_motion, 0.0, kGroupCarrier, 0);
-  w.carrier->setCollisionFlags(w.carrier->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  w.carrier = w.AddBody(w.carrier_shape.get(), 0.0, carrier_pose, &w.carrier_motion, 0.0, kGroupCarrier, 0,
+                        btCollisionObject::CF_KINEMATIC_OBJECT);
   w.actuator = std::make_unique<btGeneric6DofSpring2Constraint>(*w.carrier, *w.tip, btTransform::getIdentity(),
                                                                 btTransform::getIdentity());
   w.actuator->setLinearLowerLimit(btVector3(0, -kLateralPlayM, -kLateralPlayM));
@@ -486,8 +497,12 @@ double PhysicalPanelWorld::NowS() { return impl_->time_s; }
 
 void PhysicalPanelWorld::WaitS(double seconds) {
   if (!(seconds >= 0.0) || !std::isfinite(seconds)) throw std::invalid_argument("WaitS: seconds must be finite and >= 0");
-  const int steps = static_cast<int>(std::llround(seconds / impl_->options.time_step_s));
-  for (int k = 0; k < steps; ++k) impl_->StepOnce();
+  // Whole steps; the remainder is carried to the next wait, so short waits add up.
+  impl_->owed_s += seconds;
+  while (impl_->owed_s >= 0.5 * impl_->options.time_step_s) {
+    impl_->StepOnce();
+    impl_->owed_s -= impl_->options.time_step_s;
+  }
 }
 
 int PhysicalPanelWorld::num_buttons() const { return static_cast<int>(impl_->buttons.size()); }
@@ -507,7 +522,8 @@ PhysicalButtonState PhysicalPanelWorld::State(int index) const {
   PhysicalButtonState s;
   s.on = b.on;
   s.led_on = b.spec.led && b.on;
-  s.position = b.position;
+  s.travel_m = b.travel_m;
+  s.angle_rad = b.angle_rad;
   s.changes = b.changes;
   return s;
 }
@@ -536,7 +552,7 @@ std::vector<PanelPart> PhysicalPanelWorld::Parts(bool with_tip) const {
     const double length = impl_->options.tip_length_m;
     const Eigen::Matrix3d z_to_x = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     parts.push_back({"tip", geometry::MakeCylinder(impl_->options.tip_radius_m, length, 24),
-                     Eig(impl_->tip->getWorldTransform()) * At(Eigen::Vector3d(-0.5 * length, 0, 0), z_to_x),
+                     Eig(impl_->tip->getWorldTransform()) * At(Eigen::Vector3d(-0.5 * length - impl_->recess_m, 0, 0), z_to_x),
                      Solid(Eigen::Vector3d(0.1, 0.1, 0.1))});
   }
   return parts;

@@ -35,7 +35,8 @@ struct PhysicalButtonSpec {
   Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
   /// Push: along the press, from the cap at rest. Toggle: at the lever's tip along its arc,
   /// from the rest position towards the centre (the operating travel must not exceed the arc
-  /// to the centre). Rocker: at the pressed end, into the plate.
+  /// to the centre; the hinge's limits are the stops, so the curve's hard stop does not
+  /// apply). Rocker: at the pressed end, into the plate.
   ForceStrokeCurve curve = TypicalForceStroke(4.0, 0.002);
   /// Push: the cap's radius and how far its face stands proud of the plate at rest (m).
   double cap_radius_m = 0.01;
@@ -94,11 +95,16 @@ struct PhysicalButtonState {
   /// +y side ("up").
   bool on = false;
   bool led_on = false;
-  /// Push: the cap's travel (m); toggle / rocker: the hinge angle (rad, + towards +y).
-  double position = 0.0;
+  /// Push: the cap's travel (m); toggle / rocker: the hinge angle (rad, + towards +y; 0 for
+  /// a push button, and the travel 0 for a hinged switch).
+  double travel_m = 0.0;
+  double angle_rad = 0.0;
   /// How often the state changed since the start.
   int changes = 0;
 };
+
+/// Throws std::invalid_argument naming the field and its range.
+void ValidatePhysicalPanelOptions(const PhysicalPanelOptions& options);
 
 class PhysicalPanelWorld : public ArmDevice {
  public:
@@ -118,7 +124,7 @@ class PhysicalPanelWorld : public ArmDevice {
   ArmJoints Measured() override;
   void Halt() noexcept override;
   double NowS() override;
-  /// Steps the world.
+  /// Steps the world by whole time steps; a remainder is carried to the next wait.
   void WaitS(double seconds) override;
 
   int num_buttons() const;

@@ -288,7 +288,6 @@ TEST(PlannerWithVerifier, DeferredItemsWaitForThePileAndPlaceUnverifiedOnlyAsALa
   EXPECT_THROW(UnverifiedPolicyByName("maybe"), std::invalid_argument);
 }
 
-// Accepts everything and records which items it was asked about.
 // Accepts every candidate of every item but `needy`, and those of `needy` only on a pile of
 // at most `max_pile` items.
 class NeedsAnEmptyBox : public PlacementVerifier {
@@ -349,6 +348,7 @@ TEST(PlannerWithVerifier, UnverifiedRestartsMoveUnverifiedItemsFirstAndKeepTheFe
   EXPECT_THROW(Planner(Cube(), o), std::invalid_argument);
 }
 
+// Accepts everything and records which items it was asked about.
 class Recorder : public PlacementVerifier {
  public:
   PlacementVerdict Verify(const Eigen::Vector3d&, const std::vector<VerifiedBody>&,

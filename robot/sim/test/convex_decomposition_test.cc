@@ -228,13 +228,30 @@ TEST(SimplifiedHullVerticesTest, ABoxKeepsItsCornersAndZeroKeepsEverything) {
     for (int j = 0; j <= 10; ++j) {
       for (int k = 0; k <= 10; ++k) {
         if (i % 10 && j % 10 && k % 10) continue;  // the surface only
-        points.emplace_back(0.01 * i, 0.008 * j, 0.005 * k);
+        // Points inside a face bulge out by up to 0.2 mm (so the hull has hundreds of
+        // vertices); the corners do not.
+        Eigen::Vector3d p(0.01 * i, 0.008 * j, 0.005 * k);
+        const double bulge = 0.0002 * ((i * 7 + j * 13 + k * 3) % 5) / 4.0;
+        if (i == 0 && j % 10 && k % 10) p.x() -= bulge;
+        if (i == 10 && j % 10 && k % 10) p.x() += bulge;
+        if (j == 0 && i % 10 && k % 10) p.y() -= bulge;
+        if (j == 10 && i % 10 && k % 10) p.y() += bulge;
+        if (k == 0 && i % 10 && j % 10) p.z() -= bulge;
+        if (k == 10 && i % 10 && j % 10) p.z() += bulge;
+        points.push_back(p);
       }
     }
   }
+  ASSERT_GT(HullOfPoints(points).vertices_m.size(), 50u) << "the bulges are on the hull";
   const std::vector<Eigen::Vector3d> corners = SimplifiedHullVertices(points, 0.0005);
-  EXPECT_EQ(corners.size(), 8u);
-  EXPECT_NEAR(ConvexHullVolume_m3(corners), 0.1 * 0.08 * 0.05, 1e-12);
+  // The eight corners, and at most the one starting point per face that its direction picks
+  // (a bulge): nothing the greedy rounds add.
+  EXPECT_GE(corners.size(), 8u);
+  EXPECT_LE(corners.size(), 14u);
+  const double box = 0.1 * 0.08 * 0.05, area = 2 * (0.1 * 0.08 + 0.1 * 0.05 + 0.08 * 0.05);
+  EXPECT_GE(ConvexHullVolume_m3(corners), box - 1e-12);
+  EXPECT_LE(ConvexHullVolume_m3(corners), box + area * 0.0002);
+  EXPECT_LE(LargestExcess(points, corners), 0.0002 + 1e-12);
   const TriangleMesh ball = geometry::MakeSphere(0.035, 40, 20);
   EXPECT_EQ(SimplifiedHullVertices(ball.vertices_m, 0.0).size(), HullOfPoints(ball.vertices_m).vertices_m.size());
   EXPECT_THROW(SimplifiedHullVertices(ball.vertices_m, std::nan("")), std::invalid_argument);

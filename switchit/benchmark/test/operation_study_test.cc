@@ -62,6 +62,13 @@ TEST(OperationStudy, RejectsBadOptions) {
   o = OperationStudyOptions{};
   o.max_yaw_rad = -1.0;
   EXPECT_THROW(RunOperationStudy(o), std::invalid_argument);
+  // The simulator's and the executor's options are arguments too, refused before any trial.
+  o = OperationStudyOptions{};
+  o.physics.actuator_force_n = -1.0;
+  EXPECT_THROW(RunOperationStudy(o), std::invalid_argument);
+  o = OperationStudyOptions{};
+  o.executor.step_m = 0.0;
+  EXPECT_THROW(RunOperationStudy(o), std::invalid_argument);
   EXPECT_STREQ(StudySwitchName(StudySwitch::kLatchingPush), "push (latching, LED)");
 }
 

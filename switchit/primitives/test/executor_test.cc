@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "switchit/primitives/primitives.h"
@@ -85,7 +86,10 @@ TEST(Primitives, AGuardedSegmentThatNeitherArrivesNorStallsEndsAfterTheTimeout) 
   const PrimitiveRun run = ExecutePath(PushPath({0.0, 0.0}), r.arm, PanelPose(), &device, o);
   ASSERT_TRUE(run.completed) << run.error;
   EXPECT_EQ(run.stalls, 1) << "ended as a stall";
+  EXPECT_EQ(run.hold_timeouts, 1) << "by the timeout, not the stall detector";
   EXPECT_LT(r.sim.NowS(), 10.0) << "not held forever";
+  o.settle_timeout_s = std::nan("");
+  EXPECT_THROW(ExecutePath(PushPath({0.0, 0.0}), r.arm, PanelPose(), &device, o), std::invalid_argument);
 }
 
 // A device that fails after a few commands, as a servo that overloads mid-press.

@@ -59,11 +59,11 @@ TEST(PhysicalPanel, AMomentaryPushIsOnOnlyWhilePressedAndStallsAtItsHardStop) {
   const PhysicalButtonState s = world.State(0);
   EXPECT_FALSE(s.on) << "released again";
   EXPECT_EQ(s.changes, 2) << "on at the operating point, off on the way back";
-  // The cap's face stands 8 mm proud and travels 2.5 mm to its stop.
+  // The cap's face stands 8 mm proud and travels its total travel to its stop.
   const double stop_z = 0.008 - world.button(0).curve.total_travel_m;
   EXPECT_NEAR(run.min_tip_z_m, stop_z, 0.001);
   EXPECT_GT(world.TakePeakActuatorForceN(), world.button(0).curve.operating_force_n);
-  EXPECT_NEAR(s.position, 0.0, 2e-4) << "the cap is back at rest";
+  EXPECT_NEAR(s.travel_m, 0.0, 2e-4) << "the cap is back at rest";
 }
 
 TEST(PhysicalPanel, ALatchingPushLatchesItsLedAndTheSecondPressReleasesIt) {
@@ -77,7 +77,7 @@ TEST(PhysicalPanel, ALatchingPushLatchesItsLedAndTheSecondPressReleasesIt) {
   PhysicalButtonState s = world.State(world.ButtonIndex("lamp"));
   EXPECT_TRUE(s.on);
   EXPECT_TRUE(s.led_on);
-  EXPECT_NEAR(s.position, world.button(0).latch_depth_m, 3e-4) << "resting latched";
+  EXPECT_NEAR(s.travel_m, world.button(0).latch_depth_m, 3e-4) << "resting latched";
   ASSERT_TRUE(ExecutePath(PushPath({0.02, 0.01}), arm, PanelPose(), &world).completed);
   s = world.State(0);
   EXPECT_FALSE(s.on);
@@ -125,9 +125,9 @@ TEST(PhysicalPanel, TheScallopedTipDragsAToggleOverEitherWay) {
         &world);
     ASSERT_TRUE(run.completed) << run.error;
     world.WaitS(0.5);
-    EXPECT_EQ(world.State(0).on, !up) << "angle " << world.State(0).position;
+    EXPECT_EQ(world.State(0).on, !up) << "angle " << world.State(0).angle_rad;
     EXPECT_EQ(world.State(0).changes, 1);
-    EXPECT_NEAR(world.State(0).position, -from * spec.throw_rad, 0.05) << "resting on its other side";
+    EXPECT_NEAR(world.State(0).angle_rad, -from * spec.throw_rad, 0.05) << "resting on its other side";
   }
 }
 
@@ -139,10 +139,10 @@ TEST(PhysicalPanel, ASlipperyFlatTipSlidesOffTheLeverAndTheToggleStays) {
   const PhysicalButtonSpec spec = Toggle({-0.03, 0.0}, true);
   PhysicalPanelWorld world(arm, PanelPose(), {spec}, o);
   const PrimitiveRun run = ExecutePath(
-      DragPath(LeverEnd(spec, 1), LeverEnd(spec, -1), spec.lever_length_m, 1.0, Near()), arm, PanelPose(), &world);
+      DragPath(LeverEnd(spec, 1), LeverEnd(spec, -2), spec.lever_length_m, 1.0, Near()), arm, PanelPose(), &world);
   ASSERT_TRUE(run.completed) << run.error;
   world.WaitS(0.5);
-  EXPECT_TRUE(world.State(0).on) << "angle " << world.State(0).position;
+  EXPECT_TRUE(world.State(0).on) << "angle " << world.State(0).angle_rad;
   EXPECT_EQ(world.State(0).changes, 0);
 }
 
@@ -155,9 +155,9 @@ TEST(PhysicalPanel, ARockerFlipsWhenItsRaisedEndIsPressed) {
   const PrimitiveRun run = ExecutePath(RockerPath({0.03, 0.01}, {0.03, -0.01}), arm, PanelPose(), &world);
   ASSERT_TRUE(run.completed) << run.error;
   world.WaitS(0.5);
-  EXPECT_FALSE(world.State(rocker).on) << "angle " << world.State(rocker).position;
+  EXPECT_FALSE(world.State(rocker).on) << "angle " << world.State(rocker).angle_rad;
   EXPECT_EQ(world.State(rocker).changes, 1);
-  EXPECT_NEAR(world.State(rocker).position, -world.button(rocker).throw_rad, 0.05);
+  EXPECT_NEAR(world.State(rocker).angle_rad, -world.button(rocker).throw_rad, 0.05);
   EXPECT_TRUE(world.State(world.ButtonIndex("toggle")).on) << "the toggle was not touched";
 }
 
