@@ -58,12 +58,27 @@ pb_cc_library(
     ],
 )
 
+# Eigen <-> Bullet conversions, for the .cc files that drive Bullet.
+pb_cc_library(
+    name = "bullet_eigen",
+    hdrs = ["bullet_eigen.h"],
+    visibility = [
+        "//robot:__subpackages__",
+        "//switchit/sim:__pkg__",
+    ],
+    deps = [
+        "//third_party/bullet",
+        "//third_party/eigen",
+    ],
+)
+
 pb_cc_library(
     name = "sim_world",
     srcs = ["sim_world.cc"],
     hdrs = ["sim_world.h"],
     visibility = SIM_USERS,
     deps = [
+        ":bullet_eigen",
         ":convex_decomposition",
         ":convex_piece",
         "//geometry:check",

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "geometry/check.h"
+#include "robot/sim/bullet_eigen.h"
 #include "robot/sim/convex_piece.h"
 
 namespace packbot::robot::sim {
@@ -32,26 +33,6 @@ constexpr int kMaskContainer = kGroupItem | kGroupGripper | kGroupHeld;
 constexpr int kMaskItem = kGroupContainer | kGroupItem | kGroupGripper | kGroupHeld;
 constexpr int kMaskGripper = kGroupContainer | kGroupItem;
 constexpr int kMaskHeld = kGroupContainer | kGroupItem;
-
-btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform ToBt(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.linear();
-  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                 R(2, 1), R(2, 2)),
-                     ToBt(Eigen::Vector3d(T.translation())));
-}
-
-Eigen::Isometry3d FromBt(const btTransform& T) {
-  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& B = T.getBasis();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) result.linear()(r, c) = B[r][c];
-  }
-  result.translation() = FromBt(T.getOrigin());
-  return result;
-}
 
 bool IsFinitePose(const Eigen::Isometry3d& T) {
   if (!T.matrix().allFinite()) return false;

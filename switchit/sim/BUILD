@@ -30,6 +30,7 @@ pb_cc_library(
     deps = [
         ":rendered_panel",
         "//geometry:primitives",
+        "//robot/sim:bullet_eigen",
         "//switchit/arm:tip_calibration",
         "//switchit/model:button_type",
         "//switchit/model:force_stroke",

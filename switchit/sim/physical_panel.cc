@@ -8,30 +8,13 @@
 #include <stdexcept>
 
 #include "geometry/primitives.h"
+#include "robot/sim/bullet_eigen.h"
 
 namespace packbot::switchit {
 namespace {
 
-btVector3 Bt(const Eigen::Vector3d& v) { return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())}; }
-Eigen::Vector3d Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-btTransform Bt(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.linear();
-  btMatrix3x3 basis(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)), static_cast<btScalar>(R(0, 2)),
-                    static_cast<btScalar>(R(1, 0)), static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
-                    static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)), static_cast<btScalar>(R(2, 2)));
-  return btTransform(basis, Bt(Eigen::Vector3d(T.translation())));
-}
-
-Eigen::Isometry3d Eig(const btTransform& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& b = T.getBasis();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out.linear()(r, c) = b[r][c];
-  }
-  out.translation() = Eig(T.getOrigin());
-  return out;
-}
+using robot::sim::FromBt;
+using robot::sim::ToBt;
 
 Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -164,7 +147,7 @@ struct PhysicalPanelWorld::Impl {
     btTransform carrier_pose, tip_pose;
     carrier->getMotionState()->getWorldTransform(carrier_pose);
     tip_pose = tip->getWorldTransform();
-    return (Eig(carrier_pose).inverse() * Eig(tip_pose).translation()).x();
+    return (FromBt(carrier_pose).inverse() * FromBt(tip_pose).translation()).x();
   }
 
   std::unique_ptr<btRigidBody> AddBody(btCollisionShape* shape, double mass_kg, const Eigen::Isometry3d& pose,
@@ -172,7 +155,7 @@ struct PhysicalPanelWorld::Impl {
                                        int mask, int collision_flags = 0) {
     btVector3 inertia(0, 0, 0);
     if (mass_kg > 0) shape->calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
-    *motion = std::make_unique<btDefaultMotionState>(Bt(pose));
+    *motion = std::make_unique<btDefaultMotionState>(ToBt(pose));
     btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), motion->get(), shape, inertia);
     info.m_friction = static_cast<btScalar>(friction);
     auto body = std::make_unique<btRigidBody>(info);
@@ -233,8 +216,8 @@ struct PhysicalPanelWorld::Impl {
         R.col(0) = -Eigen::Vector3d::UnitZ();
         R.col(1) = Eigen::Vector3d::UnitY();
         R.col(2) = R.col(0).cross(R.col(1));
-        const btTransform in_plate = Bt(At(b.rest_m + Eigen::Vector3d(0, 0, 0.5 * plate_size.z()), R));
-        const btTransform in_cap = Bt(At(Eigen::Vector3d::Zero(), R));
+        const btTransform in_plate = ToBt(At(b.rest_m + Eigen::Vector3d(0, 0, 0.5 * plate_size.z()), R));
+        const btTransform in_cap = ToBt(At(Eigen::Vector3d::Zero(), R));
         auto slider = std::make_unique<btSliderConstraint>(*plate, *b.body, in_plate, in_cap, true);
         slider->setLowerLinLimit(0);
         slider->setUpperLinLimit(static_cast<btScalar>(spec.curve.total_travel_m));
@@ -272,7 +255,7 @@ struct PhysicalPanelWorld::Impl {
           b.arm_m = 0.5 * spec.rocker_size_m.y();
           // The pivot stands high enough for the plate's ends to swing through the throw.
           pivot.z() = 0.5 * spec.rocker_size_m.z() + b.arm_m * std::sin(spec.throw_rad) + 0.001;
-          auto shape = std::make_unique<btBoxShape>(Bt(Eigen::Vector3d(0.5 * spec.rocker_size_m)));
+          auto shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * spec.rocker_size_m)));
           shape->setMargin(kMargin);
           b.shape = std::move(shape);
           b.mesh = geometry::MakeBox(spec.rocker_size_m);
@@ -298,8 +281,8 @@ struct PhysicalPanelWorld::Impl {
         hinge_axes.col(1) = hinge_axes.col(2).cross(hinge_axes.col(0));
         const Eigen::Vector3d pivot_in_plate = pivot + Eigen::Vector3d(0, 0, 0.5 * plate_size.z());
         const Eigen::Vector3d pivot_in_body = toggle ? Eigen::Vector3d(0, 0, -0.5 * spec.lever_length_m) : Eigen::Vector3d::Zero();
-        auto hinge = std::make_unique<btHingeConstraint>(*plate, *b.body, Bt(At(pivot_in_plate, hinge_axes)),
-                                                         Bt(At(pivot_in_body, hinge_axes)));
+        auto hinge = std::make_unique<btHingeConstraint>(*plate, *b.body, ToBt(At(pivot_in_plate, hinge_axes)),
+                                                         ToBt(At(pivot_in_body, hinge_axes)));
         hinge->setLimit(static_cast<btScalar>(-spec.throw_rad), static_cast<btScalar>(spec.throw_rad));
         b.joint = std::move(hinge);
         b.on = spec.start_up;
@@ -316,7 +299,7 @@ struct PhysicalPanelWorld::Impl {
 
   // The hinge angle of a toggle or rocker (+ towards +y), from its body's axes.
   double Angle(const Button& b) const {
-    const Eigen::Matrix3d R = Eig(b.body->getWorldTransform()).linear();
+    const Eigen::Matrix3d R = FromBt(b.body->getWorldTransform()).linear();
     if (b.spec.type == ButtonType::kToggle) {
       const Eigen::Vector3d axis = R.col(2);
       return std::atan2(axis.y(), axis.z());
@@ -374,15 +357,15 @@ struct PhysicalPanelWorld::Impl {
     const double ds = options.servo_speed_rad_s * dt;
     joints.pan_rad += std::clamp(target.pan_rad - joints.pan_rad, -ds, ds);
     joints.tilt_rad += std::clamp(target.tilt_rad - joints.tilt_rad, -ds, ds);
-    const btTransform pose = Bt(CarrierPose(joints));
+    const btTransform pose = ToBt(CarrierPose(joints));
     carrier->getMotionState()->setWorldTransform(pose);
     carrier->setWorldTransform(pose);
     actuator->setServoTarget(0, static_cast<btScalar>(std::clamp(target.extension_m, 0.0, truth.geometry.max_extension_m)));
     ApplyButtonForces();
     world->stepSimulation(static_cast<btScalar>(dt), 1, static_cast<btScalar>(dt));
     time_s += dt;
-    const Eigen::Vector3d axis = Eig(pose.getBasis().getColumn(0));
-    peak_force_n = std::max(peak_force_n, std::abs(Eig(feedback.m_appliedForceBodyB).dot(axis)));
+    const Eigen::Vector3d axis = FromBt(pose.getBasis().getColumn(0));
+    peak_force_n = std::max(peak_force_n, std::abs(FromBt(feedback.m_appliedForceBodyB).dot(axis)));
   }
 };
 
@@ -410,7 +393,7 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
   w.world->getSolverInfo().m_numIterations = options.solver_iterations;
 
   const Eigen::Vector3d& plate = options.plate.plate_size_m;
-  w.plate_shape = std::make_unique<btBoxShape>(Bt(Eigen::Vector3d(0.5 * plate)));
+  w.plate_shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * plate)));
   w.plate = w.AddBody(w.plate_shape.get(), 0.0, At(Eigen::Vector3d(0, 0, -0.5 * plate.z())), &w.plate_motion,
                       options.button_friction, kGroupPanel, kGroupTip);
   for (const auto& spec : buttons) {
@@ -428,7 +411,7 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
   auto cylinder = std::make_unique<btCylinderShapeX>(
       btVector3(static_cast<btScalar>(0.5 * length), static_cast<btScalar>(r), static_cast<btScalar>(r)));
   cylinder->setMargin(kMargin);
-  w.tip_shape->addChildShape(Bt(At(Eigen::Vector3d(-0.5 * length - recess, 0, 0))), cylinder.get());
+  w.tip_shape->addChildShape(ToBt(At(Eigen::Vector3d(-0.5 * length - recess, 0, 0))), cylinder.get());
   w.tip_children.push_back(std::move(cylinder));
   if (options.tip_shape == TipShape::kScallop) {
     // A crown of rounded pins around the recessed face: a lever's end that enters the
@@ -438,7 +421,7 @@ PhysicalPanelWorld::PhysicalPanelWorld(const CalibratedArm& truth, const Eigen::
       const double a = 2.0 * std::numbers::pi * k / 8;
       auto capsule = std::make_unique<btCapsuleShapeX>(static_cast<btScalar>(pin), static_cast<btScalar>(recess - 2 * pin));
       w.tip_shape->addChildShape(
-          Bt(At(Eigen::Vector3d(-0.5 * recess, (r - pin) * std::cos(a), (r - pin) * std::sin(a)))), capsule.get());
+          ToBt(At(Eigen::Vector3d(-0.5 * recess, (r - pin) * std::cos(a), (r - pin) * std::sin(a)))), capsule.get());
       w.tip_children.push_back(std::move(capsule));
     }
   }
@@ -528,7 +511,7 @@ PhysicalButtonState PhysicalPanelWorld::State(int index) const {
   return s;
 }
 
-Eigen::Vector3d PhysicalPanelWorld::TipPanel() const { return Eig(impl_->tip->getWorldTransform().getOrigin()); }
+Eigen::Vector3d PhysicalPanelWorld::TipPanel() const { return FromBt(impl_->tip->getWorldTransform().getOrigin()); }
 
 double PhysicalPanelWorld::TakePeakActuatorForceN() {
   const double f = impl_->peak_force_n;
@@ -546,13 +529,13 @@ std::vector<PanelPart> PhysicalPanelWorld::Parts(bool with_tip) const {
       rgb = !b.spec.led ? Eigen::Vector3d(0.85, 0.25, 0.2)
                         : (b.on ? Eigen::Vector3d(0.35, 1.0, 0.45) : Eigen::Vector3d(0.05, 0.25, 0.08));
     }
-    parts.push_back({b.spec.name, b.mesh, Eig(b.body->getWorldTransform()), Solid(rgb)});
+    parts.push_back({b.spec.name, b.mesh, FromBt(b.body->getWorldTransform()), Solid(rgb)});
   }
   if (with_tip) {
     const double length = impl_->options.tip_length_m;
     const Eigen::Matrix3d z_to_x = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     parts.push_back({"tip", geometry::MakeCylinder(impl_->options.tip_radius_m, length, 24),
-                     Eig(impl_->tip->getWorldTransform()) * At(Eigen::Vector3d(-0.5 * length - impl_->recess_m, 0, 0), z_to_x),
+                     FromBt(impl_->tip->getWorldTransform()) * At(Eigen::Vector3d(-0.5 * length - impl_->recess_m, 0, 0), z_to_x),
                      Solid(Eigen::Vector3d(0.1, 0.1, 0.1))});
   }
   return parts;
