@@ -28,6 +28,7 @@ pb_cc_library(
         "//tools:__subpackages__",
     ],
     deps = [
+        "//geometry:pose",
         "//perception/camera:pinhole_camera",
         "//switchit/localization:panel_localizer",
         "//switchit/model:button_survey",

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "geometry/pose.h"
 #include "perception/camera/pinhole_camera.h"
 #include "switchit/model/button_survey.h"
 #include "switchit/state/two_halves.h"
@@ -66,13 +67,6 @@ std::vector<PhysicalButtonSpec> DrawSwitches(std::mt19937_64& rng, const Layout&
   return out;
 }
 
-Eigen::Isometry3d Pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = t;
-  return T;
-}
-
 // A point of the panel frame in the reference tag's frame (the study's "annotation").
 struct Annotation {
   Eigen::Isometry3d T_tag_panel = Eigen::Isometry3d::Identity();
@@ -81,11 +75,6 @@ struct Annotation {
   }
 };
 
-double MeanBrightness(const std::vector<Eigen::Vector3d>& rgb) {
-  double sum = 0.0;
-  for (const auto& c : rgb) sum += c.mean();
-  return rgb.empty() ? 0.0 : sum / static_cast<double>(rgb.size());
-}
 
 }  // namespace
 
@@ -134,7 +123,7 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
   R_base_panel.col(0) = -Eigen::Vector3d::UnitY();
   R_base_panel.col(1) = Eigen::Vector3d::UnitZ();
   R_base_panel.col(2) = -Eigen::Vector3d::UnitX();
-  const Eigen::Isometry3d T_base_panel = Pose(R_base_panel, Eigen::Vector3d(o.arm_distance_m, 0.0, axis_height));
+  const Eigen::Isometry3d T_base_panel = geometry::MakePose(R_base_panel, Eigen::Vector3d(o.arm_distance_m, 0.0, axis_height));
   const Eigen::Isometry3d T_base_camera =
       perception::CameraLookingAt(o.camera_in_base_m, T_base_panel.translation(), Eigen::Vector3d::UnitZ());
   arm.T_camera_base = T_base_camera.inverse();

@@ -28,6 +28,7 @@ pb_cc_library(
     hdrs = ["physical_panel.h"],
     visibility = ["//switchit:__subpackages__"],
     deps = [
+        "//geometry:pose",
         ":rendered_panel",
         "//geometry:primitives",
         "//robot/sim:bullet_eigen",

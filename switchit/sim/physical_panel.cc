@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/pose.h"
 #include "geometry/primitives.h"
 #include "robot/sim/bullet_eigen.h"
 
@@ -16,12 +17,9 @@ namespace {
 using robot::sim::FromBt;
 using robot::sim::ToBt;
 
-Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = p;
-  return T;
-}
+using geometry::MakePose;
+
+Eigen::Isometry3d At(const Eigen::Vector3d& p) { return Eigen::Isometry3d(Eigen::Translation3d(p)); }
 
 perception::SurfaceTexture Solid(const Eigen::Vector3d& rgb) {
   perception::SurfaceTexture t;
@@ -140,7 +138,7 @@ struct PhysicalPanelWorld::Impl {
     R.col(0) = x;
     R.col(1) = y;
     R.col(2) = x.cross(y);
-    return At(p0, R);
+    return MakePose(R, p0);
   }
 
   double MeasuredExtension() const {
@@ -216,8 +214,8 @@ struct PhysicalPanelWorld::Impl {
         R.col(0) = -Eigen::Vector3d::UnitZ();
         R.col(1) = Eigen::Vector3d::UnitY();
         R.col(2) = R.col(0).cross(R.col(1));
-        const btTransform in_plate = ToBt(At(b.rest_m + Eigen::Vector3d(0, 0, 0.5 * plate_size.z()), R));
-        const btTransform in_cap = ToBt(At(Eigen::Vector3d::Zero(), R));
+        const btTransform in_plate = ToBt(MakePose(R, b.rest_m + Eigen::Vector3d(0, 0, 0.5 * plate_size.z())));
+        const btTransform in_cap = ToBt(MakePose(R, Eigen::Vector3d::Zero()));
         auto slider = std::make_unique<btSliderConstraint>(*plate, *b.body, in_plate, in_cap, true);
         slider->setLowerLinLimit(0);
         slider->setUpperLinLimit(static_cast<btScalar>(spec.curve.total_travel_m));
@@ -270,7 +268,7 @@ struct PhysicalPanelWorld::Impl {
         const double angle = spec.start_up ? spec.throw_rad : -spec.throw_rad;
         const Eigen::Matrix3d R = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
         const Eigen::Vector3d body_centre = toggle ? pivot + R * Eigen::Vector3d(0, 0, 0.5 * spec.lever_length_m) : pivot;
-        b.body = AddBody(b.shape.get(), mass, At(body_centre, R), &b.motion, options.button_friction, kGroupPanel,
+        b.body = AddBody(b.shape.get(), mass, MakePose(R, body_centre), &b.motion, options.button_friction, kGroupPanel,
                          kGroupTip);
         // Hinge frames: z along the panel's x (the axis), x along the panel's normal; the
         // body's frame is the plate's turned by the angle, so the hinge angle is 0 upright
@@ -281,8 +279,8 @@ struct PhysicalPanelWorld::Impl {
         hinge_axes.col(1) = hinge_axes.col(2).cross(hinge_axes.col(0));
         const Eigen::Vector3d pivot_in_plate = pivot + Eigen::Vector3d(0, 0, 0.5 * plate_size.z());
         const Eigen::Vector3d pivot_in_body = toggle ? Eigen::Vector3d(0, 0, -0.5 * spec.lever_length_m) : Eigen::Vector3d::Zero();
-        auto hinge = std::make_unique<btHingeConstraint>(*plate, *b.body, ToBt(At(pivot_in_plate, hinge_axes)),
-                                                         ToBt(At(pivot_in_body, hinge_axes)));
+        auto hinge = std::make_unique<btHingeConstraint>(*plate, *b.body, ToBt(MakePose(hinge_axes, pivot_in_plate)),
+                                                         ToBt(MakePose(hinge_axes, pivot_in_body)));
         hinge->setLimit(static_cast<btScalar>(-spec.throw_rad), static_cast<btScalar>(spec.throw_rad));
         b.joint = std::move(hinge);
         b.on = spec.start_up;
@@ -535,7 +533,7 @@ std::vector<PanelPart> PhysicalPanelWorld::Parts(bool with_tip) const {
     const double length = impl_->options.tip_length_m;
     const Eigen::Matrix3d z_to_x = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     parts.push_back({"tip", geometry::MakeCylinder(impl_->options.tip_radius_m, length, 24),
-                     FromBt(impl_->tip->getWorldTransform()) * At(Eigen::Vector3d(-0.5 * length - impl_->recess_m, 0, 0), z_to_x),
+                     FromBt(impl_->tip->getWorldTransform()) * MakePose(z_to_x, Eigen::Vector3d(-0.5 * length - impl_->recess_m, 0, 0)),
                      Solid(Eigen::Vector3d(0.1, 0.1, 0.1))});
   }
   return parts;

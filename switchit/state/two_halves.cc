@@ -66,11 +66,14 @@ TwoHalvesResult DetectTwoHalvesState(const std::vector<Eigen::Vector3d>& half_a,
   return r;
 }
 
-bool LedIsOn(const std::vector<Eigen::Vector3d>& rgb, double reference, double min_rise) {
-  if (rgb.empty()) return false;
+double MeanBrightness(const std::vector<Eigen::Vector3d>& rgb) {
   double sum = 0.0;
   for (const auto& c : rgb) sum += c.mean();
-  return sum / static_cast<double>(rgb.size()) >= reference + min_rise;
+  return rgb.empty() ? 0.0 : sum / static_cast<double>(rgb.size());
+}
+
+bool LedIsOn(const std::vector<Eigen::Vector3d>& rgb, double reference, double min_rise) {
+  return !rgb.empty() && MeanBrightness(rgb) >= reference + min_rise;
 }
 
 }  // namespace packbot::switchit

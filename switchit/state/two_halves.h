@@ -47,6 +47,9 @@ TwoHalvesResult DetectTwoHalvesState(const std::vector<Eigen::Vector3d>& half_a,
                                      const std::vector<Eigen::Vector3d>& half_b, const Plane& plane,
                                      const TwoHalvesOptions& options = {});
 
+/// The mean brightness (0-255, mean of R, G, B) of colours in 0-255; 0 for none.
+double MeanBrightness(const std::vector<Eigen::Vector3d>& rgb);
+
 /// A push button's LED: on when the zone's mean brightness (0-255, mean of R, G, B) exceeds
 /// its reference (LED off) brightness by `min_rise` (and the zone is not empty).
 bool LedIsOn(const std::vector<Eigen::Vector3d>& zone_rgb, double reference_brightness, double min_rise = 40.0);
