@@ -6,10 +6,12 @@
 // Table 6.1's ranges and the toggle's and rocker's starting states at random (the latching
 // button starts unlatched: its LED's reference brightness is the unlit one); the panel's reference capture is
 // taken and the buttons' calibration zones laid out in the reference tag's frame (as a user
-// draws them on the reference image); then the panel moves a little, and for each button in
-// turn a live capture localises the panel (tag + ICP), the state is read (the two-halves test
-// for the toggle and the rocker, the LED against its reference brightness), the primitive
-// that changes it runs on the simulated arm, and a new capture reads the state again.
+// draws them on the reference image: switchit/sim:spec_zones); then the panel moves a little,
+// and each button in turn is pressed once by the operator `switchit` runs
+// (switchit/operation:panel_session): a live capture localises the panel (tag + ICP), the
+// state is read (the two-halves test for the toggle and the rocker, the LED against its
+// reference brightness), the primitive that changes it runs on the simulated arm, and a new
+// capture reads the state again.
 //
 // A button is operated when the simulator's own state changed as the primitive meant it to
 // (a momentary button: pressed past its operating point and released); its state is read
@@ -23,10 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "switchit/localization/panel_localizer.h"
 #include "switchit/model/button_type.h"
-#include "switchit/primitives/executor.h"
-#include "switchit/primitives/primitives.h"
+#include "switchit/operation/panel_session.h"
 #include "switchit/sim/physical_panel.h"
 
 namespace packbot::switchit {
@@ -51,16 +51,9 @@ struct OperationStudyOptions {
     p.tip_shape = TipShape::kScallop;
     return p;
   }();
-  PanelLocalizerOptions localizer;
-  /// The arm reaches only 5 cm along its pointing direction: a short approach.
-  PrimitiveOptions primitives = [] {
-    PrimitiveOptions o;
-    o.approach_m = 0.012;
-    return o;
-  }();
-  ExecutorOptions executor;
-  /// Simulated time the switches get to settle after a primitive (s).
-  double settle_s = 0.5;
+  /// Localisation, primitives (a short approach: the arm reaches only 5 cm), the executor
+  /// and the settling time after a primitive: the operator's (panel_session.h).
+  PanelSessionOptions session;
 };
 
 /// Throws std::invalid_argument naming the field.

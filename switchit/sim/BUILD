@@ -40,3 +40,54 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+# The arm's camera in the simulated world.
+pb_cc_library(
+    name = "simulated_camera",
+    srcs = ["simulated_camera.cc"],
+    hdrs = ["simulated_camera.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":physical_panel",
+        ":rendered_panel",
+        "//switchit/operation:rgbd_camera",
+        "//third_party/eigen",
+    ],
+)
+
+# The zones a user draws for a simulated switch.
+pb_cc_library(
+    name = "spec_zones",
+    srcs = ["spec_zones.cc"],
+    hdrs = ["spec_zones.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":physical_panel",
+        "//switchit/operation:button_zones",
+        "//switchit/panel",
+    ],
+)
+
+# The four-switch panel of the operation study and `switchit --sim --demo`.
+pb_cc_library(
+    name = "demo_panel",
+    srcs = ["demo_panel.cc"],
+    hdrs = ["demo_panel.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":physical_panel",
+        "//geometry:pose",
+        "//perception/camera:pinhole_camera",
+        "//switchit/arm:tip_calibration",
+        "//third_party/eigen",
+    ],
+)

@@ -67,7 +67,7 @@ TEST(OperationStudy, RejectsBadOptions) {
   o.physics.actuator_force_n = -1.0;
   EXPECT_THROW(RunOperationStudy(o), std::invalid_argument);
   o = OperationStudyOptions{};
-  o.executor.step_m = 0.0;
+  o.session.executor.step_m = 0.0;
   EXPECT_THROW(RunOperationStudy(o), std::invalid_argument);
   EXPECT_STREQ(StudySwitchName(StudySwitch::kLatchingPush), "push (latching, LED)");
 }
