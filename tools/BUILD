@@ -41,6 +41,20 @@ pb_cc_library(
 )
 
 pb_cc_binary(
+    name = "switchit",
+    srcs = ["switchit.cc"],
+    visibility = ["//tools:__subpackages__"],
+    deps = [
+        "//perception/camera:frame_directory",
+        "//reconstruction:icp_registration",
+        "//switchit/operation:panel_session",
+        "//switchit/panel:panel_database",
+        "//switchit/sim:simulated_cell",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
     name = "bench_switchit",
     srcs = ["bench_switchit.cc"],
     visibility = ["//tools:__subpackages__"],

@@ -5,6 +5,10 @@
 namespace packbot::switchit {
 namespace {
 
+// A rocker is pressed this far out along the line from its pivot (the press zone's centre)
+// through a half's centre, in units of that centre's distance.
+constexpr double kRockerReach = 1.2;
+
 Eigen::Vector2d Centre(const PanelRect& r) { return 0.5 * (r.min_m + r.max_m); }
 
 [[noreturn]] void Fail(const ButtonZones& b, const std::string& what) {
@@ -59,7 +63,11 @@ std::vector<Waypoint> OperationPath(const ButtonZones& b, bool on_now, const Pri
       const Eigen::Vector2d high = Centre(on_now ? *b.half_a : *b.half_b);
       const Eigen::Vector2d low = Centre(on_now ? *b.half_b : *b.half_a);
       if (b.type == ButtonType::kToggle) return DragPath(high, b.press_m + 2.0 * (b.press_m - high), b.height_m, 1.0, o);
-      if (b.type == ButtonType::kRocker) return RockerPath(low, high, o);
+      if (b.type == ButtonType::kRocker) {
+        // Nearer the ends than the halves' centres, where the least force tips the rocker.
+        const double k = kRockerReach;
+        return RockerPath(b.press_m + k * (low - b.press_m), b.press_m + k * (high - b.press_m), o);
+      }
       return DragPath(high, low, b.height_m, 1.0, o);
     }
     case ButtonType::kTurnKnob:

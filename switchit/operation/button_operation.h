@@ -34,12 +34,13 @@ StateReading ReadButtonState(const ButtonZones& button, const geometry::Image8& 
 
 /// The primitive that changes the button's state when it is `on_now` (a push button: a press,
 /// whatever its state): a toggle is dragged from over the higher half's centre across the
-/// press zone's centre to twice as far beyond it (the arm gives a little across its axis, so a
-/// drag that stops over the other half leaves the lever short), touching down `height_m` in front
-/// of the plate; a rocker is pressed at the lower half's centre and slid in to the raised
-/// one's; a slider's knob is dragged from the higher half's centre to the other's. Throws
-/// std::invalid_argument naming the button for a turn knob or a pull button (their primitives
-/// need the knob's size, which zones do not give).
+/// press zone's centre to twice as far beyond it (the arm gives a little across its axis, so
+/// a drag that stops over the other half leaves the lever short), touching down below
+/// `height_m`; a rocker is pressed on its lower half and slid in to its raised one, each point
+/// 1.2 times as far from the press zone's centre (the pivot) as its half's centre (nearer the
+/// ends, where the least force tips it); a slider's knob is dragged from the higher half's
+/// centre to the other's. Throws std::invalid_argument naming the button for a turn knob or a
+/// pull button (their primitives need the knob's size, which zones do not give).
 std::vector<Waypoint> OperationPath(const ButtonZones& button, bool on_now, const PrimitiveOptions& options = {});
 
 }  // namespace packbot::switchit

@@ -91,3 +91,26 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+# SwitchIt's cell in simulation: what `switchit --sim` runs.
+pb_cc_library(
+    name = "simulated_cell",
+    srcs = ["simulated_cell.cc"],
+    hdrs = ["simulated_cell.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":demo_panel",
+        ":physical_panel",
+        ":simulated_camera",
+        ":spec_zones",
+        "//geometry:image_io",
+        "//perception/camera:depth_image",
+        "//perception/camera:frame_directory",
+        "//perception/camera:pinhole_camera",
+        "//switchit/panel",
+        "//third_party/eigen",
+    ],
+)

@@ -76,6 +76,7 @@ struct PhysicalPanelWorld::Impl {
     Eigen::Vector3d rest_m = Eigen::Vector3d::Zero();  // push: the cap's centre at rest
     double arm_m = 0.0;                    // toggle / rocker: the lever arm of the force (m)
     double centre_travel_m = 0.0;          // toggle / rocker: the arc from a rest to the centre
+    double damping_ns_per_m = 0.0;         // push: the mechanism's viscous damping
     bool on = false, latched = false, armed = true;
     int changes = 0;
     double travel_m = 0.0, angle_rad = 0.0;
@@ -226,6 +227,14 @@ struct PhysicalPanelWorld::Impl {
         slider->setRestitutionLimAng(0.0);
         b.slider = slider.get();
         b.joint = std::move(slider);
+        // A button's mechanism does not ring: the cap's motion is critically damped at the
+        // curve's stiffness before the operating point (bounded for the explicit step's
+        // stability). Undamped, a released cap chattered between the plate's stops and the
+        // retreating tip, past the operating point and back, flipping a latch twice.
+        {
+          const double k = (spec.curve.operating_force_n - spec.curve.breakaway_force_n) / spec.curve.operating_travel_m;
+          b.damping_ns_per_m = std::min(2.0 * std::sqrt(std::max(k, 0.0) * mass), 0.5 * mass / options.time_step_s);
+        }
         break;
       }
       case ButtonType::kToggle:
@@ -311,17 +320,23 @@ struct PhysicalPanelWorld::Impl {
       if (b.spec.type == ButtonType::kPush) {
         const double travel = b.slider->getLinearPos();
         b.travel_m = travel;
-        b.body->applyCentralForce(btVector3(0, 0, static_cast<btScalar>(ForceAt(b.spec.curve, travel))));
+        const double speed_z = b.body->getLinearVelocity().z();
+        b.body->applyCentralForce(
+            btVector3(0, 0, static_cast<btScalar>(ForceAt(b.spec.curve, travel) - b.damping_ns_per_m * speed_z)));
         const double ot = b.spec.curve.operating_travel_m;
         bool on = b.on;
         if (b.spec.operation == Operation::kMomentary) {
           on = travel >= ot;
         } else {
+          // A push-push latch: pressing past the operating point flips it, and its cam
+          // catches again only once the cap has come back up near the latched rest depth
+          // (a quarter of the way from it to the operating point), so a cap bouncing at the
+          // bottom of one press does not flip it twice.
           if (b.armed && travel >= ot) {
             b.latched = !b.latched;
             b.armed = false;
             b.slider->setLowerLinLimit(static_cast<btScalar>(b.latched ? b.spec.latch_depth_m : 0.0));
-          } else if (!b.armed && travel < 0.5 * (b.spec.latch_depth_m + ot)) {
+          } else if (!b.armed && travel < 0.75 * b.spec.latch_depth_m + 0.25 * ot) {
             b.armed = true;
           }
           on = b.latched;

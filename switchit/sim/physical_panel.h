@@ -41,7 +41,9 @@ struct PhysicalButtonSpec {
   /// Push: the cap's radius and how far its face stands proud of the plate at rest (m).
   double cap_radius_m = 0.01;
   double cap_height_m = 0.008;
-  /// Latching push buttons rest this far in while latched (m, below the operating travel).
+  /// Latching push buttons rest this far in while latched (m, below the operating travel);
+  /// a press flips the latch once the cap is past the operating travel, and the next press
+  /// counts only after the cap came back up to within a quarter of the way from here to it.
   double latch_depth_m = 0.001;
   bool led = false;
   /// Toggle: the lever's length from its pivot on the face, its radius, and its throw to

@@ -152,6 +152,17 @@ sh_test(
 )
 
 sh_test(
+    name = "switchit_cli_test",
+    size = "large",
+    srcs = ["switchit_cli_test.sh"],
+    args = ["$(location //tools:switchit)"],
+    data = [
+        "cli_expect.sh",
+        "//tools:switchit",
+    ],
+)
+
+sh_test(
     name = "bench_switchit_cli_test",
     size = "medium",
     srcs = ["bench_switchit_cli_test.sh"],

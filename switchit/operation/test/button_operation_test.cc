@@ -63,13 +63,14 @@ TEST(ButtonOperation, ATogglesLeverIsDraggedFromTheHigherHalfAcrossItsPivot) {
 
 TEST(ButtonOperation, ARockerIsPressedAtItsRaisedEnd) {
   const ButtonZones rocker = Switch(ButtonType::kRocker);
-  // On: half A stands out; the press starts over half B and slides in to half A.
+  // On: half A stands out; the press starts over half B and slides in to half A, both a
+  // little beyond the halves' centres (5 mm from the pivot): 6 mm.
   auto [first, last] = Touch(OperationPath(rocker, true));
-  EXPECT_GT(last.y(), first.y());
-  EXPECT_NEAR(last.y(), 0.025, 1e-9);
+  EXPECT_NEAR(first.y(), 0.014, 1e-9);
+  EXPECT_NEAR(last.y(), 0.026, 1e-9);
   std::tie(first, last) = Touch(OperationPath(rocker, false));
-  EXPECT_LT(last.y(), first.y());
-  EXPECT_NEAR(last.y(), 0.015, 1e-9);
+  EXPECT_NEAR(first.y(), 0.026, 1e-9);
+  EXPECT_NEAR(last.y(), 0.014, 1e-9);
 }
 
 TEST(ButtonOperation, RefusesWhatZonesCannotOperateOrRead) {
