@@ -47,6 +47,7 @@ pb_cc_binary(
     deps = [
         "//perception/camera:frame_directory",
         "//reconstruction:icp_registration",
+        "//switchit/annotate:annotation_server",
         "//switchit/operation:panel_session",
         "//switchit/panel:panel_database",
         "//switchit/sim:simulated_cell",

@@ -18,10 +18,28 @@ PACKAGES=(
   # Perception.
   libopencv-dev libopencv-contrib-dev libpcl-dev libapriltag-dev
   # Utilities.
-  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsqlite3-dev
+  nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsqlite3-dev libcpp-httplib-dev
   # Tests and benchmarks (picosat: the SAT solver the Theorem-2 reduction test compares with).
   libgtest-dev libgmock-dev libbenchmark-dev picosat
+  # Browser tests of the local web pages: Debian's Chromium (never a downloaded browser),
+  # driven by playwright-core from npm (tools/web) on Node.js.
+  chromium nodejs
 )
+
+# The npm packages of the browser tests, from tools/web/package-lock.json (idempotent).
+install_web_packages() {
+  local web
+  web="$(dirname "$0")/web"
+  if [ -f "$web/node_modules/playwright-core/package.json" ] &&
+     grep -q "\"version\": \"$(sed -n 's/.*"playwright-core": "\(.*\)".*/\1/p' "$web/package.json")\"" \
+       "$web/node_modules/playwright-core/package.json"; then
+    echo "setup: npm packages of tools/web already installed"
+    return 0
+  fi
+  command -v npm > /dev/null || { echo "setup: npm not found (Node.js's npm is needed for the browser tests)"; return 1; }
+  echo "setup: npm ci in tools/web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+}
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -32,7 +50,8 @@ done
 
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} packages already installed"
-  exit 0
+  install_web_packages
+  exit $?
 fi
 
 SUDO=""
@@ -41,4 +60,5 @@ echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_web_packages
 echo "setup: done"

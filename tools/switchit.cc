@@ -10,6 +10,7 @@
 
 #include "perception/camera/frame_directory.h"
 #include "reconstruction/icp_registration.h"
+#include "switchit/annotate/annotation_server.h"
 #include "switchit/operation/panel_session.h"
 #include "switchit/panel/panel_database.h"
 #include "switchit/sim/simulated_cell.h"
@@ -21,6 +22,8 @@ using namespace packbot::switchit;
 
 constexpr char kDescription[] = R"(switchit --sim (--demo | --db FILE --panel ID --press SEQ) [options]
 switchit --sim --write-reference DIR [--db FILE --panel ID]
+switchit annotate --db FILE [--port N]      serve the annotation page on localhost
+switchit export --db FILE                   print the database as JSON
 
 Operates the buttons of a panel in sequence: for each step a capture localises the panel (its
 AprilTag, then ICP of the reference capture onto the live one), the button's state is read
@@ -64,10 +67,19 @@ int Run(int argc, char** argv) {
   app.add_flag("--moved", moved, "move the panel a little after the reference capture");
   app.add_option("--port", port, "serial port of the arm (hardware: not supported yet)");
   app.add_flag("--verbose", verbose, "print the zones of each button");
+  std::string sub_db;
+  int http_port = 8080;
+  CLI::App* annotate = app.add_subcommand("annotate", "serve the annotation page: draw each button's zones on a panel's reference image");
+  annotate->add_option("--db", sub_db, "panel database (SQLite; created when missing)")->required();
+  annotate->add_option("--port", http_port, "port on 127.0.0.1 (0: any free one)")->capture_default_str();
+  CLI::App* exporter = app.add_subcommand("export", "print the panel database as JSON (switchit-panels/1)");
+  exporter->add_option("--db", sub_db, "panel database (SQLite)")->required();
   std::vector<SequenceStep> steps;
   try {
     app.parse(argc, argv);
-    if (!port.empty() || !sim) {
+    if (annotate->parsed() || exporter->parsed()) {
+      // (handled below)
+    } else if (!port.empty() || !sim) {
       throw std::invalid_argument(
           "only --sim is supported yet (hardware needs an RGB-D camera driver packbot does not have); run with --sim");
     }
@@ -77,7 +89,8 @@ int Run(int argc, char** argv) {
       cell_options.max_yaw_rad = 0.05;
     }
     ValidateSimulatedCellOptions(cell_options);
-    if (write_reference.empty()) {
+    if (annotate->parsed() || exporter->parsed()) {
+    } else if (write_reference.empty()) {
       if (!demo && (db_path.empty() || panel_id.empty() || press.empty())) {
         throw std::invalid_argument("give --demo, or --db FILE --panel ID --press SEQ");
       }
@@ -90,6 +103,24 @@ int Run(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "switchit: " << e.what() << "\n";
     return 2;
+  }
+  if (annotate->parsed() || exporter->parsed()) {
+    try {
+      PanelDatabase db(sub_db);
+      if (exporter->parsed()) {
+        std::printf("%s\n", db.ExportJson().c_str());
+        return 0;
+      }
+      AnnotationServer server(&db, "127.0.0.1", http_port);
+      std::printf("serving the annotation page of %s on http://127.0.0.1:%d/ (stop with Ctrl-C)\n", sub_db.c_str(),
+                  server.port());
+      std::fflush(stdout);
+      server.Serve();
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "switchit: " << e.what() << "\n";
+      return 1;
+    }
   }
   reconstruction::SilencePclMessages();
   try {

@@ -15,6 +15,20 @@ pb_cc_library(
 )
 
 pb_cc_library(
+    name = "panel_json",
+    srcs = ["panel_json.cc"],
+    hdrs = ["panel_json.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        ":panel",
+        "//third_party/nlohmann_json",
+    ],
+)
+
+pb_cc_library(
     name = "panel_database",
     srcs = ["panel_database.cc"],
     hdrs = ["panel_database.h"],
@@ -24,6 +38,7 @@ pb_cc_library(
     ],
     deps = [
         ":panel",
+        ":panel_json",
         "//third_party/nlohmann_json",
         "//third_party/sqlite",
     ],

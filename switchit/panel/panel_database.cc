@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "switchit/panel/panel_json.h"
+
 namespace packbot::switchit {
 namespace {
 
@@ -231,27 +233,7 @@ std::string PanelDatabase::ExportJson() const {
   nlohmann::json out;
   out["format"] = "switchit-panels/1";
   out["panels"] = nlohmann::json::array();
-  for (const Panel& p : Panels()) {
-    nlohmann::json jp;
-    jp["id"] = p.id;
-    jp["tag_id"] = p.tag_id;
-    jp["tag_size_m"] = p.tag_size_m;
-    jp["reference_color_path"] = p.reference_color_path;
-    jp["reference_depth_path"] = p.reference_depth_path;
-    jp["buttons"] = nlohmann::json::array();
-    for (const PanelButton& b : p.buttons) {
-      nlohmann::json jb;
-      jb["id"] = b.id;
-      jb["type"] = ButtonTypeName(b.type);
-      jb["operation"] = OperationName(b.operation);
-      jb["zones"] = nlohmann::json::array();
-      for (const Zone& z : b.zones) {
-        jb["zones"].push_back({{"role", ZoneRoleName(z.role)}, {"u0", z.u0}, {"v0", z.v0}, {"u1", z.u1}, {"v1", z.v1}});
-      }
-      jp["buttons"].push_back(jb);
-    }
-    out["panels"].push_back(jp);
-  }
+  for (const Panel& p : Panels()) out["panels"].push_back(nlohmann::json::parse(PanelToJson(p)));
   return out.dump(2);
 }
 

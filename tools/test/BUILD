@@ -151,6 +151,24 @@ sh_test(
     ],
 )
 
+# The SwitchIt annotation page in headless Chromium (Debian's), driven by playwright-core
+# from npm (tools/web).
+sh_test(
+    name = "annotate_page_test",
+    size = "medium",
+    srcs = ["annotate_page_test.sh"],
+    args = [
+        "$(location //tools:switchit)",
+        "$(location annotate_page_test.cjs)",
+        "tools/web/node_modules",
+    ],
+    data = [
+        "annotate_page_test.cjs",
+        "//tools:switchit",
+        "//tools/web:node_modules",
+    ],
+)
+
 sh_test(
     name = "switchit_cli_test",
     size = "large",

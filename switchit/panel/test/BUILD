@@ -12,3 +12,9 @@ pb_cc_test(
         "//third_party/sqlite",
     ],
 )
+
+pb_cc_test(
+    name = "panel_json_test",
+    srcs = ["panel_json_test.cc"],
+    deps = ["//switchit/panel:panel_json"],
+)
