@@ -60,9 +60,13 @@ pb_cc_binary(
     srcs = ["bench_switchit.cc"],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        "//geometry:atomic_file",
+        "//geometry:image_io",
+        "//packing/benchmark:line_plot",
         "//reconstruction:icp_registration",
         "//switchit/benchmark:localization_study",
         "//switchit/benchmark:operation_study",
+        "//switchit/benchmark:push_accuracy_study",
         "//third_party/cli11",
     ],
 )

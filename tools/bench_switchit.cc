@@ -2,21 +2,26 @@
 // localisation study (the seed's four figures: static and moved panel, tag only and tag +
 // ICP) and the operation study (Table 6.2's analogue: switches operated and states read).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
 
+#include "geometry/atomic_file.h"
+#include "geometry/image_io.h"
+#include "packing/benchmark/line_plot.h"
 #include "reconstruction/icp_registration.h"
 #include "switchit/benchmark/localization_study.h"
 #include "switchit/benchmark/operation_study.h"
+#include "switchit/benchmark/push_accuracy_study.h"
 
 namespace {
 
 using namespace packbot;
 using namespace packbot::switchit;
 
-constexpr char kDescription[] = R"(bench_switchit [--study localisation|operation|both] [options]
+constexpr char kDescription[] = R"(bench_switchit [--study localisation|operation|push|both] [options]
 
 --study localisation (the default). Panel localisation (Sec. 6.4.3 / 6.5): a rendered panel (a plate with an AprilTag tag36h11
 and three buttons standing off it) seen by an SR300-like RGB-D camera with depth noise,
@@ -39,15 +44,25 @@ toggle and rocker, the LED against its reference), operated with its primitive, 
 again. Operated: the simulator's switch changed as meant; read: both readings match the
 simulator. Every attempt counts, failures with their cause (--verbose lists them).
 
+--study push. System accuracy, the seed's 500 pushes (--pushes): the arm as built has a tip
+3 mm longer and its tilt servo's zero 0.015 rad off its nominal model; it is calibrated to its
+camera from 30 tips seen with 0.5 mm noise per axis (Ceres), then the demo panel moves between
+pushes (up to 1 cm in its plane and 45 degrees about its normal), a capture localises it
+(tag + ICP) and the tip is sent to a push button's centre through the calibrated model. The
+error is where the real tip arrives against the real centre (in the panel's plane; 3D
+beside); a lost tag or a target out of reach is a failed push. --histogram FILE.png plots the
+errors' histogram (0.5 mm bins; x in mm, y in pushes).
+
 Exit status: 0 ok (whatever the figures), 1 the bench could not run, 2 bad arguments.)";
 
-enum class Study { kLocalisation, kOperation, kBoth };
+enum class Study { kLocalisation, kOperation, kPush, kBoth };
 
 Study StudyByName(const std::string& name) {
   if (name == "localisation") return Study::kLocalisation;
   if (name == "operation") return Study::kOperation;
+  if (name == "push") return Study::kPush;
   if (name == "both") return Study::kBoth;
-  throw std::invalid_argument("--study must be localisation, operation or both, not '" + name + "'");
+  throw std::invalid_argument("--study must be localisation, operation, push or both, not '" + name + "'");
 }
 
 void PrintOperation(const OperationSummary& s, bool verbose) {
@@ -91,7 +106,12 @@ int Run(int argc, char** argv) {
   Study study = Study::kLocalisation;
   std::string study_name = "localisation";
   bool verbose = false;
-  app.add_option("--study", study_name, "localisation, operation or both")->capture_default_str();
+  app.add_option("--study", study_name, "localisation, operation, push or both (localisation and operation)")
+      ->capture_default_str();
+  PushAccuracyStudyOptions push;
+  std::string histogram;
+  app.add_option("--pushes", push.pushes, "--study push: pushes")->capture_default_str();
+  app.add_option("--histogram", histogram, "--study push: write the error histogram here (PNG)");
   app.add_option("--trials", o.trials, "trials per condition")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the noise and the moves")->capture_default_str();
   app.add_option("--width", o.width_px, "image width (px; height 3/4 of it)")->capture_default_str();
@@ -110,14 +130,19 @@ int Run(int argc, char** argv) {
     op.seed = o.seed;
     op.width_px = o.width_px;
     ValidateOperationStudyOptions(op);
+    push.seed = o.seed;
+    push.width_px = o.width_px;
+    ValidatePushAccuracyStudyOptions(push);
+    if (!histogram.empty()) geometry::CheckFileWritable(histogram, "histogram (--histogram)");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // a bad value, or a --histogram path that cannot be written
     std::cerr << "bench_switchit: " << e.what() << "\n";
     return 2;
   }
   reconstruction::SilencePclMessages();
-  const bool localisation = study != Study::kOperation, operation = study != Study::kLocalisation;
+  const bool localisation = study == Study::kLocalisation || study == Study::kBoth;
+  const bool operation = study == Study::kOperation || study == Study::kBoth;
   try {
     if (localisation) {
       std::printf("bench_switchit: localisation, %d trials per condition, seed %llu, %d px wide, camera %.2f m away, "
@@ -132,6 +157,49 @@ int Run(int argc, char** argv) {
                   static_cast<unsigned long long>(op.seed), op.width_px, TipShapeName(op.physics.tip_shape),
                   op.physics.actuator_force_n);
       PrintOperation(RunOperationStudy(op), verbose);
+    }
+    if (study == Study::kPush) {
+      std::printf("bench_switchit: push accuracy, %d pushes, seed %llu, %d px wide; panel moved up to %.0f mm and %.2f rad\n",
+                  push.pushes, static_cast<unsigned long long>(push.seed), push.width_px, push.max_shift_m * 1e3,
+                  push.max_yaw_rad);
+      const PushAccuracySummary s = RunPushAccuracyStudy(push);
+      std::printf("calibration residual: mean %.2f mm, max %.2f mm (30 tips) [seed 0.8-1 mm mean, < 3 mm max]\n",
+                  s.calibration_mean_m * 1e3, s.calibration_max_m * 1e3);
+      std::printf("pushes %zu, reached %d (%d localised with ICP, the others by the tag alone); tip to button in the panel's plane: mean %.2f mm, max %.2f mm "
+                  "[seed 1.9 mm mean; goal <= 1.5 mm]; 3D: mean %.2f mm, max %.2f mm\n",
+                  s.pushes.size(), s.reached, s.refined, s.mean_in_plane_m * 1e3, s.max_in_plane_m * 1e3, s.mean_m * 1e3,
+                  s.max_m * 1e3);
+      std::printf("histogram (mm: pushes):");
+      for (size_t k = 0; k < s.histogram.size(); ++k) {
+        if (s.histogram[k] > 0) std::printf(" %.1f-%.1f: %d", k * s.bin_m * 1e3, (k + 1) * s.bin_m * 1e3, s.histogram[k]);
+      }
+      std::printf("\n");
+      for (size_t k = 0; k < s.pushes.size(); ++k) {
+        if (!s.pushes[k].failure.empty()) std::printf("  push %zu: %s\n", k, s.pushes[k].failure.c_str());
+        if (verbose && !s.pushes[k].refusal.empty()) {
+          std::printf("  push %zu: tag only (%.2f mm): %s\n", k, s.pushes[k].error_in_plane_m * 1e3,
+                      s.pushes[k].refusal.c_str());
+        }
+      }
+      if (!histogram.empty()) {
+        packing::PlotSeries bars;
+        int top = 1;
+        for (size_t k = 0; k < s.histogram.size(); ++k) {
+          // A step outline of the bars.
+          bars.x.insert(bars.x.end(), {k * s.bin_m * 1e3, k * s.bin_m * 1e3, (k + 1) * s.bin_m * 1e3, (k + 1) * s.bin_m * 1e3});
+          bars.y.insert(bars.y.end(), {0.0, double(s.histogram[k]), double(s.histogram[k]), 0.0});
+          top = std::max(top, s.histogram[k]);
+        }
+        bars.rgb = {30, 90, 200};
+        packing::PlotOptions po;
+        po.x_max = s.histogram.size() * s.bin_m * 1e3;
+        po.x_tick = 1.0;
+        po.y_max = top * 1.1;
+        po.y_tick = top > 50 ? 20.0 : 5.0;
+        geometry::WritePng(packing::RenderLinePlot({bars}, po), histogram);
+        std::printf("wrote the histogram to %s (x 0-%.0f mm, ticks every 1 mm; y 0-%.0f pushes)\n", histogram.c_str(),
+                    po.x_max, po.y_max);
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_switchit: " << e.what() << "\n";

@@ -43,3 +43,22 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_library(
+    name = "push_accuracy_study",
+    srcs = ["push_accuracy_study.cc"],
+    hdrs = ["push_accuracy_study.h"],
+    visibility = [
+        "//switchit:__subpackages__",
+        "//tools:__subpackages__",
+    ],
+    deps = [
+        "//perception/camera:pinhole_camera",
+        "//switchit/arm:tip_calibration",
+        "//switchit/localization:panel_localizer",
+        "//switchit/sim:demo_panel",
+        "//switchit/sim:physical_panel",
+        "//switchit/sim:rendered_panel",
+        "//third_party/eigen",
+    ],
+)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bench_switchit's command line: --help, bad arguments exit 2 naming the problem, a tiny
 # localisation run (2 trials at 320 px) prints both conditions with every trial counted, and a
-# one-panel operation run prints its table with the four switches counted.
+# one-panel operation run prints its table with the four switches counted, and a two-push
+# accuracy run prints its figures and writes its histogram.
 set -uo pipefail
 source "${BASH_SOURCE[0]%/*}/cli_expect.sh" || { echo "FAIL: cli_expect.sh not found" >&2; exit 1; }
 bench="$1"
@@ -22,4 +23,11 @@ for needle in "bench_switchit: operation, 1 panels" "push (latching, LED)" "togg
 done
 grep -qE "^all +4 " "$tmp/op.out" || fail "the operation table does not count four attempts: $(cat "$tmp/op.out")"
 grep -qF "tag found" "$tmp/op.out" && fail "--study operation ran the localisation study too"
+"$bench" --study push --pushes 2 --width 480 --histogram "$tmp/hist.png" > "$tmp/push.out" 2> "$tmp/push.err" ||
+  fail "push run exited $?: $(cat "$tmp/push.err")"
+for needle in "bench_switchit: push accuracy, 2 pushes" "calibration residual" "pushes 2, reached" "tip to button"; do
+  grep -qF "$needle" "$tmp/push.out" || fail "push output lacks '$needle': $(cat "$tmp/push.out")"
+done
+[ -s "$tmp/hist.png" ] || fail "--histogram wrote nothing"
+expect_2 histogram "histogram" "$bench" --study push --histogram /nonexistent/dir/h.png
 echo PASS

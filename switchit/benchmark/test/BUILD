@@ -14,3 +14,10 @@ pb_cc_test(
     srcs = ["operation_study_test.cc"],
     deps = ["//switchit/benchmark:operation_study"],
 )
+
+pb_cc_test(
+    name = "push_accuracy_study_test",
+    size = "medium",
+    srcs = ["push_accuracy_study_test.cc"],
+    deps = ["//switchit/benchmark:push_accuracy_study"],
+)
