@@ -45,6 +45,7 @@ pb_cc_binary(
     srcs = ["switchit.cc"],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        ":cli_util",
         "//perception/camera:frame_directory",
         "//reconstruction:icp_registration",
         "//switchit/annotate:annotation_server",
@@ -60,6 +61,7 @@ pb_cc_binary(
     srcs = ["bench_switchit.cc"],
     visibility = ["//tools:__subpackages__"],
     deps = [
+        ":cli_util",
         "//geometry:atomic_file",
         "//geometry:image_io",
         "//packing/benchmark:line_plot",

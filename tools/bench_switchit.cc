@@ -12,6 +12,7 @@
 #include "geometry/image_io.h"
 #include "packing/benchmark/line_plot.h"
 #include "reconstruction/icp_registration.h"
+#include "tools/cli_util.h"
 #include "switchit/benchmark/localization_study.h"
 #include "switchit/benchmark/operation_study.h"
 #include "switchit/benchmark/push_accuracy_study.h"
@@ -50,7 +51,8 @@ camera from 30 tips seen with 0.5 mm noise per axis (Ceres), then the demo panel
 pushes (up to 1 cm in its plane and 45 degrees about its normal), a capture localises it
 (tag + ICP) and the tip is sent to a push button's centre through the calibrated model. The
 error is where the real tip arrives against the real centre (in the panel's plane; 3D
-beside); a lost tag or a target out of reach is a failed push. --histogram FILE.png plots the
+beside), kinematically (no contact, compliance or backlash; the seed's are real pushes); a
+lost tag or a target out of reach is a failed push. --histogram FILE.png plots the
 errors' histogram (0.5 mm bins; x in mm, y in pushes).
 
 Exit status: 0 ok (whatever the figures), 1 the bench could not run, 2 bad arguments.)";
@@ -132,8 +134,11 @@ int Run(int argc, char** argv) {
     ValidateOperationStudyOptions(op);
     push.seed = o.seed;
     push.width_px = o.width_px;
-    ValidatePushAccuracyStudyOptions(push);
-    if (!histogram.empty()) geometry::CheckFileWritable(histogram, "histogram (--histogram)");
+    if (study == Study::kPush) ValidatePushAccuracyStudyOptions(push);
+    if (!histogram.empty()) {
+      histogram = tools::ResolveUserPath(histogram);
+      geometry::CheckFileWritable(histogram, "histogram (--histogram)");
+    }
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const std::exception& e) {  // a bad value, or a --histogram path that cannot be written
@@ -171,7 +176,12 @@ int Run(int argc, char** argv) {
                   s.max_m * 1e3);
       std::printf("histogram (mm: pushes):");
       for (size_t k = 0; k < s.histogram.size(); ++k) {
-        if (s.histogram[k] > 0) std::printf(" %.1f-%.1f: %d", k * s.bin_m * 1e3, (k + 1) * s.bin_m * 1e3, s.histogram[k]);
+        if (s.histogram[k] == 0) continue;
+        if (k + 1 == s.histogram.size()) {
+          std::printf(" >=%.1f: %d", k * s.bin_m * 1e3, s.histogram[k]);
+        } else {
+          std::printf(" %.1f-%.1f: %d", k * s.bin_m * 1e3, (k + 1) * s.bin_m * 1e3, s.histogram[k]);
+        }
       }
       std::printf("\n");
       for (size_t k = 0; k < s.pushes.size(); ++k) {

@@ -5,6 +5,9 @@
 # Usage: tools/setup.sh        (as root, or with sudo available)
 set -euo pipefail
 
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
 PACKAGES=(
   # Build system (Bazel 4.2.3, WORKSPACE mode) and toolchain.
   bazel-bootstrap bazel-platforms bazel-skylib g++ default-jdk-headless
@@ -36,7 +39,16 @@ install_web_packages() {
     echo "setup: npm packages of tools/web already installed"
     return 0
   fi
-  command -v npm > /dev/null || { echo "setup: npm not found (Node.js's npm is needed for the browser tests)"; return 1; }
+  if ! command -v npm > /dev/null; then
+    $SUDO apt-get install -y -qq --no-install-recommends npm || { echo "setup: npm could not be installed"; return 1; }
+  fi
+  # playwright-core 1.64 needs Node.js 20 or newer (Debian 12's own nodejs is 18).
+  local major
+  major="$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)"
+  if [ "$major" -lt 20 ]; then
+    echo "setup: Node.js $(node --version 2>/dev/null) is too old for the browser tests' playwright-core (need >= 20, e.g. NodeSource's nodejs)"
+    return 1
+  fi
   echo "setup: npm ci in tools/web"
   (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
 }
@@ -54,8 +66,6 @@ if [ "${#missing[@]}" -eq 0 ]; then
   exit $?
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "switchit/operation/panel_session.h"
 #include "switchit/panel/panel_database.h"
 #include "switchit/sim/simulated_cell.h"
+#include "tools/cli_util.h"
 
 namespace {
 
@@ -106,7 +108,7 @@ int Run(int argc, char** argv) {
   }
   if (annotate->parsed() || exporter->parsed()) {
     try {
-      PanelDatabase db(sub_db);
+      PanelDatabase db(tools::ResolveUserPath(sub_db));
       if (exporter->parsed()) {
         std::printf("%s\n", db.ExportJson().c_str());
         return 0;
@@ -123,6 +125,13 @@ int Run(int argc, char** argv) {
     }
   }
   reconstruction::SilencePclMessages();
+  // Paths as the user gave them, against the directory `bazel run` was started from; the
+  // reference paths stored in a database are absolute, so any working directory reads them.
+  if (!db_path.empty()) db_path = tools::ResolveUserPath(db_path);
+  if (!reference_dir.empty()) reference_dir = std::filesystem::absolute(tools::ResolveUserPath(reference_dir)).string();
+  if (!write_reference.empty()) {
+    write_reference = std::filesystem::absolute(tools::ResolveUserPath(write_reference)).string();
+  }
   try {
     SimulatedCell cell(cell_options);
     const std::string id = panel_id.empty() ? "demo" : panel_id;
@@ -169,7 +178,8 @@ int Run(int argc, char** argv) {
         const perception::CameraFile camera = perception::ReadCameraFile(reference_dir);
         const perception::PinholeIntrinsics K = cell.camera().intrinsics();
         if (camera.intrinsics.width_px != K.width_px || camera.intrinsics.height_px != K.height_px ||
-            camera.intrinsics.fx_px != K.fx_px || camera.intrinsics.fy_px != K.fy_px) {
+            camera.intrinsics.fx_px != K.fx_px || camera.intrinsics.fy_px != K.fy_px ||
+            camera.intrinsics.cx_px != K.cx_px || camera.intrinsics.cy_px != K.cy_px) {
           std::cerr << "switchit: the reference in " << reference_dir << " was taken with another camera ("
                     << camera.intrinsics.width_px << " px wide) than this run's (" << K.width_px
                     << " px; pass the same --width)\n";

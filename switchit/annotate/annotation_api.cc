@@ -18,20 +18,6 @@ HttpReply Error(int status, const std::string& message) {
   return r;
 }
 
-std::string UrlDecode(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
-      out.push_back(static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16)));
-      i += 2;
-    } else {
-      out.push_back(s[i]);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 HttpReply HandleAnnotationRequest(PanelDatabase& db, const std::string& method, const std::string& path,
@@ -54,7 +40,7 @@ HttpReply HandleAnnotationRequest(PanelDatabase& db, const std::string& method, 
     const std::string image_suffix = "/reference.png";
     if (method == "GET" && rest.size() > image_suffix.size() &&
         rest.compare(rest.size() - image_suffix.size(), image_suffix.size(), image_suffix) == 0) {
-      const std::string id = UrlDecode(rest.substr(0, rest.size() - image_suffix.size()));
+      const std::string id = rest.substr(0, rest.size() - image_suffix.size());
       const std::optional<Panel> panel = db.FindPanel(id);
       if (!panel) return Error(404, "no panel '" + id + "'");
       if (panel->reference_color_path.empty()) return Error(404, "panel '" + id + "' has no reference image");
@@ -65,8 +51,8 @@ HttpReply HandleAnnotationRequest(PanelDatabase& db, const std::string& method, 
       r.body.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
       return r;
     }
-    if (method == "PUT" && rest.find('/') == std::string::npos) {
-      const std::string id = UrlDecode(rest);
+    if (method == "PUT") {
+      const std::string& id = rest;
       Panel panel;
       try {
         panel = PanelFromJson(body);

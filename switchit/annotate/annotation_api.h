@@ -25,7 +25,8 @@ struct HttpReply {
 /// The page's HTML (annotation_page.cc, made from web/annotate.html).
 const std::string& AnnotationPageHtml();
 
-/// Handles one request. `path` without the query string; panel ids are URL-decoded.
+/// Handles one request. `path` is URL-decoded already (as the HTTP server hands it over),
+/// without the query string; a panel id may contain '/'.
 HttpReply HandleAnnotationRequest(PanelDatabase& db, const std::string& method, const std::string& path,
                                   const std::string& body);
 

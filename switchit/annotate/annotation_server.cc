@@ -22,6 +22,15 @@ AnnotationServer::AnnotationServer(PanelDatabase* db, const std::string& host, i
   impl_->db = db;
   Impl* s = impl_.get();
   auto handle = [s](const httplib::Request& req, httplib::Response& res) {
+    // Only pages served from this address may talk to it (a page elsewhere that resolves
+    // its own name to 127.0.0.1 could otherwise save panels and read files through it).
+    const std::string host = req.get_header_value("Host");
+    const std::string port = ":" + std::to_string(s->port);
+    if (host != "127.0.0.1" + port && host != "localhost" + port) {
+      res.status = 403;
+      res.set_content(R"({"error": "requests must address 127.0.0.1 or localhost"})", "application/json");
+      return;
+    }
     HttpReply reply;
     {
       std::lock_guard<std::mutex> lock(s->mutex);

@@ -145,9 +145,10 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
               MeanBrightness(SampleZone(ref_colour, ref_depth, K, reference.T_camera_panel, *zones.back().led).rgb);
         }
       }
-      PanelSession session(reference, zones, arm, &camera, &world, o.session);
-
       for (int k = 0; k < kKinds; ++k) {
+        // One session per switch, so that an arm halted on one switch (its session stops)
+        // does not skip the others, as the study did before it ran through the operator.
+        PanelSession session(reference, zones, arm, &camera, &world, o.session);
         ButtonOperation op;
         op.trial = trial;
         op.kind = static_cast<StudySwitch>(k);
@@ -172,7 +173,7 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
           continue;
         }
         const int changes = after.changes - before.changes;
-        op.operated = k == 0 ? changes >= 2 && !after.on : after.on != before.on;
+        op.operated = !step.arm_halted && (k == 0 ? changes >= 2 && !after.on : after.on != before.on);
         op.read_correctly = op.has_state && op.read_before == op.truth_before && op.read_after == op.truth_after;
         if (op.has_state && op.read_before != op.truth_before) {
           op.failure = "misread before operating (the primitive went the wrong way)";

@@ -40,7 +40,10 @@ PushAccuracySummary RunPushAccuracyStudy(const PushAccuracyStudyOptions& o) {
   truth.tilt_offset_rad = o.tilt_zero_error_rad;
 
   // Calibration from noisy tips over the arm's workspace.
+  // The calibration's draws and the panel's moves from generators of their own, so that a
+  // change to the calibration leaves every push's pose as it was.
   std::mt19937_64 rng(o.seed * 6364136223846793005ULL + 1442695040888963407ULL);
+  std::mt19937_64 moves(o.seed * 7919 + 17);
   std::uniform_real_distribution<double> pan(-1.0, 1.0), tilt(-0.8, 0.8), extension(0.0, truth.geometry.max_extension_m);
   std::normal_distribution<double> noise(0.0, o.observation_noise_m);
   std::vector<TipObservation> observations;
@@ -83,9 +86,9 @@ PushAccuracySummary RunPushAccuracyStudy(const PushAccuracyStudyOptions& o) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int k = 0; k < o.pushes; ++k) {
     Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
-    move.linear() = Eigen::AngleAxisd(o.max_yaw_rad * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const double dx = o.max_shift_m * unit(rng);  // drawn in this order
-    const double dy = o.max_shift_m * unit(rng);
+    move.linear() = Eigen::AngleAxisd(o.max_yaw_rad * unit(moves), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double dx = o.max_shift_m * unit(moves);  // drawn in this order
+    const double dy = o.max_shift_m * unit(moves);
     move.translation() = Eigen::Vector3d(dx, dy, 0.0);
     const Eigen::Isometry3d T_camera_body = T_camera_body_reference * move;
     const Eigen::Vector3d& button_body = buttons[static_cast<size_t>(k) % buttons.size()];

@@ -5,8 +5,10 @@
 // after push, the panel is moved in its plane and turned about its normal, a capture
 // localises it (tag + ICP), and the tip is sent to a button's centre through the calibrated
 // model. The error of a push is where the real tip arrives against the real button centre:
-// localisation, calibration and kinematics together. Every push counts: a lost tag or a
-// target out of reach is a failed push with its cause.
+// localisation, calibration and kinematics together. It is kinematic: the real arm's tip for
+// the commanded joints, without contact, the arm's compliance or a servo's backlash (the
+// seed's figure is of real pushes). Every push counts: a lost tag or a target out of reach is
+// a failed push with its cause.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>

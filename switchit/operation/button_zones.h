@@ -20,7 +20,9 @@ struct ButtonZones {
   std::string id;
   ButtonType type = ButtonType::kPush;
   Operation operation = Operation::kMomentary;
-  /// Where the tip goes: the press zone's centre (panel frame x, y; m).
+  /// The press zone's centre (panel frame x, y; m): where the tip presses a push button, and
+  /// the pivot of a toggle or a rocker (its drag crosses it; a rocker's press points lie on
+  /// the line from it through the halves' centres).
   Eigen::Vector2d press_m = Eigen::Vector2d::Zero();
   /// The two halves of a toggle's, rocker's or slider's state test: the switch is on when
   /// the surface over half A stands higher than over half B (a toggle's lever leans over

@@ -20,7 +20,9 @@ std::vector<SequenceStep> ParseSequence(const std::string& text) {
   size_t start = 0;
   while (start <= text.size()) {
     const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
     SequenceStep step;
     const size_t colon = item.find(':');
     step.button = item.substr(0, colon);
@@ -166,8 +168,9 @@ StepReport PanelSession::Run(const SequenceStep& step) {
     report.arm_halted = true;
     return report;
   }
-  const double t0 = s.device->NowS();
+  double t0 = 0.0;
   try {
+    t0 = s.device->NowS();
     std::optional<bool> before;
     const std::optional<Eigen::Isometry3d> pose = s.Look(b, &report, &before);
     report.before = before;
@@ -204,9 +207,18 @@ StepReport PanelSession::Run(const SequenceStep& step) {
   } catch (const std::exception& e) {
     report.failure = std::string("exception: ") + e.what();
     report.done = false;
+    // A fault once the arm may have moved (its clock, a capture after the primitive): stop
+    // it where it is, and the session with it.
+    s.device->Halt();
+    report.arm_halted = true;
+    s.halted = true;
   }
   if (report.done) report.failure.clear();
-  report.seconds = s.device->NowS() - t0;
+  try {
+    report.seconds = s.device->NowS() - t0;
+  } catch (const std::exception&) {
+    report.seconds = 0.0;  // the device's clock is gone with it
+  }
   return report;
 }
 

@@ -71,7 +71,8 @@ struct StepReport {
   double seconds = 0.0;
   /// The first thing that went wrong, empty when done.
   std::string failure;
-  /// The arm halted (a device fault or an unreachable point): the session stops.
+  /// The arm halted (a device fault, an unreachable point, or an exception while the step
+  /// ran: the arm is stopped where it is): the session stops.
   bool arm_halted = false;
 };
 

@@ -11,8 +11,8 @@ namespace packbot::switchit {
 
 /// What a calibration zone is for.
 enum class ZoneRole {
-  kPress,   // where the tip goes (its centre)
-  kHalfA,   // one half of a toggle's, rocker's or slider's state test (up / left / off side)
+  kPress,   // a push button: where the tip presses (its centre); a toggle or rocker: its pivot
+  kHalfA,   // the half of a toggle's, rocker's or slider's state test that stands higher when on
   kHalfB,   // the other half
   kLed,     // the pixels of a push button's LED
 };

@@ -1,6 +1,7 @@
 #include "switchit/panel/panel_json.h"
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <stdexcept>
 
 namespace packbot::switchit {
@@ -64,7 +65,7 @@ Panel PanelFromJson(const std::string& text) {
   Panel p;
   p.id = Text(j, "id", "");
   const double tag = Number(j, "tag_id", "");
-  if (tag != static_cast<double>(static_cast<int>(tag))) Fail("tag_id", "must be an integer");
+  if (!(tag >= 0.0 && tag <= 1e6) || tag != std::floor(tag)) Fail("tag_id", "must be an integer in [0, 1000000]");
   p.tag_id = static_cast<int>(tag);
   if (j.contains("tag_size_m")) p.tag_size_m = Number(j, "tag_size_m", "");
   if (j.contains("reference_color_path")) p.reference_color_path = Text(j, "reference_color_path", "");

@@ -13,7 +13,7 @@
 namespace packbot::switchit {
 
 /// The zones of `spec` (id = its name; height: a push button's cap, a toggle's lever length,
-/// a rocker's pivot height plus its plate's thickness). Throws std::invalid_argument naming
+/// a rocker's pivot height). Throws std::invalid_argument naming
 /// the button for a type the simulator does not have.
 ButtonZones ZonesOfSpec(const PhysicalButtonSpec& spec);
 

@@ -28,7 +28,7 @@ TEST(AnnotationApi, ServesThePageAndSavesAPanel) {
 
   const std::string png = std::string(std::getenv("TEST_TMPDIR")) + "/ref.png";
   std::ofstream(png, std::ios::binary) << "\x89PNG fake bytes";
-  r = HandleAnnotationRequest(db, "PUT", "/api/panels/lab%20door", WithReference(png));
+  r = HandleAnnotationRequest(db, "PUT", "/api/panels/lab door", WithReference(png));
   ASSERT_EQ(r.status, 200) << r.body;
   const std::optional<Panel> saved = db.FindPanel("lab door");
   ASSERT_TRUE(saved);
@@ -39,7 +39,7 @@ TEST(AnnotationApi, ServesThePageAndSavesAPanel) {
   EXPECT_EQ(r.status, 200);
   EXPECT_EQ(nlohmann::json::parse(r.body)["panels"][0]["id"], "lab door");
 
-  r = HandleAnnotationRequest(db, "GET", "/api/panels/lab%20door/reference.png", "");
+  r = HandleAnnotationRequest(db, "GET", "/api/panels/lab door/reference.png", "");
   EXPECT_EQ(r.status, 200);
   EXPECT_EQ(r.content_type, "image/png");
   EXPECT_EQ(r.body, "\x89PNG fake bytes");
@@ -47,11 +47,11 @@ TEST(AnnotationApi, ServesThePageAndSavesAPanel) {
 
 TEST(AnnotationApi, RefusesBadRequestsWithAMessageAndLeavesTheDatabase) {
   PanelDatabase db(":memory:");
-  ASSERT_EQ(HandleAnnotationRequest(db, "PUT", "/api/panels/lab%20door", WithReference("")).status, 200);
+  ASSERT_EQ(HandleAnnotationRequest(db, "PUT", "/api/panels/lab door", WithReference("")).status, 200);
   // A zone that is empty: refused, naming it; the saved panel is unchanged.
   std::string bad = WithReference("");
   bad.replace(bad.find("\"u1\": 20"), 8, "\"u1\": 10");
-  HttpReply r = HandleAnnotationRequest(db, "PUT", "/api/panels/lab%20door", bad);
+  HttpReply r = HandleAnnotationRequest(db, "PUT", "/api/panels/lab door", bad);
   EXPECT_EQ(r.status, 400);
   EXPECT_NE(nlohmann::json::parse(r.body)["error"].get<std::string>().find("empty"), std::string::npos) << r.body;
   EXPECT_DOUBLE_EQ(db.FindPanel("lab door")->buttons[0].zones[0].u1, 20.0);
@@ -60,7 +60,7 @@ TEST(AnnotationApi, RefusesBadRequestsWithAMessageAndLeavesTheDatabase) {
   EXPECT_EQ(r.status, 400);
   EXPECT_EQ(HandleAnnotationRequest(db, "PUT", "/api/panels/x", "{not json").status, 400);
   EXPECT_EQ(HandleAnnotationRequest(db, "GET", "/api/panels/nope/reference.png", "").status, 404);
-  EXPECT_EQ(HandleAnnotationRequest(db, "GET", "/api/panels/lab%20door/reference.png", "").status, 404)
+  EXPECT_EQ(HandleAnnotationRequest(db, "GET", "/api/panels/lab door/reference.png", "").status, 404)
       << "no reference image";
   EXPECT_EQ(HandleAnnotationRequest(db, "DELETE", "/api/panels", "").status, 404);
 }

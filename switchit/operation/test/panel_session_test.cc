@@ -21,6 +21,7 @@ TEST(ParseSequence, ReadsIdsAndGoals) {
   EXPECT_EQ(steps[2].button, "B3");
   EXPECT_EQ(steps[2].goal, StepGoal::kOff);
   EXPECT_EQ(steps[3].goal, StepGoal::kPress);
+  EXPECT_EQ(ParseSequence("bell, lamp:on").at(1).button, "lamp") << "spaces after commas are fine";
   EXPECT_THROW(ParseSequence(""), std::invalid_argument);
   EXPECT_THROW(ParseSequence("B1,,B2"), std::invalid_argument);
   EXPECT_THROW(ParseSequence("B1:up"), std::invalid_argument);
@@ -81,6 +82,22 @@ TEST(PanelSession, OperatesTheAnnotatedDemoPanelStepByStep) {
     EXPECT_EQ(s.done, s.failure.empty()) << s.step.button << ": " << s.failure;
     EXPECT_EQ(s.lost_tags, 0);
     EXPECT_GE(s.seconds, 0.0);
+  }
+}
+
+TEST(PanelSession, EachPressOfALatchingButtonFlipsItOnce) {
+  // Before the simulated cap was damped, a released cap chattered past its operating point
+  // and back, and the third press of this sequence flipped the latch twice.
+  DemoRig rig;
+  PanelSession session(rig.panel, rig.ref_colour, rig.ref_depth, rig.cell.arm, &rig.camera, &rig.world);
+  const int lamp = rig.world.ButtonIndex("lamp");
+  bool expected = false;
+  for (int k = 0; k < 4; ++k) {
+    const StepReport r = session.Run(SequenceStep{"lamp", StepGoal::kPress});
+    expected = !expected;
+    EXPECT_EQ(rig.world.State(lamp).on, expected) << "press " << k + 1 << ": " << r.failure;
+    EXPECT_EQ(rig.world.State(lamp).changes, k + 1) << "one flip per press";
+    EXPECT_TRUE(r.done) << r.failure;
   }
 }
 

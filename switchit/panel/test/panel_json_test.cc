@@ -49,6 +49,7 @@ TEST(PanelJson, RefusesBadPanelsNamingTheField) {
   ExpectRefused("{", "not valid JSON");
   ExpectRefused(R"({"tag_id": 1, "buttons": []})", "id: missing");
   ExpectRefused(R"({"id": "p", "tag_id": 1.5, "buttons": []})", "tag_id: must be an integer");
+  ExpectRefused(R"({"id": "p", "tag_id": 1e12, "buttons": []})", "tag_id: must be an integer");
   ExpectRefused(R"({"id": "p", "tag_id": 1, "buttons": [{"id": "B", "type": "lever", "operation": "momentary", "zones": []}]})",
                 "buttons[0]");
   ExpectRefused(
