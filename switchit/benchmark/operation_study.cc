@@ -98,11 +98,7 @@ OperationSummary RunOperationStudy(const OperationStudyOptions& o) {
   for (int trial = 0; trial < o.trials; ++trial) {
     std::mt19937_64 rng(o.seed * 1000003 + static_cast<std::uint64_t>(trial));
     const std::vector<PhysicalButtonSpec> specs = DrawSwitches(rng);
-    Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
-    move.linear() = Eigen::AngleAxisd(Uniform(rng, -o.max_yaw_rad, o.max_yaw_rad), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const double dx = Uniform(rng, -o.max_shift_m, o.max_shift_m);  // drawn in this order
-    const double dy = Uniform(rng, -o.max_shift_m, o.max_shift_m);
-    move.translation() = Eigen::Vector3d(dx, dy, 0.0);
+    const Eigen::Isometry3d move = DrawPanelMove(rng, o.max_shift_m, o.max_yaw_rad);
     const Eigen::Isometry3d T_camera_panel_reference = cell.T_camera_panel;
     const Eigen::Isometry3d T_camera_panel = cell.T_camera_panel * move;
 

@@ -15,10 +15,7 @@ Eigen::Vector2d Centre(const PanelRect& r) { return 0.5 * (r.min_m + r.max_m); }
   throw std::invalid_argument("button '" + b.id + "': " + what);
 }
 
-bool HasHalves(const ButtonZones& b) {
-  return (b.type == ButtonType::kToggle || b.type == ButtonType::kRocker || b.type == ButtonType::kSlider) &&
-         b.half_a && b.half_b;
-}
+bool HasHalves(const ButtonZones& b) { return HasTwoHalfState(b.type) && b.half_a && b.half_b; }
 
 }  // namespace
 

@@ -9,13 +9,9 @@
 #include "switchit/state/two_halves.h"
 
 namespace packbot::switchit {
-namespace {
-
-bool NeedsHalves(ButtonType type) {
+bool HasTwoHalfState(ButtonType type) {
   return type == ButtonType::kToggle || type == ButtonType::kRocker || type == ButtonType::kSlider;
 }
-
-}  // namespace
 
 PanelRect PixelRectOnPanel(double u0, double v0, double u1, double v1, const perception::PinholeIntrinsics& K,
                            const Eigen::Isometry3d& T_camera_panel) {
@@ -84,7 +80,7 @@ ButtonZones ZonesFromPanel(const PanelButton& button, const geometry::Image8& co
     }
   }
   if (!press) fail("no press zone (every button needs one: where the tip goes)");
-  if (NeedsHalves(button.type) && (!out.half_a || !out.half_b)) {
+  if (HasTwoHalfState(button.type) && (!out.half_a || !out.half_b)) {
     fail(std::string("a ") + ButtonTypeName(button.type) + " needs a half_a and a half_b zone for its state");
   }
   out.press_m = 0.5 * (press->min_m + press->max_m);

@@ -36,6 +36,9 @@ struct ButtonZones {
   double height_m = 0.0;
 };
 
+/// Toggles, rockers and sliders: the types whose state the two halves show.
+bool HasTwoHalfState(ButtonType type);
+
 /// The rectangle of the panel's plane (z = 0 of the panel frame, at T_camera_panel) that the
 /// image rectangle [u0, u1] x [v0, v1] shows: the bounding box of its corners' rays met with
 /// the plane. Throws std::invalid_argument for an empty rectangle or a corner whose ray does

@@ -42,6 +42,16 @@ std::vector<PhysicalButtonSpec> DemoPanelSpecs(const DemoPanelDraw& d) {
   return out;
 }
 
+Eigen::Isometry3d DrawPanelMove(std::mt19937_64& rng, double max_shift_m, double max_yaw_rad) {
+  auto uniform = [&](double half) { return std::uniform_real_distribution<double>(-half, half)(rng); };
+  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+  move.linear() = Eigen::AngleAxisd(uniform(max_yaw_rad), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double dx = uniform(max_shift_m);  // drawn in this order
+  const double dy = uniform(max_shift_m);
+  move.translation() = Eigen::Vector3d(dx, dy, 0.0);
+  return move;
+}
+
 PanelInFrontOfArm PlacePanelInFrontOfArm(const Eigen::Vector3d& camera_in_base_m, double arm_distance_m) {
   PanelInFrontOfArm out;
   Eigen::Matrix3d R_base_panel;

@@ -4,6 +4,7 @@
 // the simulated plate, clear of its tag and within the arm's reach. What varies between
 // panels (forces, travels, starting states) is drawn by the caller.
 #include <Eigen/Geometry>
+#include <random>
 #include <vector>
 
 #include "switchit/arm/tip_calibration.h"
@@ -26,6 +27,11 @@ struct DemoPanelDraw {
 /// The panel's switches: names "bell", "lamp", "toggle", "rocker". The defaults are Table
 /// 6.1's mean forces and travels.
 std::vector<PhysicalButtonSpec> DemoPanelSpecs(const DemoPanelDraw& draw = {});
+
+/// A move of the panel in its own plane: a turn about its normal uniform in
+/// [-max_yaw_rad, max_yaw_rad], then shifts along x and y uniform in [-max_shift_m,
+/// max_shift_m], drawn from `rng` in that order (apply as T_camera_panel * move).
+Eigen::Isometry3d DrawPanelMove(std::mt19937_64& rng, double max_shift_m, double max_yaw_rad);
 
 /// The arm (perfectly calibrated) and a panel in front of it: the arm's base frame has x
 /// towards the panel and z up; the panel's face stands `arm_distance_m` in front of the tilt

@@ -40,13 +40,7 @@ SimulatedCell::SimulatedCell(const SimulatedCellOptions& o) : impl_(std::make_un
   s.K = perception::Sr300LikeIntrinsics(o.width_px);
   s.specs = DemoPanelSpecs(o.draw);
   std::mt19937_64 rng(o.seed * 2654435761u + 12345);
-  auto uniform = [&](double half) { return std::uniform_real_distribution<double>(-half, half)(rng); };
-  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
-  move.linear() = Eigen::AngleAxisd(uniform(o.max_yaw_rad), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const double dx = uniform(o.max_shift_m);
-  const double dy = uniform(o.max_shift_m);
-  move.translation() = Eigen::Vector3d(dx, dy, 0.0);
-  const Eigen::Isometry3d T_camera_panel = s.cell.T_camera_panel * move;
+  const Eigen::Isometry3d T_camera_panel = s.cell.T_camera_panel * DrawPanelMove(rng, o.max_shift_m, o.max_yaw_rad);
   s.world = std::make_unique<PhysicalPanelWorld>(s.cell.arm, T_camera_panel, s.specs, o.physics);
   s.camera = std::make_unique<SimulatedPanelCamera>(s.world.get(), s.cell.T_camera_panel, s.K, o.noise, o.seed * 7919 + 1);
   s.camera->Capture(&s.ref_colour, &s.ref_depth);
