@@ -174,21 +174,7 @@ int Run(int argc, char** argv) {
                   << "; the simulated panel carries tag " << sim_tag << "\n";
         return 2;
       }
-      if (!reference_dir.empty()) {
-        const perception::CameraFile camera = perception::ReadCameraFile(reference_dir);
-        const perception::PinholeIntrinsics K = cell.camera().intrinsics();
-        if (camera.intrinsics.width_px != K.width_px || camera.intrinsics.height_px != K.height_px ||
-            camera.intrinsics.fx_px != K.fx_px || camera.intrinsics.fy_px != K.fy_px ||
-            camera.intrinsics.cx_px != K.cx_px || camera.intrinsics.cy_px != K.cy_px) {
-          std::cerr << "switchit: the reference in " << reference_dir << " was taken with another camera ("
-                    << camera.intrinsics.width_px << " px wide) than this run's (" << K.width_px
-                    << " px; pass the same --width)\n";
-          return 2;
-        }
-        perception::RecordedFrame frame = perception::ReadRecordedFrame(reference_dir, 0, camera);
-        ref_colour = std::move(frame.colour);
-        ref_depth = std::move(frame.depth);
-      }
+      if (!reference_dir.empty()) cell.ReadReference(reference_dir, &ref_colour, &ref_depth);
     }
     PanelSession session(panel, ref_colour, ref_depth, cell.arm(), &cell.camera(), &cell.world());
     if (verbose) {

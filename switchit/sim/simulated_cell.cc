@@ -69,4 +69,20 @@ void SimulatedCell::WriteReference(const std::string& dir) const {
   perception::WriteRecordedFrame(dir, 0, camera, impl_->ref_colour, impl_->ref_depth);
 }
 
+void SimulatedCell::ReadReference(const std::string& dir, geometry::Image8* colour,
+                                  perception::DepthImage* depth) const {
+  const perception::CameraFile camera = perception::ReadCameraFile(dir);
+  const perception::PinholeIntrinsics& K = impl_->K;
+  const perception::PinholeIntrinsics& R = camera.intrinsics;
+  if (R.width_px != K.width_px || R.height_px != K.height_px || R.fx_px != K.fx_px || R.fy_px != K.fy_px ||
+      R.cx_px != K.cx_px || R.cy_px != K.cy_px) {
+    throw std::invalid_argument("the reference in " + dir + " was taken with another camera (" +
+                                std::to_string(R.width_px) + " px wide) than this run's (" +
+                                std::to_string(K.width_px) + " px; pass the same --width)");
+  }
+  perception::RecordedFrame frame = perception::ReadRecordedFrame(dir, 0, camera);
+  *colour = std::move(frame.colour);
+  *depth = std::move(frame.depth);
+}
+
 }  // namespace packbot::switchit

@@ -55,6 +55,10 @@ class SimulatedCell {
   /// missing). Throws std::runtime_error
   /// naming the path when it cannot be written.
   void WriteReference(const std::string& dir) const;
+  /// A reference capture written so (and perhaps annotated since), for this cell's camera.
+  /// Throws std::invalid_argument when it was taken with another camera (other intrinsics:
+  /// pass the same width), std::runtime_error naming the file when it cannot be read.
+  void ReadReference(const std::string& dir, geometry::Image8* colour, perception::DepthImage* depth) const;
 
  private:
   struct Impl;
