@@ -22,6 +22,8 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev libpcl-dev libapriltag-dev
   # Utilities.
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsqlite3-dev libcpp-httplib-dev
+  # Drivers: Modbus RTU (the Robotiq EPick gripper).
+  libmodbus-dev
   # Tests and benchmarks (picosat: the SAT solver the Theorem-2 reduction test compares with).
   libgtest-dev libgmock-dev libbenchmark-dev picosat
   # Browser tests of the local web pages: Debian's Chromium (never a downloaded browser),

@@ -21,6 +21,7 @@ pb_cc_library(
     name = "fd_io",
     srcs = ["fd_io.cc"],
     hdrs = ["fd_io.h"],
+    visibility = ["//robot/drivers:__subpackages__"],
 )
 
 pb_cc_library(
