@@ -181,6 +181,7 @@ pb_cc_library(
 
 pb_cc_library(
     name = "stable_poses",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
     srcs = ["stable_poses.cc"],
     hdrs = ["stable_poses.h"],
     visibility = GEOMETRY_USERS,

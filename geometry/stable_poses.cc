@@ -267,4 +267,27 @@ std::vector<StablePose> ComputeStablePoses(const TriangleMesh& mesh,
   return poses;
 }
 
+Eigen::Isometry3d RestingPoseOnPlane(const TriangleMesh& mesh, const Eigen::Vector3d& com_mesh_m,
+                                     const StablePose& pose, double yaw_rad, double x_m, double y_m) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.R_rest_mesh;
+  double min_z = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : mesh.vertices_m) min_z = std::min(min_z, (R * v).z());
+  const Eigen::Vector3d com = R * com_mesh_m;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(x_m - com.x(), y_m - com.y(), -min_z);
+  return T;
+}
+
+std::vector<StablePose> LikelyStablePoses(const std::vector<StablePose>& poses, double cumulative, int max_count) {
+  std::vector<StablePose> out;
+  double acc = 0.0;
+  for (const StablePose& p : poses) {
+    if (static_cast<int>(out.size()) >= max_count || acc >= cumulative) break;
+    out.push_back(p);
+    acc += p.probability;
+  }
+  return out;
+}
+
 }  // namespace packbot::geometry

@@ -7,6 +7,7 @@
 // an unstable facet passes its share to the facet it topples onto.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -49,6 +50,18 @@ struct StablePose {
 std::vector<StablePose> ComputeStablePoses(const TriangleMesh& mesh,
                                            const Eigen::Vector3d& com_mesh_m,
                                            const StablePoseOptions& options = {});
+
+/// The most probable of `poses` (sorted by decreasing probability, as ComputeStablePoses
+/// returns them) until they hold `cumulative` of the probability or `max_count` are kept: the
+/// poses worth drawing or matching (a faceted ball has hundreds of nearly equal ones).
+std::vector<StablePose> LikelyStablePoses(const std::vector<StablePose>& poses, double cumulative = 0.9,
+                                          int max_count = 12);
+
+/// The pose T_world_mesh of `mesh` resting on the plane z = 0 in `pose`, turned `yaw_rad`
+/// about the vertical, its centre of mass `com_mesh_m` over (x_m, y_m): the lowest vertex on
+/// the plane.
+Eigen::Isometry3d RestingPoseOnPlane(const TriangleMesh& mesh, const Eigen::Vector3d& com_mesh_m,
+                                     const StablePose& pose, double yaw_rad, double x_m, double y_m);
 
 /// Roll and pitch (R = Ry(pitch) Rx(roll)) that turn the unit vector `normal` into -z;
 /// roll in (-pi, pi], pitch in [-pi/2, pi/2], both 0 when `normal` is already -z.

@@ -29,6 +29,7 @@ pb_cc_library(
 
 pb_cc_library(
     name = "depth_noise",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
     srcs = ["depth_noise.cc"],
     hdrs = ["depth_noise.h"],
     visibility = CAMERA_USERS,
@@ -49,6 +50,7 @@ pb_cc_library(
 
 pb_cc_library(
     name = "colour_noise",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
     srcs = ["colour_noise.cc"],
     hdrs = ["colour_noise.h"],
     visibility = CAMERA_USERS,

@@ -14,6 +14,7 @@ RENDER_USERS = [
 
 pb_cc_library(
     name = "surface_texture",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
     srcs = ["surface_texture.cc"],
     hdrs = [
         "seed_mix.h",
@@ -29,6 +30,7 @@ pb_cc_library(
 # Depth frames (RenderDepth) and RGB-D frames with labels (RenderRgbd), one ray casting.
 pb_cc_library(
     name = "depth_renderer",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
     srcs = [
         "depth_renderer.cc",
         "rgbd_renderer.cc",
@@ -104,5 +106,25 @@ pb_cc_library(
         "//geometry:pose",
         "//perception/camera:frame_directory",
         "//third_party/nlohmann_json",
+    ],
+)
+
+# Picking-area scenes (Ch. 5): library items at stable poses on a table, noisy RGB-D.
+pb_cc_library(
+    name = "picking_scene",
+    copts = ["-O2"],  # per pixel / per point, also in fastbuild tests
+    srcs = ["picking_scene.cc"],
+    hdrs = ["picking_scene.h"],
+    visibility = RENDER_USERS,
+    deps = [
+        ":depth_renderer",
+        ":surface_texture",
+        "//geometry:mesh",
+        "//geometry:primitives",
+        "//geometry:stable_poses",
+        "//perception/camera:colour_noise",
+        "//perception/camera:depth_noise",
+        "//perception/camera:pinhole_camera",
+        "//third_party/eigen",
     ],
 )
