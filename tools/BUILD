@@ -448,3 +448,21 @@ pb_cc_binary(
         "//third_party/cli11",
     ],
 )
+
+pb_cc_binary(
+    name = "bench_picking",
+    srcs = ["bench_picking.cc"],
+    data = [
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    deps = [
+        ":cli_util",
+        "//packing:pack_item",
+        "//packing/items:item_library",
+        "//perception/picking:picking_study",
+        "//perception/synthetic:inhand_dataset",
+        "//perception/synthetic:picking_scene",
+        "//third_party/cli11",
+    ],
+)

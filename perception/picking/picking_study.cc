@@ -1,5 +1,6 @@
 #include "perception/picking/picking_study.h"
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -35,6 +36,48 @@ double SurfaceError(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d&
     ++n;
   }
   return sum / n;
+}
+
+// Rotations S (mesh frame, about the centre of mass) that map the item's surface onto itself
+// within `tolerance_m`: the identity, and turns about the principal axes of its vertices.
+std::vector<Eigen::Matrix3d> Symmetries(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& com,
+                                        double tolerance_m) {
+  // Up to 300 query vertices against up to 6000 reference vertices (a sparse reference
+  // would read its own spacing as asymmetry).
+  std::vector<Eigen::Vector3d> v, ref;
+  const std::size_t step = std::max<std::size_t>(1, mesh.vertices_m.size() / 300);
+  const std::size_t ref_step = std::max<std::size_t>(1, mesh.vertices_m.size() / 6000);
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); i += step) v.push_back(mesh.vertices_m[i] - com);
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); i += ref_step) ref.push_back(mesh.vertices_m[i] - com);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : ref) cov += p * p.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  auto moves_less_than = [&](const Eigen::Matrix3d& S) {
+    double sum = 0.0;
+    for (const Eigen::Vector3d& p : v) {
+      double best = 1e300;
+      const Eigen::Vector3d q = S * p;
+      for (const Eigen::Vector3d& r : ref) best = std::min(best, (q - r).squaredNorm());
+      sum += std::sqrt(best);
+    }
+    return sum / static_cast<double>(v.size()) < tolerance_m;
+  };
+  // Turns about one principal axis, alone or after a half turn about another (a cylinder's
+  // symmetries: about its axis, and upside down).
+  std::vector<Eigen::Matrix3d> out = {Eigen::Matrix3d::Identity()};
+  const Eigen::Matrix3d axes = eig.eigenvectors();
+  for (int axis = 0; axis < 3; ++axis)
+    for (int flip = -1; flip < 3; ++flip) {
+      if (flip == axis) continue;
+      const Eigen::Matrix3d F =
+          flip < 0 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(M_PI, axes.col(flip)).toRotationMatrix();
+      for (int k = 0; k < 24; ++k) {
+        if (k == 0 && flip < 0) continue;
+        const Eigen::Matrix3d S = Eigen::AngleAxisd(2.0 * M_PI * k / 24, axes.col(axis)).toRotationMatrix() * F;
+        if (moves_less_than(S)) out.push_back(S);
+      }
+    }
+  return out;
 }
 
 }  // namespace
@@ -82,6 +125,8 @@ PickingStudyResult RunPickingStudy(const PickingSceneGenerator& gen, const Picki
   std::vector<ItemShape> shapes;
   for (const PickingItem& item : lib) shapes.push_back({item.mesh, item.com_mesh_m});
   const PoseEstimator estimator(shapes, o.pose);
+  std::vector<std::vector<Eigen::Matrix3d>> symmetries;
+  for (const PickingItem& item : lib) symmetries.push_back(Symmetries(item.mesh, item.com_mesh_m, 0.003));
 
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = r.train_scenes; s < o.scenes; ++s) {
@@ -125,9 +170,13 @@ PickingStudyResult RunPickingStudy(const PickingSceneGenerator& gen, const Picki
         const double pos = (est.T_world_item * item.com_mesh_m - p->T_world_item * item.com_mesh_m).norm();
         const double rot = Eigen::AngleAxisd(est.T_world_item.rotation().transpose() * p->T_world_item.rotation()).angle();
         const double surf = SurfaceError(item.mesh, p->T_world_item, est.T_world_item);
+        double sym = rot;
+        for (const Eigen::Matrix3d& S : symmetries[static_cast<std::size_t>(id)])
+          sym = std::min(sym, Eigen::AngleAxisd(est.T_world_item.rotation().transpose() * p->T_world_item.rotation() * S).angle());
         for (PickingTally* t : {a, c}) {
           t->position_error_m.push_back(pos);
           t->rotation_error_rad.push_back(rot);
+          t->symmetric_rotation_error_rad.push_back(sym);
           t->surface_error_m.push_back(surf);
         }
       }

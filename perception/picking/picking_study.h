@@ -33,6 +33,9 @@ struct PickingTally {
   int identified = 0;   // and identified correctly (top-1)
   std::vector<double> position_error_m;  // centre of mass, identified items
   std::vector<double> rotation_error_rad;  // geodesic, no symmetry taken into account
+  /// Geodesic, to the nearest of the item's symmetric poses (rotations about its principal
+  /// axes that move its surface less than 3 mm, ADD-S): a can turned about its axis is right.
+  std::vector<double> symmetric_rotation_error_rad;
   std::vector<double> surface_error_m;     // mean distance of the true surface to the estimated one (ADD-S)
 };
 
