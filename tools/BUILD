@@ -452,6 +452,7 @@ pb_cc_binary(
 pb_cc_binary(
     name = "bench_picking",
     srcs = ["bench_picking.cc"],
+    visibility = ["//tools:__subpackages__"],
     data = [
         "//tests/data:item_library",
         "//tests/data:items/items.json",
@@ -463,6 +464,28 @@ pb_cc_binary(
         "//perception/picking:picking_study",
         "//perception/synthetic:inhand_dataset",
         "//perception/synthetic:picking_scene",
+        "//third_party/cli11",
+    ],
+)
+
+pb_cc_binary(
+    name = "packcell",
+    srcs = ["packcell.cc"],
+    visibility = ["//tools:__subpackages__"],
+    data = [
+        "//tests/data:containers.json",
+        "//tests/data:item_library",
+        "//tests/data:items/items.json",
+    ],
+    deps = [
+        ":cli_util",
+        "//packing:pack_item",
+        "//packing/cell:cell_strategy",
+        "//packing/cell:pack_cell",
+        "//packing/items:container_catalog",
+        "//packing/items:item_library",
+        "//packing/items:itemset_sampler",
+        "//perception/synthetic:inhand_dataset",
         "//third_party/cli11",
     ],
 )

@@ -95,3 +95,27 @@ pb_cc_library(
         "//third_party/eigen",
     ],
 )
+
+# `packcell --sim`: perception, transfer planning and the simulated cell per order, with a
+# journal.
+pb_cc_library(
+    name = "pack_cell",
+    srcs = ["pack_cell.cc"],
+    hdrs = ["pack_cell.h"],
+    visibility = CELL_USERS,
+    deps = [
+        ":sim_cell",
+        "//packing:pack_item",
+        "//packing:planner",
+        "//packing/items:container_catalog",
+        "//perception/picking:item_identifier",
+        "//perception/picking:picking_perception",
+        "//perception/picking:picking_study",
+        "//perception/picking:pose_estimator",
+        "//perception/synthetic:picking_scene",
+        "//robot/kinematics:ur5e",
+        "//robot/motion:cell_scene",
+        "//robot/motion:transfer_planner",
+        "//third_party/nlohmann_json",
+    ],
+)

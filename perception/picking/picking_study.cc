@@ -89,24 +89,18 @@ double Mean(const std::vector<double>& v) {
   return s / static_cast<double>(v.size());
 }
 
-PickingStudyResult RunPickingStudy(const PickingSceneGenerator& gen, const PickingStudyOptions& o) {
-  if (o.scenes < 2) throw std::invalid_argument("picking study: at least 2 scenes");
-  if (!(o.train_fraction > 0.0 && o.train_fraction < 1.0)) throw std::invalid_argument("picking study: train fraction in (0, 1)");
-  PickingStudyResult r;
-  r.train_scenes = std::max(1, std::min(o.scenes - 1, static_cast<int>(std::lround(o.scenes * o.train_fraction))));
-  r.test_scenes = o.scenes - r.train_scenes;
-  const std::vector<PickingItem>& lib = gen.library();
-
-  // Train on the segments of the first scenes.
+ItemIdentifier TrainIdentifierOnScenes(const PickingSceneGenerator& gen, std::uint64_t seed, int first, int count,
+                                       const PickingPerceptionOptions& perception, const IdentifierOptions& options,
+                                       int* samples, std::vector<std::string>* failures) {
   std::vector<std::vector<float>> X;
   std::vector<int> y;
-  for (int s = 0; s < r.train_scenes; ++s) {
-    const PickingScene scene = gen.Generate(o.seed, s);
+  for (int s = first; s < first + count; ++s) {
+    const PickingScene scene = gen.Generate(seed, s);
     PickingView view;
     try {
-      view = SegmentPickingArea(scene.frame.depth, scene.intrinsics, scene.T_world_camera, o.perception);
+      view = SegmentPickingArea(scene.frame.depth, scene.intrinsics, scene.T_world_camera, perception);
     } catch (const std::exception& e) {
-      r.failures.push_back("training scene " + std::to_string(s) + ": " + e.what());
+      if (failures) failures->push_back("training scene " + std::to_string(s) + ": " + e.what());
       continue;
     }
     for (const ObjectSegment& seg : view.segments) {
@@ -119,9 +113,21 @@ PickingStudyResult RunPickingStudy(const PickingSceneGenerator& gen, const Picki
         }
     }
   }
-  if (X.empty()) throw std::runtime_error("picking study: the training scenes gave no segment");
-  r.train_samples = static_cast<int>(X.size());
-  const ItemIdentifier identifier = ItemIdentifier::Train(X, y, o.identifier);
+  if (X.empty()) throw std::runtime_error("identifier training: the training scenes gave no segment");
+  if (samples) *samples = static_cast<int>(X.size());
+  return ItemIdentifier::Train(X, y, options);
+}
+
+PickingStudyResult RunPickingStudy(const PickingSceneGenerator& gen, const PickingStudyOptions& o) {
+  if (o.scenes < 2) throw std::invalid_argument("picking study: at least 2 scenes");
+  if (!(o.train_fraction > 0.0 && o.train_fraction < 1.0)) throw std::invalid_argument("picking study: train fraction in (0, 1)");
+  PickingStudyResult r;
+  r.train_scenes = std::max(1, std::min(o.scenes - 1, static_cast<int>(std::lround(o.scenes * o.train_fraction))));
+  r.test_scenes = o.scenes - r.train_scenes;
+  const std::vector<PickingItem>& lib = gen.library();
+
+  const ItemIdentifier identifier = TrainIdentifierOnScenes(gen, o.seed, 0, r.train_scenes, o.perception, o.identifier,
+                                                             &r.train_samples, &r.failures);
   std::vector<ItemShape> shapes;
   for (const PickingItem& item : lib) shapes.push_back({item.mesh, item.com_mesh_m});
   const PoseEstimator estimator(shapes, o.pose);

@@ -49,6 +49,14 @@ struct PickingStudyResult {
   double seconds_per_test_scene = 0.0;
 };
 
+/// The identifier trained on the segments of scenes [first, first + count) of `seed` (each
+/// segment labelled by the ground truth label most of its pixels carry). `samples` gets the
+/// segments used, `failures` the scenes that threw. Throws std::runtime_error when no
+/// segment was found.
+ItemIdentifier TrainIdentifierOnScenes(const PickingSceneGenerator& generator, std::uint64_t seed, int first, int count,
+                                       const PickingPerceptionOptions& perception, const IdentifierOptions& identifier,
+                                       int* samples = nullptr, std::vector<std::string>* failures = nullptr);
+
 /// Throws std::invalid_argument for fewer than 2 scenes or a train fraction outside (0, 1),
 /// std::runtime_error when the training scenes give no segment.
 PickingStudyResult RunPickingStudy(const PickingSceneGenerator& generator, const PickingStudyOptions& options);

@@ -37,7 +37,17 @@ Eigen::Isometry3d PickingSceneGenerator::RestingPose(int item, int pose, double 
   return geometry::RestingPoseOnPlane(library_[item].mesh, library_[item].com_mesh_m, poses_[item][pose], yaw, x, y);
 }
 
-PickingScene PickingSceneGenerator::Generate(std::uint64_t seed, int index) const {
+PickingScene PickingSceneGenerator::Generate(std::uint64_t seed, int index) const { return Draw(seed, index, nullptr); }
+
+PickingScene PickingSceneGenerator::GenerateWith(std::uint64_t seed, int index, const std::vector<int>& items) const {
+  for (int i : items)
+    if (i < 0 || i >= static_cast<int>(library_.size()))
+      throw std::invalid_argument("picking scenes: no library item " + std::to_string(i));
+  if (items.empty()) throw std::invalid_argument("picking scenes: no items to place");
+  return Draw(seed, index, &items);
+}
+
+PickingScene PickingSceneGenerator::Draw(std::uint64_t seed, int index, const std::vector<int>* wanted) const {
   std::mt19937_64 rng(internal::Mix(seed * 1000003ULL + static_cast<std::uint64_t>(index)));
   std::uniform_int_distribution<int> count(options_.min_items, options_.max_items);
   std::uniform_int_distribution<int> which(0, static_cast<int>(library_.size()) - 1);
@@ -45,10 +55,12 @@ PickingScene PickingSceneGenerator::Generate(std::uint64_t seed, int index) cons
   PickingScene scene;
   scene.T_world_camera = options_.T_world_camera;
   scene.intrinsics = options_.intrinsics;
-  const int n = count(rng);
+  const int drawn = count(rng);
+  const int n = wanted ? static_cast<int>(wanted->size()) : drawn;
   std::vector<Eigen::Vector3d> circles;  // x, y, radius
   for (int k = 0; k < n; ++k) {
-    const int item = which(rng);
+    const int drawn_item = which(rng);
+    const int item = wanted ? (*wanted)[static_cast<std::size_t>(k)] : drawn_item;
     // A stable pose by its probability.
     double u = unit(rng), acc = 0.0, total = 0.0;
     for (const geometry::StablePose& p : poses_[item]) total += p.probability;
@@ -81,7 +93,7 @@ PickingScene PickingSceneGenerator::Generate(std::uint64_t seed, int index) cons
       scene.items.push_back(p);
       placed = true;
     }
-    if (!placed && k == 0)
+    if (!placed && (k == 0 || wanted))
       throw std::runtime_error("picking scenes: item '" + library_[item].id + "' does not fit in the " +
                                std::to_string(options_.area_x_m) + " x " + std::to_string(options_.area_y_m) + " m area");
   }

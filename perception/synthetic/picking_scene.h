@@ -69,6 +69,10 @@ class PickingSceneGenerator {
   /// Scene `index` of `seed`. Throws std::runtime_error when the items drawn do not fit
   /// apart on the area after many tries (an area too small for the library).
   PickingScene Generate(std::uint64_t seed, int index) const;
+  /// Scene `index` of `seed` holding exactly the library items `items` (poses, places and
+  /// noise drawn as above). Throws std::invalid_argument for an index outside the library,
+  /// std::runtime_error when they do not fit apart.
+  PickingScene GenerateWith(std::uint64_t seed, int index, const std::vector<int>& items) const;
 
   const std::vector<PickingItem>& library() const { return library_; }
   const std::vector<geometry::StablePose>& stable_poses(int item) const { return poses_[item]; }
@@ -78,6 +82,7 @@ class PickingSceneGenerator {
   const PickingSceneOptions& options() const { return options_; }
 
  private:
+  PickingScene Draw(std::uint64_t seed, int index, const std::vector<int>* items) const;
   std::vector<PickingItem> library_;
   PickingSceneOptions options_;
   std::vector<std::vector<geometry::StablePose>> poses_;

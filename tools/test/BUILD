@@ -204,3 +204,14 @@ sh_test(
         "//tools:scan",
     ],
 )
+
+sh_test(
+    name = "packcell_cli_test",
+    size = "large",
+    srcs = ["packcell_cli_test.sh"],
+    args = ["$(location //tools:packcell)"],
+    data = [
+        "cli_expect.sh",
+        "//tools:packcell",
+    ],
+)

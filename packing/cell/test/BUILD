@@ -69,3 +69,9 @@ pb_cc_test(
         "//third_party/eigen",
     ],
 )
+
+pb_cc_test(
+    name = "pack_cell_journal_test",
+    srcs = ["pack_cell_journal_test.cc"],
+    deps = ["//packing/cell:pack_cell"],
+)
