@@ -478,6 +478,12 @@ pb_cc_binary(
         "//tests/data:items/items.json",
     ],
     deps = [
+        "//packing/cell:driver_hardware",
+        "//robot/drivers/epick:epick_gripper",
+        "//robot/drivers/epick:fake_epick",
+        "//robot/drivers/epick:modbus_rtu_link",
+        "//robot/drivers/ur_rtde:fake_ur_controller",
+        "//robot/drivers/ur_rtde:ur_arm",
         ":cli_util",
         "//packing:pack_item",
         "//packing/cell:cell_strategy",

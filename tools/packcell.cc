@@ -6,7 +6,11 @@
 #include <string>
 
 #include "packing/cell/cell_strategy.h"
+#include "packing/cell/driver_hardware.h"
 #include "packing/cell/pack_cell.h"
+#include "robot/drivers/epick/fake_epick.h"
+#include "robot/drivers/epick/modbus_rtu_link.h"
+#include "robot/drivers/ur_rtde/fake_ur_controller.h"
 #include "packing/items/container_catalog.h"
 #include "packing/items/item_library.h"
 #include "packing/items/itemset_sampler.h"
@@ -36,6 +40,14 @@ again from an empty box), and the summary printed at the end is read back from i
   packcell --sim --journal run.jsonl --orders 100          100 sampled 5-item orders
   packcell --sim --journal run.jsonl --orders 100 --resume after a crash
   packcell --sim --journal run.jsonl --order ycb_005_tomato_soup_can,ycb_013_apple
+  packcell --sim --drivers --journal run.jsonl             the picks also driven through the UR
+                                                           and EPick drivers against their fakes
+
+With --drivers every pick is also driven through the real driver code: the UR arm (RTDE
+state, URScript motions, stopj on a stalled stream, a malformed package, a cut link or a
+missed deadline) to the pick pose and along the planned transfer, and the EPick (Modbus RTU)
+gripping and releasing, against the fake controller (a kinematic UR5e on loopback) and the
+fake gripper (a simulated vacuum on a pseudo-terminal). The fakes move in real time.
 
 Hardware (packcell --robot HOST --gripper /dev/ttyUSB0) is refused: the drivers exist
 (robot/drivers/ur_rtde, robot/drivers/epick, tested against their fakes) but the cell's
@@ -49,16 +61,22 @@ int main(int argc, char** argv) {
   using namespace packbot;
   using namespace packbot::packing;
   CLI::App app{kDescription, "packcell"};
-  bool sim = false, resume = false;
+  bool sim = false, resume = false, drivers = false;
   std::string journal, order_flag, items_path, containers_path, container_id = "tall", strategy = "V4", robot_host,
                                                                      gripper;
   int orders = 1, items_per_order = 5, training = 300, width = 320;
+  double stall_timeout_s = 0.2;
   std::uint64_t seed = 1;
   app.add_flag("--sim", sim, "run against the simulator (required: no hardware loop yet)");
   app.add_option("--robot", robot_host, "UR controller host (hardware mode; refused for now)");
   app.add_option("--gripper", gripper, "EPick serial port (hardware mode; refused for now)");
   app.add_option("--journal", journal, "JSON-lines journal to append to (required)");
   app.add_flag("--resume", resume, "skip the orders the journal already holds");
+  app.add_flag("--drivers", drivers, "with --sim: drive every pick through the UR and EPick drivers and their fakes");
+  app.add_option("--stall-timeout", stall_timeout_s,
+                 "with --drivers: seconds without an RTDE package that stop the arm (the fakes share the machine "
+                 "with the simulation, so more than a dedicated cell's 0.05)")
+      ->capture_default_str();
   app.add_option("--order", order_flag, "one order: comma-separated item ids");
   app.add_option("--orders", orders, "orders sampled from the library (no solvability filter)")->capture_default_str();
   app.add_option("--items", items_per_order, "items per sampled order")->capture_default_str();
@@ -135,9 +153,29 @@ int main(int argc, char** argv) {
                picking.size());
   try {
     const PackCell cell(picking, container, options);
+    // --drivers: the fake controller and gripper, and the drivers connected to them.
+    std::unique_ptr<robot::ur::FakeUrController> fake_arm;
+    std::unique_ptr<robot::epick::FakeEpick> fake_gripper;
+    std::unique_ptr<DriverHardware> hardware;
+    if (drivers) {
+      robot::ur::FakeUrControllerOptions fo;
+      fo.initial_q_rad = {M_PI, -1.5708, 1.5708, -1.5708, -1.5708, 0.0};
+      fake_arm = std::make_unique<robot::ur::FakeUrController>(fo);
+      fake_gripper = std::make_unique<robot::epick::FakeEpick>();
+      fake_gripper->SetSurface(robot::epick::FakeSurface::kSealed);
+      robot::ur::UrArmOptions ao;
+      ao.stall_timeout_s = stall_timeout_s;
+      auto arm = robot::ur::UrArm::Connect("127.0.0.1", fake_arm->rtde_port(), fake_arm->secondary_port(), ao);
+      auto gripper = std::make_unique<robot::epick::EpickGripper>(
+          std::make_unique<robot::epick::ModbusRtuLink>(fake_gripper->slave_path()));
+      gripper->Activate();
+      hardware = std::make_unique<DriverHardware>(std::move(arm), std::move(gripper));
+      std::fprintf(stderr, "packcell: drivers connected to the fake UR controller (RTDE port %d) and the fake EPick (%s)\n",
+                   fake_arm->rtde_port(), fake_gripper->slave_path().c_str());
+    }
     for (int k = 0; k < static_cast<int>(order_ids.size()); ++k) {
       if (skip.count(k)) continue;
-      const PackCellOrder o = cell.Run(k, LoadOrder(library, order_ids[static_cast<std::size_t>(k)]));
+      const PackCellOrder o = cell.Run(k, LoadOrder(library, order_ids[static_cast<std::size_t>(k)]), hardware.get());
       AppendJournalLine(journal_path, PackCellJournalLine(o));
       std::fprintf(stderr, "[%3d/%zu] order %d: %s%s (%.1f s)\n", k + 1, order_ids.size(), k,
                    o.success ? "SUCCESS" : "FAILED", o.failure.empty() ? "" : (" - " + o.failure).c_str(), o.seconds);
@@ -155,6 +193,9 @@ int main(int argc, char** argv) {
     std::printf("  perceived centre of mass error %.2f cm (mean); transfer planning %.3f s mean, %.3f s max\n",
                 100.0 * s.mean_position_error_m, s.mean_transfer_s, s.max_transfer_s);
     std::printf("  guarded stops per order %.2f\n", s.guarded_stops_per_order);
+    if (s.driven_picks > 0)
+      std::printf("  picks driven through the drivers %d, %.1f s each (arm to the pick, grip, transfer, release)\n",
+                  s.driven_picks, s.mean_hardware_s);
     for (const auto& [stage, n] : s.failures_by_stage) std::printf("  failed at %s: %d\n", stage.c_str(), n);
   } catch (const std::exception& e) {
     std::cerr << "packcell: " << e.what() << "\n";

@@ -104,6 +104,7 @@ pb_cc_library(
     hdrs = ["pack_cell.h"],
     visibility = CELL_USERS,
     deps = [
+        ":cell_hardware",
         ":sim_cell",
         "//packing:pack_item",
         "//packing:planner",
@@ -117,5 +118,25 @@ pb_cc_library(
         "//robot/motion:cell_scene",
         "//robot/motion:transfer_planner",
         "//third_party/nlohmann_json",
+    ],
+)
+
+pb_cc_library(
+    name = "cell_hardware",
+    hdrs = ["cell_hardware.h"],
+    visibility = CELL_USERS,
+    deps = ["//robot/kinematics:arm_kinematics"],
+)
+
+# The cell's arm and gripper through the UR and EPick drivers.
+pb_cc_library(
+    name = "driver_hardware",
+    srcs = ["driver_hardware.cc"],
+    hdrs = ["driver_hardware.h"],
+    visibility = CELL_USERS,
+    deps = [
+        ":cell_hardware",
+        "//robot/drivers/epick:epick_gripper",
+        "//robot/drivers/ur_rtde:ur_arm",
     ],
 )

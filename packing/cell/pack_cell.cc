@@ -59,7 +59,7 @@ PackCell::PackCell(std::vector<perception::PickingItem> library, ContainerSpec c
 
 PackCell::~PackCell() = default;
 
-PackCellOrder PackCell::Run(int order, const std::vector<PackItem>& items) const {
+PackCellOrder PackCell::Run(int order, const std::vector<PackItem>& items, CellHardware* hardware) const {
   const auto t0 = std::chrono::steady_clock::now();
   PackCellOrder out;
   out.order = order;
@@ -141,9 +141,31 @@ PackCellOrder PackCell::Run(int order, const std::vector<PackItem>& items) const
       rec.transfer = robot::motion::TransferStatusName(transfer.status);
       rec.transfer_s = transfer.planning_s;
       if (transfer.trajectory) rec.transfer_duration_s = transfer.trajectory->duration_s();
-      out.picks.push_back(rec);
-      if (transfer.status != robot::motion::TransferStatus::kPlanned)
+      if (transfer.status != robot::motion::TransferStatus::kPlanned) {
+        out.picks.push_back(rec);
         return done("transfer: " + rec.transfer + " for '" + step.item + "'");
+      }
+      if (hardware != nullptr) {
+        const auto h0 = std::chrono::steady_clock::now();
+        std::string stage = "arm";
+        try {
+          hardware->MoveThrough({*q_pick});
+          stage = "gripper";
+          if (!hardware->Grip()) {
+            out.picks.push_back(rec);
+            return done("gripper: nothing held at the pick of '" + step.item + "'");
+          }
+          stage = "arm";
+          hardware->MoveThrough(transfer.waypoints);
+          stage = "gripper";
+          hardware->Release();
+        } catch (const std::exception& e) {
+          out.picks.push_back(rec);
+          return done(stage + ": " + e.what());
+        }
+        rec.hardware_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
+      }
+      out.picks.push_back(rec);
       // The perceived pose's error: the item sits that far off in the gripper.
       shifts.push_back(Eigen::Vector3d(com_true.x() - com_seen.x(), com_true.y() - com_seen.y(), 0.0));
     }
@@ -190,7 +212,8 @@ std::string PackCellJournalLine(const PackCellOrder& o) {
                      {"position_error_m", p.position_error_m},
                      {"transfer", p.transfer},
                      {"transfer_s", p.transfer_s},
-                     {"transfer_duration_s", p.transfer_duration_s}});
+                     {"transfer_duration_s", p.transfer_duration_s},
+                     {"hardware_s", p.hardware_s}});
   j["picks"] = picks;
   return j.dump();
 }
@@ -271,6 +294,10 @@ JournalSummary SummarizeJournal(const std::string& path) {
         continue;
       }
       sum.mean_position_error_m += p.at("position_error_m").get<double>();
+      if (p.contains("hardware_s") && p.at("hardware_s").get<double>() >= 0.0) {
+        ++sum.driven_picks;
+        sum.mean_hardware_s += p.at("hardware_s").get<double>();
+      }
       ++posed;
       const std::string t = p.at("transfer").get<std::string>();
       if (t == robot::motion::TransferStatusName(robot::motion::TransferStatus::kPlanned)) {
@@ -284,6 +311,7 @@ JournalSummary SummarizeJournal(const std::string& path) {
     }
   }
   if (posed) sum.mean_position_error_m /= posed;
+  if (sum.driven_picks) sum.mean_hardware_s /= sum.driven_picks;
   if (transfers) sum.mean_transfer_s /= transfers;
   if (sum.orders) sum.guarded_stops_per_order = static_cast<double>(stops) / sum.orders;
   return sum;

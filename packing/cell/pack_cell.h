@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "packing/cell/cell_hardware.h"
 #include "packing/cell/sim_cell.h"
 #include "packing/items/container_catalog.h"
 #include "packing/pack_item.h"
@@ -52,6 +53,7 @@ struct PickRecord {
   std::string transfer;           // TransferStatusName
   double transfer_s = 0.0;        // planning time
   double transfer_duration_s = 0.0;  // the timed motion's length
+  double hardware_s = -1.0;          // driving the pick through the hardware (-1: none)
 };
 
 struct PackCellOrder {
@@ -76,9 +78,11 @@ class PackCell {
   PackCell(std::vector<perception::PickingItem> library, ContainerSpec container, PackCellOptions options);
   ~PackCell();
 
-  /// Runs one order (its instances as LoadOrder made them). Never throws for a failure of
-  /// the order itself (recorded in `failure`).
-  PackCellOrder Run(int order, const std::vector<PackItem>& items) const;
+  /// Runs one order (its instances as LoadOrder made them). With `hardware`, every pick is
+  /// also driven through it: the arm to the pick pose, a grip, the transfer's waypoints, a
+  /// release (a grip that holds nothing, or an arm or gripper fault, fails the order at that
+  /// stage). Never throws for a failure of the order itself (recorded in `failure`).
+  PackCellOrder Run(int order, const std::vector<PackItem>& items, CellHardware* hardware = nullptr) const;
 
  private:
   std::vector<perception::PickingItem> library_;
@@ -105,6 +109,8 @@ struct JournalSummary {
   double mean_position_error_m = 0.0;  // over the picks perceived as the right item
   double mean_transfer_s = 0.0, max_transfer_s = 0.0;  // over the transfers planned
   double guarded_stops_per_order = 0.0;
+  int driven_picks = 0;          // picks driven through a CellHardware
+  double mean_hardware_s = 0.0;
   std::map<std::string, int> failures_by_stage;  // "plan", "perception", "transfer", "execution", "error"
 };
 /// Throws like JournaledOrders.

@@ -2,7 +2,8 @@
 # packcell's command line: --help, hardware mode and bad input refused with exit 2, a one-item
 # order run end to end in simulation (perception, transfer, execution) that journals one
 # line and prints the summary read back from the journal, a resumed run that adds nothing, and
-# a journal that already holds orders refused without --resume.
+# a journal that already holds orders refused without --resume, and a pick driven through the
+# drivers against the fake UR controller and EPick.
 set -uo pipefail
 source "${BASH_SOURCE[0]%/*}/cli_expect.sh" || { echo "FAIL: cli_expect.sh not found" >&2; exit 1; }
 packcell="$1"
@@ -24,4 +25,13 @@ grep -qF "picks 1:" "$tmp/run.out" || fail "the summary does not count the pick:
   > "$tmp/resume.out" 2> "$tmp/resume.err" || fail "resumed run exited $?: $(cat "$tmp/resume.err")"
 [ "$(wc -l < "$journal")" -eq 1 ] || fail "the resumed run ran a journaled order again"
 expect_2 existing "--resume" "$packcell" --sim --journal "$journal" --order ycb_005_tomato_soup_can
+# The pick driven through the UR and EPick drivers against their fakes.
+"$packcell" --sim --drivers --journal "$tmp/drivers.jsonl" --order ycb_005_tomato_soup_can --training-scenes 4 \
+  --strategy V1 > "$tmp/drivers.out" 2> "$tmp/drivers.err" || fail "--drivers run exited $?: $(cat "$tmp/drivers.err")"
+grep -qF "drivers connected" "$tmp/drivers.err" || fail "--drivers did not connect the drivers: $(cat "$tmp/drivers.err")"
+if grep -q '"identified_as":"ycb_005_tomato_soup_can"' "$tmp/drivers.jsonl"; then
+  grep -qF "picks driven through the drivers 1" "$tmp/drivers.out" ||
+    grep -qE '"failure":"(arm|gripper):' "$tmp/drivers.jsonl" ||
+    fail "an identified pick was neither driven nor failed at the arm or gripper: $(cat "$tmp/drivers.jsonl")"
+fi
 echo PASS

@@ -147,6 +147,8 @@ void UrArm::MoveJ(const JointVector& q, double speed, double accel, double deadl
     throw UrArmError(UrArmErrorKind::kNotReady, false, "UR arm: not in normal safety mode; clear the stop first");
   const std::array<double, 6> target{q[0], q[1], q[2], q[3], q[4], q[5]};
   const std::string script = MoveJScript(target, accel, speed);  // checks the speeds
+  // Packages buffered since the last motion are stale: the watch starts from the newest.
+  Update(options_.reply_timeout_s);
   try {
     SendScript(script);
   } catch (const std::runtime_error& e) {
@@ -165,6 +167,7 @@ void UrArm::MoveL(const std::array<double, 6>& pose, double speed, double accel,
   if (state_.safety_mode != kSafetyModeNormal)
     throw UrArmError(UrArmErrorKind::kNotReady, false, "UR arm: not in normal safety mode; clear the stop first");
   const std::string script = MoveLScript(pose, accel, speed);
+  Update(options_.reply_timeout_s);
   try {
     SendScript(script);
   } catch (const std::runtime_error& e) {

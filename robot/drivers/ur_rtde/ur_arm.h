@@ -86,7 +86,8 @@ class UrArm {
   const UrArmState& state() const { return state_; }
 
   /// Joint move at `speed_rad_s` (leading joint) and `accel_rad_s2`; returns when the arm
-  /// has settled at `q_rad`. Throws std::invalid_argument for a non-finite target or
+  /// has settled at `q_rad`. The state packages buffered since the last call are dropped
+  /// first (the watch starts from the newest). Throws std::invalid_argument for a non-finite target or
   /// non-positive speeds, UrArmError otherwise (above).
   void MoveJ(const JointVector& q_rad, double speed_rad_s, double accel_rad_s2, double deadline_s);
   /// Tool move to `pose` (x, y, z, rx, ry, rz).
