@@ -459,10 +459,9 @@ pb_cc_binary(
     ],
     deps = [
         ":cli_util",
-        "//packing:pack_item",
         "//packing/items:item_library",
         "//perception/picking:picking_study",
-        "//perception/synthetic:inhand_dataset",
+        "//packing/cell:picking_library",
         "//perception/synthetic:picking_scene",
         "//third_party/cli11",
     ],
@@ -491,7 +490,7 @@ pb_cc_binary(
         "//packing/items:container_catalog",
         "//packing/items:item_library",
         "//packing/items:itemset_sampler",
-        "//perception/synthetic:inhand_dataset",
+        "//packing/cell:picking_library",
         "//third_party/cli11",
     ],
 )

@@ -2,13 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 #include <string>
 
+#include "packing/cell/picking_library.h"
 #include "packing/items/item_library.h"
-#include "packing/pack_item.h"
 #include "perception/picking/picking_study.h"
-#include "perception/synthetic/inhand_dataset.h"
 #include "perception/synthetic/picking_scene.h"
 #include "tools/cli_util.h"
 
@@ -47,42 +45,32 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double train = 0.7;
   app.add_option("--items-json", library_path, "items.json (default: the shipped library)");
-  app.add_option("--items", items_flag, "comma-separated item ids (default: every item of the library)");
+  app.add_option("--items", items_flag,
+                 "comma-separated item ids (default: every item of the library)");
   app.add_option("--scenes", scenes, "scenes drawn (train + held out)")->capture_default_str();
   app.add_option("--seed", seed, "scene seed")->capture_default_str();
-  app.add_option("--train-fraction", train, "share of the scenes that train the identifier")->capture_default_str();
-  app.add_option("--width", width, "image width (height 3/4 of it; 640 is the SR300's)")->capture_default_str();
+  app.add_option("--train-fraction", train, "share of the scenes that train the identifier")
+      ->capture_default_str();
+  app.add_option("--width", width, "image width (height 3/4 of it; 640 is the SR300's)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (scenes < 2 || !(train > 0.0 && train < 1.0) || width < 16 || width % 4 != 0) {
-    std::cerr << "bench_picking: need --scenes >= 2, --train-fraction in (0, 1), --width a multiple of 4\n";
+    std::cerr << "bench_picking: need --scenes >= 2, --train-fraction in (0, 1), --width a "
+                 "multiple of 4\n";
     return 2;
   }
   std::vector<perception::PickingItem> items;
   try {
-    const packing::ItemLibrary library = packing::LoadItemLibrary(
-        library_path.empty() ? "tests/data/items/items.json" : tools::ResolveUserPath(library_path));
-    std::vector<std::string> ids;
-    if (items_flag.empty()) {
-      for (const packing::ItemRecord& r : library.items) ids.push_back(r.id);
-    } else {
-      std::stringstream ss(items_flag);
-      for (std::string id; std::getline(ss, id, ',');) ids.push_back(id);
-    }
-    const std::vector<packing::PackItem> loaded = packing::LoadOrder(library, ids);
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      const packing::ItemRecord& record = library.Find(ids[i]);
-      perception::PickingItem p;
-      p.id = ids[i];
-      p.category = record.category;
-      p.mesh = *loaded[i].mesh;
-      p.com_mesh_m = loaded[i].com_mesh_m;
-      p.texture = perception::TextureForItem(ids[i], record.category);
-      items.push_back(std::move(p));
-    }
+    const packing::ItemLibrary library =
+        packing::LoadItemLibrary(library_path.empty() ? "tests/data/items/items.json"
+                                                      : tools::ResolveUserPath(library_path));
+    const std::vector<std::string> ids =
+        items_flag.empty() ? std::vector<std::string>{} : tools::SplitIds(items_flag);
+    items = packing::PickingItemsOf(library, ids);
   } catch (const std::exception& e) {
     std::cerr << "bench_picking: " << e.what() << "\n";
     return 2;
@@ -95,18 +83,22 @@ int main(int argc, char** argv) {
     o.scenes = scenes;
     o.seed = seed;
     o.train_fraction = train;
-    std::fprintf(stderr, "bench_picking: %zu items, %d scenes (%d x %d)\n", items.size(), scenes, so.intrinsics.width_px,
-                 so.intrinsics.height_px);
+    std::fprintf(stderr, "bench_picking: %zu items, %d scenes (%d x %d)\n", items.size(), scenes,
+                 so.intrinsics.width_px, so.intrinsics.height_px);
     const perception::PickingStudyResult r = perception::RunPickingStudy(generator, o);
-    std::printf("%d training scenes (%d segments), %d held-out scenes, %d items hidden (< %d px), %.2f s per held-out scene\n\n",
-                r.train_scenes, r.train_samples, r.test_scenes, r.hidden_items, o.min_visible_pixels,
-                r.seconds_per_test_scene);
-    std::printf("%-16s %6s %10s %7s %7s %8s %8s %8s\n", "category", "items", "segmented", "top-1%", "pos cm", "rot rad",
-                "sym rad", "ADD-S cm");
+    std::printf(
+        "%d training scenes (%d segments), %d held-out scenes, %d items hidden (< %d px), %.2f s "
+        "per held-out scene\n\n",
+        r.train_scenes, r.train_samples, r.test_scenes, r.hidden_items, o.min_visible_pixels,
+        r.seconds_per_test_scene);
+    std::printf("%-16s %6s %10s %7s %7s %8s %8s %8s\n", "category", "items", "segmented", "top-1%",
+                "pos cm", "rot rad", "sym rad", "ADD-S cm");
     auto row = [](const std::string& name, const perception::PickingTally& t) {
-      std::printf("%-16s %6d %10d %7.1f %7.2f %8.3f %8.3f %8.2f\n", name.c_str(), t.items, t.segmented,
-                  t.items ? 100.0 * t.identified / t.items : 0.0, 100.0 * perception::Mean(t.position_error_m),
-                  perception::Mean(t.rotation_error_rad), perception::Mean(t.symmetric_rotation_error_rad),
+      std::printf("%-16s %6d %10d %7.1f %7.2f %8.3f %8.3f %8.2f\n", name.c_str(), t.items,
+                  t.segmented, t.items ? 100.0 * t.identified / t.items : 0.0,
+                  100.0 * perception::Mean(t.position_error_m),
+                  perception::Mean(t.rotation_error_rad),
+                  perception::Mean(t.symmetric_rotation_error_rad),
                   100.0 * perception::Mean(t.surface_error_m));
     };
     for (const auto& [name, t] : r.by_category) row(name, t);

@@ -140,3 +140,16 @@ pb_cc_library(
         "//robot/drivers/ur_rtde:ur_arm",
     ],
 )
+
+pb_cc_library(
+    name = "picking_library",
+    srcs = ["picking_library.cc"],
+    hdrs = ["picking_library.h"],
+    visibility = CELL_USERS,
+    deps = [
+        "//packing:pack_item",
+        "//packing/items:item_library",
+        "//perception/synthetic:inhand_dataset",
+        "//perception/synthetic:picking_scene",
+    ],
+)

@@ -16,8 +16,8 @@ ItemIdentifier::~ItemIdentifier() = default;
 ItemIdentifier::ItemIdentifier(ItemIdentifier&&) noexcept = default;
 ItemIdentifier& ItemIdentifier::operator=(ItemIdentifier&&) noexcept = default;
 
-ItemIdentifier ItemIdentifier::Train(const std::vector<std::vector<float>>& features, const std::vector<int>& labels,
-                                     const IdentifierOptions& o) {
+ItemIdentifier ItemIdentifier::Train(const std::vector<std::vector<float>>& features,
+                                     const std::vector<int>& labels, const IdentifierOptions& o) {
   if (features.empty() || features.size() != labels.size())
     throw std::invalid_argument("identifier: " + std::to_string(features.size()) + " samples and " +
                                 std::to_string(labels.size()) + " labels");
@@ -26,13 +26,18 @@ ItemIdentifier ItemIdentifier::Train(const std::vector<std::vector<float>>& feat
   cv::Mat y(static_cast<int>(labels.size()), 1, CV_32S);
   int classes = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
-    if (features[i].size() != dims) throw std::invalid_argument("identifier: feature rows differ in length");
+    if (features[i].size() != dims)
+      throw std::invalid_argument("identifier: feature rows differ in length");
     if (labels[i] < 0) throw std::invalid_argument("identifier: negative label");
-    for (std::size_t j = 0; j < dims; ++j) X.at<float>(static_cast<int>(i), static_cast<int>(j)) = features[i][j];
+    for (std::size_t j = 0; j < dims; ++j)
+      X.at<float>(static_cast<int>(i), static_cast<int>(j)) = features[i][j];
     y.at<int>(static_cast<int>(i)) = labels[i];
     classes = std::max(classes, labels[i] + 1);
   }
-  cv::theRNG().state = o.seed;  // OpenCV's forest draws its bootstrap samples from this
+  // OpenCV's forest draws its bootstrap samples from the thread's RNG: seed it for this
+  // training (cv::RNG maps a zero seed to a valid state) and put the caller's back after.
+  const cv::RNG saved = cv::theRNG();
+  cv::theRNG() = cv::RNG(o.seed);
   ItemIdentifier id;
   id.impl_->forest = cv::ml::RTrees::create();
   id.impl_->forest->setMaxDepth(o.max_depth);
@@ -40,6 +45,7 @@ ItemIdentifier ItemIdentifier::Train(const std::vector<std::vector<float>>& feat
   id.impl_->forest->setActiveVarCount(0);
   id.impl_->forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, o.trees, 0.0));
   id.impl_->forest->train(cv::ml::TrainData::create(X, cv::ml::ROW_SAMPLE, y));
+  cv::theRNG() = saved;
   id.classes_ = classes;
   id.dims_ = dims;
   return id;
@@ -47,8 +53,8 @@ ItemIdentifier ItemIdentifier::Train(const std::vector<std::vector<float>>& feat
 
 int ItemIdentifier::Identify(const std::vector<float>& features, double* votes) const {
   if (features.size() != dims_)
-    throw std::invalid_argument("identifier: " + std::to_string(features.size()) + " features, trained on " +
-                                std::to_string(dims_));
+    throw std::invalid_argument("identifier: " + std::to_string(features.size()) +
+                                " features, trained on " + std::to_string(dims_));
   cv::Mat x(1, static_cast<int>(dims_), CV_32F);
   for (std::size_t j = 0; j < dims_; ++j) x.at<float>(0, static_cast<int>(j)) = features[j];
   const int label = static_cast<int>(impl_->forest->predict(x));

@@ -57,8 +57,8 @@ void Apply(const T* pose, const T* x, T* y) {
 
 // One corner seen in one view: camera <- base <- flange (known) <- board.
 struct CornerResidual {
-  CornerResidual(const Eigen::Isometry3d& T_base_flange, const Eigen::Vector3d& corner, const Eigen::Vector2d& uv,
-                 const perception::PinholeIntrinsics& k)
+  CornerResidual(const Eigen::Isometry3d& T_base_flange, const Eigen::Vector3d& corner,
+                 const Eigen::Vector2d& uv, const perception::PinholeIntrinsics& k)
       : uv_(uv), k_(k) {
     ToParams(T_base_flange, base_flange_);
     for (int i = 0; i < 3; ++i) corner_[i] = corner[i];
@@ -84,23 +84,35 @@ struct CornerResidual {
 
 }  // namespace
 
-HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const CheckerboardSpec& board,
+HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k,
+                                   const CheckerboardSpec& board,
                                    const std::vector<HandEyeObservation>& views) {
   perception::ValidateIntrinsics(k);
   const std::vector<Eigen::Vector3d> corners = BoardCorners(board);
-  if (views.size() < 3) throw std::invalid_argument("hand-eye calibration needs at least 3 views, got " + std::to_string(views.size()));
+  if (views.size() < 3)
+    throw std::invalid_argument("hand-eye calibration needs at least 3 views, got " +
+                                std::to_string(views.size()));
   for (std::size_t i = 0; i < views.size(); ++i)
     if (views[i].corners_px.size() != corners.size())
-      throw std::invalid_argument("hand-eye view " + std::to_string(i) + " has " + std::to_string(views[i].corners_px.size()) +
+      throw std::invalid_argument("hand-eye view " + std::to_string(i) + " has " +
+                                  std::to_string(views[i].corners_px.size()) +
                                   " corners, the board " + std::to_string(corners.size()));
-  // The robot must turn the board about at least two distinct axes.
-  double max_turn = 0.0;
-  for (const HandEyeObservation& v : views)
-    max_turn = std::max(max_turn, Eigen::AngleAxisd(views[0].T_base_flange.rotation().transpose() * v.T_base_flange.rotation()).angle());
-  if (max_turn < 0.1)
-    throw std::runtime_error("hand-eye calibration: the flange turns by less than 0.1 rad over all views; turn the board "
-                             "about at least two different axes (tilt it 15-30 degrees each way)");
-
+  // The robot must turn the board about at least two distinct axes: about one axis alone,
+  // a shift along it is unobservable (the solution would be wrong with a small residual).
+  std::vector<Eigen::Vector3d> axes;
+  for (const HandEyeObservation& v : views) {
+    const Eigen::AngleAxisd turn(views[0].T_base_flange.rotation().transpose() *
+                                 v.T_base_flange.rotation());
+    if (turn.angle() > 0.1) axes.push_back(turn.axis());
+  }
+  bool distinct = false;
+  for (std::size_t i = 0; i < axes.size() && !distinct; ++i)
+    for (std::size_t j = i + 1; j < axes.size() && !distinct; ++j)
+      distinct = axes[i].cross(axes[j]).norm() > std::sin(20.0 * M_PI / 180.0);
+  if (!distinct)
+    throw std::runtime_error(
+        "hand-eye calibration: the views turn the board about fewer than two distinct axes "
+        "(by at least 0.1 rad, 20 degrees apart); tilt it 15-30 degrees each way about two axes");
   const cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
   std::vector<cv::Point3d> object;
   for (const Eigen::Vector3d& c : corners) object.emplace_back(c.x(), c.y(), c.z());
@@ -110,7 +122,8 @@ HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const
     for (const Eigen::Vector2d& p : v.corners_px) image.emplace_back(p.x(), p.y());
     cv::Mat rvec, tvec, R;
     if (!cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
-      throw std::runtime_error("hand-eye calibration: the board's pose could not be found in a view");
+      throw std::runtime_error(
+          "hand-eye calibration: the board's pose could not be found in a view");
     cv::Rodrigues(rvec, R);
     R_board2cam.push_back(R);
     t_board2cam.push_back(tvec);
@@ -119,8 +132,9 @@ HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const
   }
   // OpenCV's cTw = cTg gTb bTw with w = the board, g = the robot's base, b = the flange.
   cv::Mat R_flange_board_inv, t_flange_board_inv, R_camera_base, t_camera_base;
-  cv::calibrateRobotWorldHandEye(R_board2cam, t_board2cam, R_flange2base, t_flange2base, R_flange_board_inv,
-                                 t_flange_board_inv, R_camera_base, t_camera_base, cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH);
+  cv::calibrateRobotWorldHandEye(R_board2cam, t_board2cam, R_flange2base, t_flange2base,
+                                 R_flange_board_inv, t_flange_board_inv, R_camera_base,
+                                 t_camera_base, cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH);
   const Eigen::Isometry3d T_board_flange = FromCv(R_flange_board_inv, t_flange_board_inv);
   const Eigen::Isometry3d T_camera_base = FromCv(R_camera_base, t_camera_base);
 
@@ -130,9 +144,10 @@ HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const
   ceres::Problem problem;
   for (const HandEyeObservation& v : views)
     for (std::size_t j = 0; j < corners.size(); ++j)
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CornerResidual, 2, 6, 6>(
-                                   new CornerResidual(v.T_base_flange, corners[j], v.corners_px[j], k)),
-                               new ceres::HuberLoss(1.0), camera_base, flange_board);
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<CornerResidual, 2, 6, 6>(
+              new CornerResidual(v.T_base_flange, corners[j], v.corners_px[j], k)),
+          new ceres::HuberLoss(1.0), camera_base, flange_board);
   ceres::Solver::Options options;
   options.max_num_iterations = 100;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -147,7 +162,8 @@ HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const
   int n = 0;
   for (const HandEyeObservation& v : views)
     for (std::size_t j = 0; j < corners.size(); ++j) {
-      const Eigen::Vector3d p = r.T_base_camera.inverse() * v.T_base_flange * r.T_flange_board * corners[j];
+      const Eigen::Vector3d p =
+          r.T_base_camera.inverse() * v.T_base_flange * r.T_flange_board * corners[j];
       const std::optional<Eigen::Vector2d> uv = perception::Project(k, p);
       const double e = uv ? (*uv - v.corners_px[j]).norm() : 1e9;
       sum += e * e;
@@ -156,9 +172,10 @@ HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& k, const
     }
   r.rms_px = std::sqrt(sum / n);
   if (!(r.rms_px < 5.0))
-    throw std::runtime_error("hand-eye calibration: the solution reprojects at " + std::to_string(r.rms_px) +
-                             " px rms; check that the corners are given in BoardCorners' order and the flange poses "
-                             "belong to the images");
+    throw std::runtime_error(
+        "hand-eye calibration: the solution reprojects at " + std::to_string(r.rms_px) +
+        " px rms; check that the corners are given in BoardCorners' order and the flange poses "
+        "belong to the images");
   return r;
 }
 

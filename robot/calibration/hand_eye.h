@@ -28,11 +28,13 @@ struct HandEyeResult {
   int views = 0;
 };
 
-/// Needs at least 3 views with rotations about distinct axes. Throws std::invalid_argument
+/// Needs at least 3 views, turned (relative to the first, by at least 0.1 rad) about at least
+/// two axes 20 degrees apart. Throws std::invalid_argument
 /// for fewer views, a view whose corner count does not match the board, or intrinsics that
 /// do not validate; std::runtime_error when the views do not determine the transforms
 /// (rotations too similar) or the solution reprojects worse than 5 px rms.
-HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& intrinsics, const CheckerboardSpec& board,
+HandEyeResult CalibrateFixedCamera(const perception::PinholeIntrinsics& intrinsics,
+                                   const CheckerboardSpec& board,
                                    const std::vector<HandEyeObservation>& views);
 
 }  // namespace packbot::robot::calibration

@@ -8,7 +8,8 @@ namespace {
 void Check(const SceneBox& b) {
   if (!b.size_m.allFinite() || (b.size_m.array() <= 0.0).any())
     throw std::invalid_argument("scene box '" + b.name + "' needs three positive sizes");
-  if (!b.T_base_box.matrix().allFinite()) throw std::invalid_argument("scene box '" + b.name + "' has a non-finite pose");
+  if (!b.T_base_box.matrix().allFinite())
+    throw std::invalid_argument("scene box '" + b.name + "' has a non-finite pose");
 }
 
 SceneBox At(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
@@ -23,11 +24,19 @@ SceneBox At(const std::string& name, const Eigen::Vector3d& centre, const Eigen:
 
 void ValidateScene(const CellScene& scene) {
   for (const SceneBox& b : scene.obstacles) Check(b);
-  if (scene.held_item) Check(*scene.held_item);
+  for (const SceneBox& b : scene.held) Check(b);
 }
 
-std::vector<SceneBox> ShippingBoxWalls(const Eigen::Isometry3d& T_base_box, double L, double W, double H, double t) {
-  if (!(L > 0.0) || !(W > 0.0) || !(H > 0.0) || !(t > 0.0)) throw std::invalid_argument("box walls: sizes must be > 0");
+SceneBox VacuumTool(double length_m, double width_m) {
+  if (!(length_m > 0.0) || !(width_m > 0.0))
+    throw std::invalid_argument("vacuum tool: sizes must be > 0");
+  return At("vacuum tool", {0.0, 0.0, length_m / 2}, {width_m, width_m, length_m});
+}
+
+std::vector<SceneBox> ShippingBoxWalls(const Eigen::Isometry3d& T_base_box, double L, double W,
+                                       double H, double t) {
+  if (!(L > 0.0) || !(W > 0.0) || !(H > 0.0) || !(t > 0.0))
+    throw std::invalid_argument("box walls: sizes must be > 0");
   const std::vector<SceneBox> local = {
       At("box wall x-", {-t / 2, W / 2, H / 2}, {t, W + 2 * t, H}),
       At("box wall x+", {L + t / 2, W / 2, H / 2}, {t, W + 2 * t, H}),
@@ -46,6 +55,7 @@ std::vector<SceneBox> ShippingBoxWalls(const Eigen::Isometry3d& T_base_box, doub
 CellScene DemoPackingCell() {
   CellScene s;
   s.obstacles.push_back(At("table", {0.3, 0.0, -0.045}, {1.6, 1.4, 0.05}));
+  s.obstacles.back().supports_arm = true;
   Eigen::Isometry3d T_box = Eigen::Isometry3d::Identity();
   T_box.translation() = Eigen::Vector3d(0.30, 0.20, -0.02);
   for (const SceneBox& w : ShippingBoxWalls(T_box, 0.32, 0.32, 0.30)) s.obstacles.push_back(w);

@@ -3,7 +3,6 @@
 // table, the box's walls, the camera mounts) in the robot's base frame, and the item in
 // the gripper as a box fixed to the flange.
 #include <Eigen/Geometry>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,13 +11,16 @@ namespace packbot::robot::motion {
 struct SceneBox {
   std::string name;
   Eigen::Isometry3d T_base_box = Eigen::Isometry3d::Identity();  // the box's centre
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();             // full extents
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();              // full extents
+  /// The arm stands on it: the links at its base may touch it (the table).
+  bool supports_arm = false;
 };
 
 struct CellScene {
   std::vector<SceneBox> obstacles;
-  /// The held item's bounding box in the flange frame (none when empty-handed).
-  std::optional<SceneBox> held_item;
+  /// What the flange carries, each box in the flange frame: the tool, and the held item's
+  /// bounding box (empty when nothing is attached).
+  std::vector<SceneBox> held;
 };
 
 /// Throws std::invalid_argument naming the box for a non-positive or non-finite size.
@@ -28,7 +30,11 @@ void ValidateScene(const CellScene& scene);
 /// `inner_length_m` x `inner_width_m`, `height_m` tall, walls `wall_m` thick, its floor's
 /// x-min/y-min inner corner at `T_base_box` (the frame calibration's FitBoxFootprint gives).
 std::vector<SceneBox> ShippingBoxWalls(const Eigen::Isometry3d& T_base_box, double inner_length_m,
-                                       double inner_width_m, double height_m, double wall_m = 0.005);
+                                       double inner_width_m, double height_m,
+                                       double wall_m = 0.005);
+
+/// The vacuum tool on the flange: an EPick with its cup, `length_m` along the flange's z.
+SceneBox VacuumTool(double length_m = 0.12, double width_m = 0.075);
 
 /// A UR5e packing cell like the dissertation's (Sec. 5.2): the robot on a table whose top
 /// is 2 cm below its base, a picking area at (0.45, -0.35), the ARC "tall" box (0.32 x 0.32 x

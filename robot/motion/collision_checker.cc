@@ -1,8 +1,8 @@
 #include "robot/motion/collision_checker.h"
 
-#include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/narrowphase/collision.h>
 
 #include <stdexcept>
 
@@ -22,33 +22,40 @@ fcl::Transform3d CapsulePose(const Capsule& c, double* length) {
   fcl::Transform3d T = fcl::Transform3d::Identity();
   T.translation() = 0.5 * (c.p0 + c.p1);
   if (*length > 1e-12)
-    T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / *length).toRotationMatrix();
+    T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / *length)
+                     .toRotationMatrix();
   return T;
 }
 
 }  // namespace
 
 struct CollisionChecker::Impl {
+  struct Held {
+    std::string name;
+    std::shared_ptr<fcl::Boxd> shape;
+    Eigen::Isometry3d T_flange_box;
+  };
   std::vector<Obstacle> obstacles;
-  std::shared_ptr<fcl::Boxd> held;
-  Eigen::Isometry3d T_flange_held = Eigen::Isometry3d::Identity();
+  std::vector<Held> held;
 };
 
-CollisionChecker::CollisionChecker(const ArmKinematics& arm, const CellScene& scene, const CollisionOptions& options)
+CollisionChecker::CollisionChecker(const ArmKinematics& arm, const CellScene& scene,
+                                   const CollisionOptions& options)
     : arm_(arm), impl_(std::make_unique<Impl>()), options_(options) {
   ValidateScene(scene);
-  if (!(options_.clearance_m >= 0.0)) throw std::invalid_argument("collision clearance must be >= 0");
+  if (!(options_.clearance_m >= 0.0))
+    throw std::invalid_argument("collision clearance must be >= 0");
   for (const SceneBox& b : scene.obstacles) {
     const Eigen::Vector3d s = b.size_m + Eigen::Vector3d::Constant(2.0 * options_.clearance_m);
     fcl::Transform3d T = fcl::Transform3d::Identity();
     T.matrix() = b.T_base_box.matrix();
-    impl_->obstacles.push_back({b.name, std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z()), T, b.name == "table"});
+    impl_->obstacles.push_back(
+        {b.name, std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z()), T, b.supports_arm});
   }
-  if (scene.held_item) {
-    const Eigen::Vector3d s = scene.held_item->size_m;
-    impl_->held = std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());
-    impl_->T_flange_held = scene.held_item->T_base_box;
-  }
+  for (const SceneBox& h : scene.held)
+    impl_->held.push_back({h.name,
+                           std::make_shared<fcl::Boxd>(h.size_m.x(), h.size_m.y(), h.size_m.z()),
+                           h.T_base_box});
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -70,12 +77,16 @@ std::string CollisionChecker::FirstContact(const JointVector& q) const {
         return "link " + std::to_string(i) + " / " + o.name;
     }
   }
-  if (impl_->held) {
-    fcl::Transform3d T = fcl::Transform3d::Identity();
-    T.matrix() = (arm_.ForwardKinematics(q) * impl_->T_flange_held).matrix();
-    for (const Obstacle& o : impl_->obstacles) {
-      fcl::CollisionResultd result;
-      if (fcl::collide(impl_->held.get(), T, o.shape.get(), o.pose, request, result) > 0) return "held item / " + o.name;
+  if (!impl_->held.empty()) {
+    const Eigen::Isometry3d T_base_flange = arm_.ForwardKinematics(q);
+    for (const Impl::Held& h : impl_->held) {
+      fcl::Transform3d T = fcl::Transform3d::Identity();
+      T.matrix() = (T_base_flange * h.T_flange_box).matrix();
+      for (const Obstacle& o : impl_->obstacles) {
+        fcl::CollisionResultd result;
+        if (fcl::collide(h.shape.get(), T, o.shape.get(), o.pose, request, result) > 0)
+          return h.name + " / " + o.name;
+      }
     }
   }
   return {};

@@ -18,17 +18,21 @@ PackCellOrder Order(int k, bool success, const std::string& failure) {
   o.seed_success = success;
   o.guarded_stops = 2;
   o.failure = failure;
+  o.stage = failure.empty() ? CellStage::kNone : CellStage::kPerception;
+  o.seed = 9;
   PickRecord p;
   p.item = "a";
+  p.item_id = "a";
   p.identified_as = "a";
   p.position_error_m = 0.004;
-  p.transfer = "planned";
+  p.transfer = robot::motion::TransferStatus::kPlanned;
   p.transfer_s = 0.02;
   o.picks.push_back(p);
   PickRecord q;
   q.item = "b#1";
+  q.item_id = "b";
   q.identified_as = failure.empty() ? "b" : "c";
-  q.transfer = failure.empty() ? "planned" : "";
+  if (failure.empty()) q.transfer = robot::motion::TransferStatus::kPlanned;
   q.position_error_m = 0.002;
   q.transfer_s = 0.04;
   o.picks.push_back(q);
@@ -41,8 +45,12 @@ TEST(PackCellJournal, OrdersAreReadBackAndSummarised) {
   const std::string path = Path("journal.jsonl");
   std::remove(path.c_str());
   AppendJournalLine(path, PackCellJournalLine(Order(0, true, "")));
-  AppendJournalLine(path, PackCellJournalLine(Order(3, false, "perception: 'b#1' identified as 'c'")));
-  EXPECT_EQ(JournaledOrders(path), (std::set<int>{0, 3}));
+  AppendJournalLine(path,
+                    PackCellJournalLine(Order(3, false, "perception: 'b#1' identified as 'c'")));
+  const std::map<int, JournaledOrder> orders = JournaledOrders(path);
+  ASSERT_EQ(orders.size(), 2u);
+  EXPECT_EQ(orders.at(3).items, (std::vector<std::string>{"a", "b#1"}));
+  EXPECT_EQ(orders.at(3).seed, 9u);
   const JournalSummary s = SummarizeJournal(path);
   EXPECT_EQ(s.orders, 2);
   EXPECT_EQ(s.success, 1);
@@ -63,8 +71,14 @@ TEST(PackCellJournal, ALastLineCutShortByACrashIsIgnoredAndOtherDamageIsNot) {
     std::ofstream out(path, std::ios::app);
     out << "{\"order\": 1, \"items\": [\"a\"";  // no newline: the write was cut
   }
-  EXPECT_EQ(JournaledOrders(path), (std::set<int>{0}));
+  EXPECT_EQ(JournaledOrders(path).size(), 1u);
   EXPECT_EQ(SummarizeJournal(path).orders, 1);
+  // Resuming cuts the broken line first, so the next order's line starts on its own.
+  EXPECT_GT(RepairJournal(path), 0u);
+  EXPECT_EQ(RepairJournal(path), 0u);
+  AppendJournalLine(path, PackCellJournalLine(Order(1, true, "")));
+  EXPECT_EQ(JournaledOrders(path).size(), 2u);
+  EXPECT_EQ(SummarizeJournal(path).orders, 2);
   const std::string bad = Path("bad.jsonl");
   {
     std::ofstream out(bad);

@@ -24,7 +24,8 @@ struct Rig {
   // Board poses facing the camera, tilted up to 25 degrees, over the picking area.
   std::vector<Eigen::Isometry3d> FlangePoses(int n, std::uint32_t seed) const {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> tilt(-0.45, 0.45), yaw(-0.6, 0.6), xy(-0.08, 0.08), z(0.25, 0.45);
+    std::uniform_real_distribution<double> tilt(-0.45, 0.45), yaw(-0.6, 0.6), xy(-0.08, 0.08),
+        z(0.25, 0.45);
     std::vector<Eigen::Isometry3d> out;
     for (int i = 0; i < n; ++i) {
       Eigen::Isometry3d T_base_board = Eigen::Isometry3d::Identity();
@@ -71,12 +72,15 @@ TEST(HandEye, CalibratesFromDetectedCornersOfRenderedViews) {
   // The cell's nominal camera pose (1 cm and a little turn off) orders the detections.
   Eigen::Isometry3d nominal = rig.T_base_camera;
   nominal.translation() += Eigen::Vector3d(0.01, -0.005, 0.0);
-  nominal.linear() = nominal.linear() * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  nominal.linear() =
+      nominal.linear() * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix();
   std::vector<HandEyeObservation> views;
   for (const Eigen::Isometry3d& T : rig.FlangePoses(8, 11)) {
-    const auto found = DetectCheckerboard(testing::RenderBoard(rig.k, rig.board, rig.CameraBoard(T)), rig.board);
+    const auto found =
+        DetectCheckerboard(testing::RenderBoard(rig.k, rig.board, rig.CameraBoard(T)), rig.board);
     if (!found) continue;
-    const auto predicted = testing::ProjectCorners(rig.k, rig.board, nominal.inverse() * T * rig.T_flange_board);
+    const auto predicted =
+        testing::ProjectCorners(rig.k, rig.board, nominal.inverse() * T * rig.T_flange_board);
     views.push_back({T, MatchCornerOrder(*found, predicted)});
   }
   ASSERT_GE(views.size(), 6u);
@@ -95,6 +99,16 @@ TEST(HandEye, RefusesViewsThatCannotDetermineTheTransforms) {
     same.push_back({moved, testing::ProjectCorners(rig.k, rig.board, rig.CameraBoard(moved))});
   }
   EXPECT_THROW(CalibrateFixedCamera(rig.k, rig.board, same), std::runtime_error);
+  // Turns about one axis only: a shift along it cannot be seen.
+  std::vector<HandEyeObservation> one_axis;
+  for (int i = 0; i < 5; ++i) {
+    Eigen::Isometry3d turned = T;
+    turned.linear() =
+        T.linear() * Eigen::AngleAxisd(0.15 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    one_axis.push_back(
+        {turned, testing::ProjectCorners(rig.k, rig.board, rig.CameraBoard(turned))});
+  }
+  EXPECT_THROW(CalibrateFixedCamera(rig.k, rig.board, one_axis), std::runtime_error);
   same.resize(2);
   EXPECT_THROW(CalibrateFixedCamera(rig.k, rig.board, same), std::invalid_argument);
   std::vector<HandEyeObservation> short_corners(3, same[0]);

@@ -12,6 +12,7 @@ DRIVER_USERS = [
 
 pb_cc_library(
     name = "register_link",
+    srcs = ["register_link.cc"],
     hdrs = ["register_link.h"],
     visibility = DRIVER_USERS,
 )

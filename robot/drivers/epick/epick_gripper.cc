@@ -10,26 +10,34 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 Clock::time_point After(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
 }  // namespace
 
 const char* EpickErrorKindName(EpickErrorKind kind) {
   switch (kind) {
-    case EpickErrorKind::kCommunication: return "communication";
-    case EpickErrorKind::kFault: return "gripper fault";
-    case EpickErrorKind::kTimeout: return "timeout";
-    case EpickErrorKind::kNotActivated: return "not activated";
+    case EpickErrorKind::kCommunication:
+      return "communication";
+    case EpickErrorKind::kFault:
+      return "gripper fault";
+    case EpickErrorKind::kTimeout:
+      return "timeout";
+    case EpickErrorKind::kNotActivated:
+      return "not activated";
   }
   return "unknown";
 }
 
 const char* GripOutcomeName(GripOutcome o) {
   switch (o) {
-    case GripOutcome::kHeldAtMinimum: return "held (minimum vacuum)";
-    case GripOutcome::kHeldAtMaximum: return "held (maximum vacuum)";
-    case GripOutcome::kNoObject: return "no object";
+    case GripOutcome::kHeldAtMinimum:
+      return "held (minimum vacuum)";
+    case GripOutcome::kHeldAtMaximum:
+      return "held (maximum vacuum)";
+    case GripOutcome::kNoObject:
+      return "no object";
   }
   return "unknown";
 }
@@ -37,9 +45,10 @@ const char* GripOutcomeName(GripOutcome o) {
 EpickGripper::EpickGripper(std::unique_ptr<RegisterLink> link, const EpickOptions& options)
     : link_(std::move(link)), options_(options) {
   if (link_ == nullptr) throw std::invalid_argument("EpickGripper: no register link");
-  if (options_.retries < 0 || !(options_.poll_period_s > 0.0) || !(options_.activation_timeout_s > 0.0) ||
-      !(options_.verdict_margin_s >= 0.0))
-    throw std::invalid_argument("EpickGripper: retries >= 0, poll period and activation timeout > 0");
+  if (options_.retries < 0 || !(options_.poll_period_s > 0.0) ||
+      !(options_.activation_timeout_s > 0.0) || !(options_.verdict_margin_s >= 0.0))
+    throw std::invalid_argument(
+        "EpickGripper: retries >= 0, poll period and activation timeout > 0");
 }
 
 template <typename F>
@@ -48,11 +57,13 @@ auto EpickGripper::Retrying(const char* what, F f) {
     try {
       return f();
     } catch (const ModbusError& e) {
-      const bool transient = e.kind() == ModbusErrorKind::kTimeout || e.kind() == ModbusErrorKind::kCorrupted;
+      const bool transient =
+          e.kind() == ModbusErrorKind::kTimeout || e.kind() == ModbusErrorKind::kCorrupted;
       if (!transient || attempt >= options_.retries)
         throw EpickError(EpickErrorKind::kCommunication, 0,
-                         std::string("EPick: ") + what + " failed (" + ModbusErrorKindName(e.kind()) + ", " +
-                             std::to_string(attempt + 1) + " attempt(s)): " + e.what());
+                         std::string("EPick: ") + what + " failed (" +
+                             ModbusErrorKindName(e.kind()) + ", " + std::to_string(attempt + 1) +
+                             " attempt(s)): " + e.what());
     }
   }
 }
@@ -68,7 +79,9 @@ void EpickGripper::Write(const EpickRequest& r) {
 EpickStatus EpickGripper::Status() {
   return Retrying("reading the status", [&] {
     const std::vector<std::uint16_t> r = link_->ReadInputRegisters(kStatusRegister, 3);
-    if (r.size() != 3) throw ModbusError(ModbusErrorKind::kCorrupted, "status of " + std::to_string(r.size()) + " registers");
+    if (r.size() != 3)
+      throw ModbusError(ModbusErrorKind::kCorrupted,
+                        "status of " + std::to_string(r.size()) + " registers");
     return DecodeStatus({r[0], r[1], r[2]});
   });
 }
@@ -77,8 +90,8 @@ void EpickGripper::CheckFault(const EpickStatus& s, const char* what) {
   // 0xB / 0xF report an automatic release; they are states, not failures of a grip.
   if (s.fault != 0 && s.fault != 0xB && s.fault != 0xF)
     throw EpickError(EpickErrorKind::kFault, s.fault,
-                     std::string("EPick: ") + what + ": fault 0x" + "0123456789ABCDEF"[s.fault & 0xF] + ": " +
-                         EpickFaultDescription(s.fault));
+                     std::string("EPick: ") + what + ": fault 0x" +
+                         "0123456789ABCDEF"[s.fault & 0xF] + ": " + EpickFaultDescription(s.fault));
 }
 
 void EpickGripper::Activate() {
@@ -93,26 +106,45 @@ void EpickGripper::Activate() {
   const Clock::time_point deadline = After(options_.activation_timeout_s);
   for (;;) {
     const EpickStatus s = Status();
-    if (s.activated && s.activation == static_cast<std::uint8_t>(EpickActivation::kOperational)) break;
+    if (s.activated && s.activation == static_cast<std::uint8_t>(EpickActivation::kOperational))
+      break;
     if (s.fault >= 8) CheckFault(s, "activation");
     if (Clock::now() >= deadline)
       throw EpickError(EpickErrorKind::kTimeout, s.fault,
                        "EPick: not operational " + std::to_string(options_.activation_timeout_s) +
-                           " s after activation (gSTA " + std::to_string(s.activation) + "); check power and air");
+                           " s after activation (gSTA " + std::to_string(s.activation) +
+                           "); check power and air");
     std::this_thread::sleep_for(std::chrono::duration<double>(options_.poll_period_s));
   }
   activated_ = true;
 }
 
 GripOutcome EpickGripper::Grip(const GripRequest& g) {
-  if (!activated_) throw EpickError(EpickErrorKind::kNotActivated, 0, "EPick: activate the gripper before gripping");
+  if (!activated_)
+    throw EpickError(EpickErrorKind::kNotActivated, 0,
+                     "EPick: activate the gripper before gripping");
   EpickRequest r;
   r.regulate = true;
   r.max_pressure_kpa = g.max_pressure_kpa;
   r.min_pressure_kpa = g.min_pressure_kpa;
   r.timeout_s = g.timeout_s;
-  if (!(g.max_pressure_kpa < 0.0)) throw std::invalid_argument("EPick: a grip needs a vacuum (max pressure < 0 kPa)");
-  Write(r);  // throws std::invalid_argument for bad pressures or timeout before anything is sent
+  if (!(g.max_pressure_kpa < 0.0))
+    throw std::invalid_argument("EPick: a grip needs a vacuum (max pressure < 0 kPa)");
+  EncodeRequest(
+      r);  // throws std::invalid_argument for bad pressures or timeout before anything is sent
+  // rGTO low first: the gripper starts a new grip (and a new verdict) on its rising edge, so
+  // a retry of the same request cannot read the last grip's verdict.
+  EpickRequest idle = r;
+  idle.regulate = false;
+  Write(idle);
+  const Clock::time_point idle_deadline = After(options_.activation_timeout_s);
+  while (Status().regulating) {
+    if (Clock::now() >= idle_deadline)
+      throw EpickError(EpickErrorKind::kTimeout, 0,
+                       "EPick: the gripper does not leave regulation (gGTO stays 1)");
+    std::this_thread::sleep_for(std::chrono::duration<double>(options_.poll_period_s));
+  }
+  Write(r);
   const Clock::time_point deadline = After(g.timeout_s + options_.verdict_margin_s);
   const double requested = std::round(g.max_pressure_kpa);
   for (;;) {
@@ -126,14 +158,17 @@ GripOutcome EpickGripper::Grip(const GripRequest& g) {
     }
     if (Clock::now() >= deadline)
       throw EpickError(EpickErrorKind::kTimeout, s.fault,
-                       "EPick: no verdict on the grip " + std::to_string(g.timeout_s + options_.verdict_margin_s) +
+                       "EPick: no verdict on the grip " +
+                           std::to_string(g.timeout_s + options_.verdict_margin_s) +
                            " s after the request (gOBJ " + EpickObjectName(s.object) + ")");
     std::this_thread::sleep_for(std::chrono::duration<double>(options_.poll_period_s));
   }
 }
 
 void EpickGripper::Release(double timeout_s) {
-  if (!activated_) throw EpickError(EpickErrorKind::kNotActivated, 0, "EPick: activate the gripper before releasing");
+  if (!activated_)
+    throw EpickError(EpickErrorKind::kNotActivated, 0,
+                     "EPick: activate the gripper before releasing");
   EpickRequest r;
   r.regulate = true;
   r.max_pressure_kpa = 0.0;  // atmosphere: passive release
@@ -147,8 +182,9 @@ void EpickGripper::Release(double timeout_s) {
     if (std::abs(s.actual_pressure_kpa) <= 5.0) return;
     if (Clock::now() >= deadline)
       throw EpickError(EpickErrorKind::kTimeout, s.fault,
-                       "EPick: the vacuum did not vent within " + std::to_string(timeout_s) + " s (at " +
-                           std::to_string(s.actual_pressure_kpa) + " kPa); check the release valve");
+                       "EPick: the vacuum did not vent within " + std::to_string(timeout_s) +
+                           " s (at " + std::to_string(s.actual_pressure_kpa) +
+                           " kPa); check the release valve");
     std::this_thread::sleep_for(std::chrono::duration<double>(options_.poll_period_s));
   }
 }

@@ -11,7 +11,8 @@ std::uint16_t ModbusCrc16(const std::uint8_t* data, std::size_t size) {
   std::uint16_t crc = 0xFFFF;
   for (std::size_t i = 0; i < size; ++i) {
     crc ^= data[i];
-    for (int b = 0; b < 8; ++b) crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : crc >> 1;
+    for (int b = 0; b < 8; ++b)
+      crc = (crc & 1) ? static_cast<std::uint16_t>((crc >> 1) ^ 0xA001) : crc >> 1;
   }
   return crc;
 }
@@ -54,10 +55,7 @@ void FakeEpick::SetFault(std::uint8_t code) {
   std::lock_guard<std::mutex> lock(mutex_);
   injected_fault_ = code & 0x0F;
 }
-void FakeEpick::Hangup() {
-  hung_up_ = true;
-  pty_.Hangup();
-}
+void FakeEpick::Hangup() { hang_up_requested_ = true; }  // the serve thread closes the link
 std::vector<std::uint16_t> FakeEpick::action_registers() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return action_;
@@ -70,9 +68,9 @@ double FakeEpick::pressure_kpa() const {
 void FakeEpick::Step(double dt) {
   const std::uint8_t action = static_cast<std::uint8_t>(action_[0] >> 8);
   const bool act = action & 1, go = (action >> 3) & 1;
-  const double want = action_[1] & 0xFF;         // rPR, absolute kPa
+  const double want = action_[1] & 0xFF;             // rPR, absolute kPa
   const double timeout_s = (action_[2] >> 8) * 0.1;  // rSP
-  const double min_abs = action_[2] & 0xFF;       // rFR
+  const double min_abs = action_[2] & 0xFF;          // rFR
   if (!act) {
     activated_ = false;
     activation_left_s_ = 0.0;
@@ -88,9 +86,12 @@ void FakeEpick::Step(double dt) {
   }
   // The vacuum: towards the request, no deeper than the surface lets it.
   double floor_abs = 100.0;
-  if (surface_ == FakeSurface::kSealed) floor_abs = 0.0;
-  else if (surface_ == FakeSurface::kLeaky) floor_abs = 60.0;
-  else if (surface_ == FakeSurface::kPorous) floor_abs = 95.0;
+  if (surface_ == FakeSurface::kSealed)
+    floor_abs = 0.0;
+  else if (surface_ == FakeSurface::kLeaky)
+    floor_abs = 60.0;
+  else if (surface_ == FakeSurface::kPorous)
+    floor_abs = 95.0;
   const bool gripping = activated_ && go && want < 100.0;
   const double target = gripping ? std::max(want, floor_abs) : 100.0;
   const double before = pressure_abs_kpa_;
@@ -137,39 +138,54 @@ void FakeEpick::Send(std::vector<std::uint8_t> pdu) {
   pdu.push_back(static_cast<std::uint8_t>(crc >> 8));
   if (corrupt) pdu.back() ^= 0x5A;
   if (delay > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-  pty_.Write(pdu.data(), pdu.size());
+  try {
+    pty_.Write(pdu.data(), pdu.size());
+  } catch (const std::exception&) {
+    // The link is gone: a real device's answer is lost the same way.
+  }
 }
 
 void FakeEpick::HandleFrame(const std::vector<std::uint8_t>& f) {
   if (f.size() < 4) return;
   const std::uint16_t crc = ModbusCrc16(f.data(), f.size() - 2);
-  if ((crc & 0xFF) != f[f.size() - 2] || (crc >> 8) != f[f.size() - 1]) return;  // no answer to a bad frame
+  if ((crc & 0xFF) != f[f.size() - 2] || (crc >> 8) != f[f.size() - 1])
+    return;  // no answer to a bad frame
   ++frames_;
   if (f[0] != slave_id_) return;
   const std::uint8_t fc = f[1];
-  auto exception = [&](std::uint8_t code) { Send({f[0], static_cast<std::uint8_t>(fc | 0x80), code}); };
+  auto exception = [&](std::uint8_t code) {
+    Send({f[0], static_cast<std::uint8_t>(fc | 0x80), code});
+  };
   if (f.size() < 8) return exception(0x03);
   const std::uint16_t start = static_cast<std::uint16_t>((f[2] << 8) | f[3]);
   const std::uint16_t count = static_cast<std::uint16_t>((f[4] << 8) | f[5]);
   if (fc == 0x10) {
     if (f.size() < 9 || f[6] != 2 * count || f.size() != 9u + f[6]) return exception(0x03);
-    if (start < kActionRegister || start + count > kActionRegister + 8 || count == 0) return exception(0x02);
+    if (start < kActionRegister || start + count > kActionRegister + 8 || count == 0)
+      return exception(0x02);
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      const std::vector<std::uint16_t> before = action_;
       for (int i = 0; i < count; ++i)
-        action_[start - kActionRegister + i] = static_cast<std::uint16_t>((f[7 + 2 * i] << 8) | f[8 + 2 * i]);
-      // A new request starts a new verdict.
-      object_ = 0;
-      fault_ = 0;
-      regulate_time_s_ = 0.0;
-      stable_time_s_ = 0.0;
+        action_[start - kActionRegister + i] =
+            static_cast<std::uint16_t>((f[7 + 2 * i] << 8) | f[8 + 2 * i]);
+      // A new grip (rGTO rising, or other pressures or timeout) starts a new verdict; the
+      // same request written again does not.
+      const bool go_before = (before[0] >> 11) & 1, go_now = (action_[0] >> 11) & 1;
+      if ((go_now && !go_before) || action_[1] != before[1] || action_[2] != before[2]) {
+        object_ = 0;
+        fault_ = 0;
+        regulate_time_s_ = 0.0;
+        stable_time_s_ = 0.0;
+      }
       Step(0.0);  // the gripper takes the request at once (gGTO, gPR echo)
     }
     return Send({f[0], fc, f[2], f[3], f[4], f[5]});
   }
   if (fc == 0x04 || fc == 0x03) {
     if (f.size() != 8) return exception(0x03);
-    if (start < kStatusRegister || start + count > kStatusRegister + 8 || count == 0) return exception(0x02);
+    if (start < kStatusRegister || start + count > kStatusRegister + 8 || count == 0)
+      return exception(0x02);
     std::vector<std::uint16_t> regs(8, 0);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -201,6 +217,10 @@ void FakeEpick::Serve() {
   std::vector<std::uint8_t> frame;
   Clock::time_point last = Clock::now();
   while (!stop_) {
+    if (hang_up_requested_ && !hung_up_) {
+      pty_.Hangup();
+      hung_up_ = true;
+    }
     if (hung_up_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;

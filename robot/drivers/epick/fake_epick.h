@@ -75,7 +75,8 @@ class FakeEpick {
   double delay_s_ = 0.0;
   std::atomic<long> frames_{0};
   std::atomic<bool> stop_{false};
-  std::atomic<bool> hung_up_{false};
+  std::atomic<bool> hang_up_requested_{false};
+  std::atomic<bool> hung_up_{false};  // only the serve thread touches the link
   std::thread thread_;
 };
 

@@ -13,11 +13,11 @@ namespace {
 
 const std::map<std::string, RtdeType>& OutputTypes() {
   static const std::map<std::string, RtdeType> t = {
-      {"timestamp", RtdeType::kDouble},        {"target_q", RtdeType::kVector6d},
-      {"actual_q", RtdeType::kVector6d},       {"actual_qd", RtdeType::kVector6d},
+      {"timestamp", RtdeType::kDouble},         {"target_q", RtdeType::kVector6d},
+      {"actual_q", RtdeType::kVector6d},        {"actual_qd", RtdeType::kVector6d},
       {"actual_TCP_pose", RtdeType::kVector6d}, {"robot_mode", RtdeType::kInt32},
-      {"safety_mode", RtdeType::kInt32},       {"runtime_state", RtdeType::kUint32},
-      {"speed_scaling", RtdeType::kDouble},    {"actual_digital_output_bits", RtdeType::kUint64},
+      {"safety_mode", RtdeType::kInt32},        {"runtime_state", RtdeType::kUint32},
+      {"speed_scaling", RtdeType::kDouble},     {"actual_digital_output_bits", RtdeType::kUint64},
   };
   return t;
 }
@@ -47,7 +47,8 @@ std::array<double, 6> TcpPose(const std::array<double, 6>& q) {
   return {T.translation().x(), T.translation().y(), T.translation().z(), r.x(), r.y(), r.z()};
 }
 
-std::optional<std::array<double, 6>> NearestIk(const std::array<double, 6>& pose, const std::array<double, 6>& q) {
+std::optional<std::array<double, 6>> NearestIk(const std::array<double, 6>& pose,
+                                               const std::array<double, 6>& q) {
   static const Ur5e arm;
   const Eigen::Vector3d r(pose[3], pose[4], pose[5]);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -145,6 +146,15 @@ void FakeUrController::TriggerProtectiveStop() {
   target_ = q_;
 }
 
+void FakeUrController::SetSafetyMode(std::int32_t mode) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  safety_mode_ = mode;
+  if (mode != 1 && mode != 2) {
+    moving_ = false;
+    target_ = q_;
+  }
+}
+
 void FakeUrController::QueueTextMessage(const std::string& message) {
   std::lock_guard<std::mutex> lock(mutex_);
   queued_messages_.push_back(message);
@@ -178,16 +188,26 @@ bool FakeUrController::streaming() const {
 std::vector<RtdeValue> FakeUrController::OutputValues() {
   std::vector<RtdeValue> v;
   for (const std::string& name : output_names_) {
-    if (name == "timestamp") v.emplace_back(std::chrono::duration<double>(Clock::now() - start_).count());
-    else if (name == "target_q") v.emplace_back(target_);
-    else if (name == "actual_q") v.emplace_back(q_);
-    else if (name == "actual_qd") v.emplace_back(qd_);
-    else if (name == "actual_TCP_pose") v.emplace_back(TcpPose(q_));
-    else if (name == "robot_mode") v.emplace_back(std::int32_t{7});
-    else if (name == "safety_mode") v.emplace_back(safety_mode_);
-    else if (name == "runtime_state") v.emplace_back(std::uint32_t{moving_ ? 2u : 1u});
-    else if (name == "speed_scaling") v.emplace_back(speed_slider_);
-    else v.emplace_back(std::uint64_t{digital_out_});
+    if (name == "timestamp")
+      v.emplace_back(std::chrono::duration<double>(Clock::now() - start_).count());
+    else if (name == "target_q")
+      v.emplace_back(target_);
+    else if (name == "actual_q")
+      v.emplace_back(q_);
+    else if (name == "actual_qd")
+      v.emplace_back(qd_);
+    else if (name == "actual_TCP_pose")
+      v.emplace_back(TcpPose(q_));
+    else if (name == "robot_mode")
+      v.emplace_back(std::int32_t{7});
+    else if (name == "safety_mode")
+      v.emplace_back(safety_mode_);
+    else if (name == "runtime_state")
+      v.emplace_back(std::uint32_t{moving_ ? 2u : 1u});
+    else if (name == "speed_scaling")
+      v.emplace_back(speed_slider_);
+    else
+      v.emplace_back(std::uint64_t{digital_out_});
   }
   return v;
 }
@@ -198,16 +218,21 @@ void FakeUrController::ApplyInputs(const std::vector<RtdeValue>& values) {
   double slider = speed_slider_;
   for (std::size_t i = 0; i < input_names_.size(); ++i) {
     const std::string& n = input_names_[i];
-    if (n == "standard_digital_output_mask") mask = std::get<std::uint8_t>(values[i]);
-    else if (n == "standard_digital_output") bits = std::get<std::uint8_t>(values[i]);
-    else if (n == "speed_slider_mask") slider_mask = std::get<std::uint32_t>(values[i]);
-    else if (n == "speed_slider_fraction") slider = std::get<double>(values[i]);
+    if (n == "standard_digital_output_mask")
+      mask = std::get<std::uint8_t>(values[i]);
+    else if (n == "standard_digital_output")
+      bits = std::get<std::uint8_t>(values[i]);
+    else if (n == "speed_slider_mask")
+      slider_mask = std::get<std::uint32_t>(values[i]);
+    else if (n == "speed_slider_fraction")
+      slider = std::get<double>(values[i]);
   }
   digital_out_ = static_cast<std::uint8_t>((digital_out_ & ~mask) | (bits & mask));
   if (slider_mask & 1u) speed_slider_ = std::clamp(slider, 0.0, 1.0);
 }
 
-void FakeUrController::Reply(drivers::TcpStream& link, RtdePackageType type, const std::vector<std::uint8_t>& payload) {
+void FakeUrController::Reply(drivers::TcpStream& link, RtdePackageType type,
+                             const std::vector<std::uint8_t>& payload) {
   double delay;
   std::vector<std::string> messages;
   {
@@ -215,12 +240,14 @@ void FakeUrController::Reply(drivers::TcpStream& link, RtdePackageType type, con
     delay = reply_delay_s_;
     messages.swap(queued_messages_);
   }
-  if (delay > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+  // As a controller that reports a problem at once and answers late.
   for (const std::string& m : messages) {
-    const auto bytes = EncodePackage(RtdePackageType::kTextMessage,
-                                     EncodeTextMessage({m, "fake_ur_controller", RtdeMessageLevel::kError}));
+    const auto bytes =
+        EncodePackage(RtdePackageType::kTextMessage,
+                      EncodeTextMessage({m, "fake_ur_controller", RtdeMessageLevel::kError}));
     link.Write(bytes.data(), bytes.size());
   }
+  if (delay > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay));
   const auto bytes = EncodePackage(type, payload);
   link.Write(bytes.data(), bytes.size());
 }
@@ -251,7 +278,7 @@ void FakeUrController::Handle(drivers::TcpStream& link, const RtdePackage& p) {
       std::vector<std::string> types;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        frequency_hz_ = protocol_version_ >= 2 ? r.F64() : 125.0;
+        const double frequency = protocol_version_ >= 2 ? r.F64() : 125.0;
         output_names_ = SplitNames(r.Rest());
         output_types_.clear();
         bool all = !output_names_.empty();
@@ -265,7 +292,10 @@ void FakeUrController::Handle(drivers::TcpStream& link, const RtdePackage& p) {
             output_types_.push_back(it->second);
           }
         }
-        if (!all || !(frequency_hz_ > 0.0) || frequency_hz_ > 500.0) output_names_.clear(), output_types_.clear();
+        if (!all || !(frequency > 0.0) || frequency > 500.0)
+          output_names_.clear(), output_types_.clear();
+        else
+          frequency_hz_ = frequency;
         if (protocol_version_ >= 2) w.U8(output_names_.empty() ? 0 : 1);
       }
       w.Raw(JoinNames(types));
@@ -281,9 +311,12 @@ void FakeUrController::Handle(drivers::TcpStream& link, const RtdePackage& p) {
         input_types_.clear();
         for (const std::string& n : input_names_) {
           const std::optional<RtdeType> t = InputType(n);
-          if (inputs_in_use_.count(n)) types.push_back("IN_USE"), id = 0;
-          else if (!t) types.push_back("NOT_FOUND"), id = 0;
-          else types.push_back(RtdeTypeName(*t)), input_types_.push_back(*t);
+          if (inputs_in_use_.count(n))
+            types.push_back("IN_USE"), id = 0;
+          else if (!t)
+            types.push_back("NOT_FOUND"), id = 0;
+          else
+            types.push_back(RtdeTypeName(*t)), input_types_.push_back(*t);
         }
         if (id == 0) input_names_.clear(), input_types_.clear();
       }
@@ -351,7 +384,8 @@ void FakeUrController::ServeRtde() {
           send_data = started_ && !stalled_;
         }
         if (!garbage.empty()) link->Write(garbage.data(), garbage.size());
-        const double wait = std::max(0.0, std::chrono::duration<double>(next_data - Clock::now()).count());
+        const double wait =
+            std::max(0.0, std::chrono::duration<double>(next_data - Clock::now()).count());
         std::uint8_t buf[4096];
         const std::size_t n = link->Read(buf, sizeof(buf), std::min(wait, 0.01));
         if (n > 0) {
@@ -359,14 +393,16 @@ void FakeUrController::ServeRtde() {
           while (std::optional<RtdePackage> p = decoder.Next()) Handle(*link, *p);
         }
         if (Clock::now() >= next_data) {
-          next_data += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+          next_data +=
+              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
           if (next_data < Clock::now()) next_data = Clock::now();
           if (send_data) {
             std::vector<std::uint8_t> bytes;
             {
               std::lock_guard<std::mutex> lock(mutex_);
               if (output_names_.empty()) continue;
-              bytes = EncodePackage(RtdePackageType::kDataPackage, EncodeDataPayload(1, output_types_, OutputValues()));
+              bytes = EncodePackage(RtdePackageType::kDataPackage,
+                                    EncodeDataPayload(1, output_types_, OutputValues()));
             }
             link->Write(bytes.data(), bytes.size());
             ++data_sent_;
@@ -403,14 +439,15 @@ void FakeUrController::ServeSecondary() {
           switch (cmd->kind) {
             case UrScriptCommandKind::kMoveJ:
             case UrScriptCommandKind::kMoveL: {
-              if (safety_mode_ != 1) break;  // protective stop: motions are refused
+              if (safety_mode_ != 1 && safety_mode_ != 2) break;  // stopped: motions are refused
               std::optional<std::array<double, 6>> t = cmd->target;
               if (cmd->kind == UrScriptCommandKind::kMoveL) t = NearestIk(cmd->target, q_);
               if (!t) break;
               target_ = *t;
               // movel's v is m/s; the fake moves in joint space at v / 0.5 m rad/s.
-              speed_rad_s_ = cmd->kind == UrScriptCommandKind::kMoveJ ? (cmd->v > 0 ? cmd->v : 1.05)
-                                                                      : (cmd->v > 0 ? cmd->v / 0.5 : 0.5);
+              speed_rad_s_ = cmd->kind == UrScriptCommandKind::kMoveJ
+                                 ? (cmd->v > 0 ? cmd->v : 1.05)
+                                 : (cmd->v > 0 ? cmd->v / 0.5 : 0.5);
               moving_ = true;
               break;
             }
@@ -422,8 +459,10 @@ void FakeUrController::ServeSecondary() {
                 fault_to_stop_s_ = std::chrono::duration<double>(Clock::now() - *fault_at_).count();
               break;
             case UrScriptCommandKind::kSetStandardDigitalOut:
-              if (cmd->value) digital_out_ = static_cast<std::uint8_t>(digital_out_ | (1u << cmd->pin));
-              else digital_out_ = static_cast<std::uint8_t>(digital_out_ & ~(1u << cmd->pin));
+              if (cmd->value)
+                digital_out_ = static_cast<std::uint8_t>(digital_out_ | (1u << cmd->pin));
+              else
+                digital_out_ = static_cast<std::uint8_t>(digital_out_ & ~(1u << cmd->pin));
               break;
           }
         }

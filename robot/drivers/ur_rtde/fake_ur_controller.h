@@ -62,6 +62,8 @@ class FakeUrController {
   void SetInputInUse(const std::string& name);
   /// Stops the arm and sets safety_mode to 3 (protective stop).
   void TriggerProtectiveStop();
+  /// Sets safety_mode (2, reduced: the arm keeps moving; anything but 1 or 2 stops it).
+  void SetSafetyMode(std::int32_t mode);
   /// The next error-level text message goes out before the next reply.
   void QueueTextMessage(const std::string& message);
 
@@ -84,7 +86,8 @@ class FakeUrController {
   void ServeSecondary();
   void StepArm();
   void Handle(drivers::TcpStream& link, const RtdePackage& p);
-  void Reply(drivers::TcpStream& link, RtdePackageType type, const std::vector<std::uint8_t>& payload);
+  void Reply(drivers::TcpStream& link, RtdePackageType type,
+             const std::vector<std::uint8_t>& payload);
   std::vector<RtdeValue> OutputValues();
   void ApplyInputs(const std::vector<RtdeValue>& values);
   void MarkFault();

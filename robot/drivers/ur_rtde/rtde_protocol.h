@@ -31,7 +31,18 @@ enum class RtdePackageType : std::uint8_t {
 const char* RtdePackageTypeName(RtdePackageType type);
 bool IsRtdePackageType(std::uint8_t byte);
 
-enum class RtdeType { kBool, kUint8, kUint32, kUint64, kInt32, kDouble, kVector3d, kVector6d, kVector6Int32, kVector6Uint32 };
+enum class RtdeType {
+  kBool,
+  kUint8,
+  kUint32,
+  kUint64,
+  kInt32,
+  kDouble,
+  kVector3d,
+  kVector6d,
+  kVector6Int32,
+  kVector6Uint32
+};
 
 /// The RTDE name ("VECTOR6D").
 const char* RtdeTypeName(RtdeType type);
@@ -40,9 +51,9 @@ std::optional<RtdeType> RtdeTypeFromName(std::string_view name);
 /// Bytes on the wire.
 std::size_t RtdeTypeSize(RtdeType type);
 
-using RtdeValue = std::variant<bool, std::uint8_t, std::uint32_t, std::uint64_t, std::int32_t, double,
-                               std::array<double, 3>, std::array<double, 6>, std::array<std::int32_t, 6>,
-                               std::array<std::uint32_t, 6>>;
+using RtdeValue = std::variant<bool, std::uint8_t, std::uint32_t, std::uint64_t, std::int32_t,
+                               double, std::array<double, 3>, std::array<double, 6>,
+                               std::array<std::int32_t, 6>, std::array<std::uint32_t, 6>>;
 
 /// The RtdeType a value holds.
 RtdeType TypeOf(const RtdeValue& value);
@@ -59,7 +70,8 @@ struct RtdePackage {
 };
 
 /// Header + payload. Throws std::invalid_argument when it exceeds 65535 bytes.
-std::vector<std::uint8_t> EncodePackage(RtdePackageType type, const std::vector<std::uint8_t>& payload);
+std::vector<std::uint8_t> EncodePackage(RtdePackageType type,
+                                        const std::vector<std::uint8_t>& payload);
 
 /// Splits a byte stream into packages. A size under 3 or an unknown type cannot be
 /// resynchronised (RTDE has no start marker): Next() throws RtdeProtocolError and the
@@ -96,7 +108,10 @@ class PayloadWriter {
 /// naming `what`.
 class PayloadReader {
  public:
-  PayloadReader(const std::vector<std::uint8_t>& payload, const char* what) : p_(payload), what_(what) {}
+  PayloadReader(const std::vector<std::uint8_t>& payload, const char* what)
+      : p_(payload), what_(what) {}
+  /// It keeps a reference: a temporary payload would dangle.
+  PayloadReader(std::vector<std::uint8_t>&&, const char*) = delete;
   std::uint8_t U8();
   std::uint16_t U16();
   std::uint32_t U32();
@@ -130,10 +145,12 @@ std::vector<std::string> SplitNames(std::string_view comma_separated);
 std::string JoinNames(const std::vector<std::string>& names);
 
 /// A recipe's values in order, after the recipe id.
-std::vector<std::uint8_t> EncodeDataPayload(std::uint8_t recipe_id, const std::vector<RtdeType>& types,
+std::vector<std::uint8_t> EncodeDataPayload(std::uint8_t recipe_id,
+                                            const std::vector<RtdeType>& types,
                                             const std::vector<RtdeValue>& values);
 /// Throws RtdeProtocolError when the payload is not exactly the recipe's size.
-std::vector<RtdeValue> DecodeDataPayload(const std::vector<std::uint8_t>& payload, const std::vector<RtdeType>& types,
+std::vector<RtdeValue> DecodeDataPayload(const std::vector<std::uint8_t>& payload,
+                                         const std::vector<RtdeType>& types,
                                          std::uint8_t* recipe_id);
 
 }  // namespace packbot::robot::ur

@@ -2,10 +2,15 @@
 // A UR arm over its two interfaces: state from RTDE (30004), motions and I/O as URScript on
 // the secondary interface (30002). A motion is commanded only inside MoveJ / MoveL, which
 // watch the RTDE stream for the whole motion and stop the arm (stopj) when it stalls
-// (no package for stall_timeout_s), a package is malformed, the link drops, or the motion's
-// deadline passes; then they throw a UrArmError saying which and whether the stop was sent.
-// A protective stop raised by the controller ends the motion the same way (the controller
-// has already stopped the arm).
+// (no package for stall_timeout_s), a package is malformed, the link drops, the motion's
+// deadline passes, or the controller leaves the modes in which it moves (a protective or
+// safeguard stop, an emergency stop, the robot no longer running); then they throw a
+// UrArmError saying which and whether the stop was sent (stopj is sent in every case: it is
+// harmless when the controller has stopped the arm itself).
+//
+// Digital outputs are set by a one-line script on the secondary interface, which interrupts
+// a program running on the controller; a cell that runs its own URScript program should set
+// them through RTDE inputs (standard_digital_output_mask / standard_digital_output) instead.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -19,7 +24,14 @@
 
 namespace packbot::robot::ur {
 
-enum class UrArmErrorKind { kStreamStalled, kMalformed, kLinkDown, kDeadline, kProtectiveStop, kNotReady };
+enum class UrArmErrorKind {
+  kStreamStalled,
+  kMalformed,
+  kLinkDown,
+  kDeadline,
+  kProtectiveStop,
+  kNotReady
+};
 const char* UrArmErrorKindName(UrArmErrorKind kind);
 
 class UrArmError : public std::runtime_error {
@@ -56,6 +68,12 @@ struct UrArmOptions {
 /// UR's robot modes and safety modes as RTDE reports them (the values the arm checks).
 inline constexpr std::int32_t kRobotModeRunning = 7;
 inline constexpr std::int32_t kSafetyModeNormal = 1;
+inline constexpr std::int32_t kSafetyModeReduced = 2;  // reduced limits: the arm still moves
+inline constexpr std::int32_t kSafetyModeProtectiveStop = 3;
+/// Normal or reduced: the modes in which the controller executes motions.
+inline bool SafetyModeAllowsMotion(std::int32_t mode) {
+  return mode == kSafetyModeNormal || mode == kSafetyModeReduced;
+}
 
 struct UrArmState {
   double timestamp_s = 0.0;
@@ -87,11 +105,12 @@ class UrArm {
 
   /// Joint move at `speed_rad_s` (leading joint) and `accel_rad_s2`; returns when the arm
   /// has settled at `q_rad`. The state packages buffered since the last call are dropped
-  /// first (the watch starts from the newest). Throws std::invalid_argument for a non-finite target or
-  /// non-positive speeds, UrArmError otherwise (above).
+  /// first (the watch starts from the newest). Throws std::invalid_argument for a non-finite target
+  /// or non-positive speeds, UrArmError otherwise (above).
   void MoveJ(const JointVector& q_rad, double speed_rad_s, double accel_rad_s2, double deadline_s);
   /// Tool move to `pose` (x, y, z, rx, ry, rz).
-  void MoveL(const std::array<double, 6>& pose, double speed_m_s, double accel_m_s2, double deadline_s);
+  void MoveL(const std::array<double, 6>& pose, double speed_m_s, double accel_m_s2,
+             double deadline_s);
   /// stopj now; false if the secondary link is down.
   bool Stop();
   /// A standard digital output (0..7), e.g. a vacuum ejector valve.
@@ -101,7 +120,9 @@ class UrArm {
 
  private:
   void SendScript(const std::string& line);
-  void Watch(double deadline_s, const char* what, const std::function<bool(const UrArmState&)>& done);
+  void CheckReady() const;
+  void Watch(double deadline_s, const char* what,
+             const std::function<bool(const UrArmState&)>& done);
   [[noreturn]] void StopAndThrow(UrArmErrorKind kind, const std::string& message);
   void Read(const std::vector<RtdeValue>& values);
 

@@ -34,16 +34,17 @@ TEST(CollisionChecker, TheHeldItemCollidesWhereTheBareArmDoesNot) {
   const Eigen::Isometry3d T = arm.ForwardKinematics(q);
   // A wall 15 cm beyond the flange along its z axis.
   wall.T_base_box.translation() = T * Eigen::Vector3d(0, 0, 0.15);
-  wall.T_base_box.linear() = T.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  wall.T_base_box.linear() =
+      T.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   scene.obstacles.push_back(wall);
   EXPECT_TRUE(CollisionChecker(arm, scene, {0.0, 0}).Free(q));
   SceneBox item;
   item.name = "item";
   item.size_m = Eigen::Vector3d(0.08, 0.08, 0.2);
   item.T_base_box.translation() = Eigen::Vector3d(0, 0, 0.1);  // hangs 20 cm from the flange
-  scene.held_item = item;
+  scene.held = {item};
   const std::string contact = CollisionChecker(arm, scene, {0.0, 0}).FirstContact(q);
-  EXPECT_EQ(contact, "held item / wall");
+  EXPECT_EQ(contact, "item / wall");
 }
 
 TEST(CollisionChecker, TheClearanceGrowsTheObstacles) {

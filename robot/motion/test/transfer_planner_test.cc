@@ -19,15 +19,16 @@ CellScene Holding() {
   SceneBox item;
   item.name = "item";
   item.size_m = Eigen::Vector3d(0.08, 0.08, 0.12);
-  item.T_base_box.translation() = Eigen::Vector3d(0, 0, 0.07);  // under the cup, 1 cm below the flange
-  scene.held_item = item;
+  item.T_base_box.translation() = Eigen::Vector3d(0, 0, 0.12 + 0.06);  // under the tool's cup
+  scene.held = {VacuumTool(), item};
   return scene;
 }
 
 // Independent of the planner's own checks: every waypoint-to-waypoint segment at a finer step.
 void ExpectFreePath(const CollisionChecker& checker, const TransferPlan& plan) {
   for (std::size_t i = 1; i < plan.waypoints.size(); ++i)
-    EXPECT_TRUE(SegmentFree(checker, plan.waypoints[i - 1], plan.waypoints[i], 0.005)) << "segment " << i;
+    EXPECT_TRUE(SegmentFree(checker, plan.waypoints[i - 1], plan.waypoints[i], 0.005))
+        << "segment " << i;
 }
 
 TEST(TransferPlanner, CarriesAnItemFromThePickingAreaOverTheBoxWall) {
@@ -37,7 +38,8 @@ TEST(TransferPlanner, CarriesAnItemFromThePickingAreaOverTheBoxWall) {
   const auto place = FreeTopDownConfiguration(arm, checker, {0.46, 0.36, 0.50}, 0.0, Home());
   ASSERT_TRUE(pick && place);
   const TransferPlan plan = PlanTransfer(arm, checker, *pick, *place);
-  ASSERT_EQ(plan.status, TransferStatus::kPlanned) << TransferStatusName(plan.status) << " " << plan.contact;
+  ASSERT_EQ(plan.status, TransferStatus::kPlanned)
+      << TransferStatusName(plan.status) << " " << plan.contact;
   ExpectFreePath(checker, plan);
   ASSERT_TRUE(plan.trajectory);
   EXPECT_LT((plan.trajectory->Position(0.0) - *pick).norm(), 1e-12);
@@ -84,7 +86,8 @@ TEST(TransferPlanner, SaysWhyItCannotPlan) {
   TransferPlan p = PlanTransfer(arm, checker, Home(), into_table);
   EXPECT_EQ(p.status, TransferStatus::kGoalInCollision);
   EXPECT_NE(p.contact.find("table"), std::string::npos) << p.contact;
-  EXPECT_EQ(PlanTransfer(arm, checker, into_table, Home()).status, TransferStatus::kStartInCollision);
+  EXPECT_EQ(PlanTransfer(arm, checker, into_table, Home()).status,
+            TransferStatus::kStartInCollision);
   JointVector beyond = Home();
   beyond[2] = 4.0;  // the elbow's limit is pi
   EXPECT_EQ(PlanTransfer(arm, checker, Home(), beyond).status, TransferStatus::kOutOfLimits);

@@ -130,6 +130,17 @@ TEST(EpickGripper, AHangUpIsReported) {
   fake.Hangup();
   std::string m;
   EXPECT_EQ(KindOf([&] { g->Status(); }, &m), EpickErrorKind::kCommunication);
+  EXPECT_NE(m.find("link down"), std::string::npos) << m;  // not a mere timeout
+}
+
+TEST(EpickGripper, ARetriedGripGetsItsOwnVerdict) {
+  FakeEpick fake;
+  auto g = Open(fake);
+  g->Activate();
+  fake.SetSurface(FakeSurface::kNone);
+  EXPECT_EQ(g->Grip(Quick()), GripOutcome::kNoObject);
+  fake.SetSurface(FakeSurface::kSealed);                     // the item is under the cup now
+  EXPECT_EQ(g->Grip(Quick()), GripOutcome::kHeldAtMaximum);  // the same request, a new grip
 }
 
 TEST(EpickGripper, NothingIsSentForABadRequestOrBeforeActivation) {
@@ -152,7 +163,8 @@ TEST(ModbusRtuLink, AMissingPortNamesItsPath) {
     FAIL() << "opened a missing port";
   } catch (const ModbusError& e) {
     EXPECT_EQ(e.kind(), ModbusErrorKind::kLinkDown);
-    EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-epick"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-epick"), std::string::npos)
+        << e.what();
   }
   ModbusRtuOptions o;
   o.slave_id = 0;

@@ -33,7 +33,8 @@ TEST(RtdeClient, NegotiatesSetsUpAndStreamsFromTheFakeController) {
   const UrControlVersion v = c.GetControllerVersion();
   EXPECT_EQ(v.major, 5u);
   const RtdeRecipe out = c.SetupOutputs({"timestamp", "actual_q", "robot_mode"}, 125.0);
-  EXPECT_EQ(out.types, (std::vector<RtdeType>{RtdeType::kDouble, RtdeType::kVector6d, RtdeType::kInt32}));
+  EXPECT_EQ(out.types,
+            (std::vector<RtdeType>{RtdeType::kDouble, RtdeType::kVector6d, RtdeType::kInt32}));
   EXPECT_EQ(out.IndexOf("actual_q"), 1u);
   c.Start();
   double last = -1.0;
@@ -69,9 +70,19 @@ TEST(RtdeClient, UnknownOutputsAndInputsHeldByAnotherClientAreNamed) {
   RtdeClient c = Connect(fake);
   c.NegotiateProtocolVersion(2);
   std::string m;
-  EXPECT_EQ(KindOf([&] { c.SetupOutputs({"timestamp", "actual_qq"}, 125.0); }, &m), RtdeErrorKind::kNotFound);
+  EXPECT_EQ(KindOf(
+                [&] {
+                  c.SetupOutputs({"timestamp", "actual_qq"}, 125.0);
+                },
+                &m),
+            RtdeErrorKind::kNotFound);
   EXPECT_NE(m.find("actual_qq"), std::string::npos) << m;
-  EXPECT_EQ(KindOf([&] { c.SetupInputs({"speed_slider_mask", "speed_slider_fraction"}); }, &m), RtdeErrorKind::kInUse);
+  EXPECT_EQ(KindOf(
+                [&] {
+                  c.SetupInputs({"speed_slider_mask", "speed_slider_fraction"});
+                },
+                &m),
+            RtdeErrorKind::kInUse);
   EXPECT_NE(m.find("speed_slider_fraction"), std::string::npos) << m;
   EXPECT_EQ(m.find("speed_slider_mask"), std::string::npos) << m;
   EXPECT_THROW(c.SetupOutputs({"timestamp"}, 0.0), std::invalid_argument);
@@ -103,7 +114,7 @@ TEST(RtdeClient, ATimeoutQuotesTheControllersLastMessage) {
   fake.SetReplyDelay(0.3);
   std::string m;
   EXPECT_EQ(KindOf([&] { c.NegotiateProtocolVersion(2); }, &m), RtdeErrorKind::kTimeout);
-  // The message went out before the (late) reply; it may or may not have arrived in 0.1 s.
+  EXPECT_NE(m.find("recipe storage full"), std::string::npos) << m;
   fake.SetReplyDelay(0.0);
 }
 

@@ -41,7 +41,8 @@ std::thread InjectWhenMoving(FakeUrController& fake, std::function<void()> fault
 
 // The fake reads the secondary interface on its own thread: wait for the stop to land.
 int StopsAfterAWhile(const FakeUrController& fake) {
-  for (int i = 0; i < 1000 && fake.stops_received() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 1000 && fake.stops_received() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return fake.stops_received();
 }
 
@@ -80,7 +81,8 @@ TEST(UrArm, MovesTheToolToAPose) {
   const Eigen::Isometry3d T = Ur5e().ForwardKinematics(goal);
   const Eigen::AngleAxisd aa(T.rotation());
   const Eigen::Vector3d r = aa.axis() * aa.angle();
-  arm->MoveL({T.translation().x(), T.translation().y(), T.translation().z(), r.x(), r.y(), r.z()}, 0.5, 1.0, 5.0);
+  arm->MoveL({T.translation().x(), T.translation().y(), T.translation().z(), r.x(), r.y(), r.z()},
+             0.5, 1.0, 5.0);
   EXPECT_NEAR(arm->state().tcp_pose[0], T.translation().x(), 5e-4);
   EXPECT_NEAR(arm->state().tcp_pose[2], T.translation().z(), 5e-4);
 }
@@ -155,6 +157,17 @@ TEST(UrArm, AProtectiveStopEndsTheMoveAndBlocksTheNext) {
   EXPECT_EQ(e.kind(), UrArmErrorKind::kProtectiveStop) << e.what();
   EXPECT_NE(std::string(e.what()).find("pendant"), std::string::npos) << e.what();
   EXPECT_EQ(MoveExpectingError(*arm, Start(), 1.0).kind(), UrArmErrorKind::kNotReady);
+}
+
+TEST(UrArm, ReducedModeStillMoves) {
+  FakeUrController fake;
+  auto arm = ConnectTo(fake);
+  fake.SetSafetyMode(2);
+  JointVector target = Start();
+  target[0] += 0.2;
+  arm->MoveJ(target, 2.0, 2.0, 5.0);
+  EXPECT_NEAR(fake.q()[0], target[0], 1e-3);
+  EXPECT_EQ(fake.stops_received(), 0);
 }
 
 TEST(UrArm, DigitalOutputsAndBadArguments) {
