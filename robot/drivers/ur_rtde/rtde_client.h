@@ -1,8 +1,8 @@
 #pragma once
-// An RTDE client (protocol version 2; recipes and data need it) over a byte stream: version negotiation, the
-// controller's version, output and input recipes, start / pause, data packages both ways and
-// the controller's text messages. Every failure is an RtdeError whose kind says what to do:
-// a refused version or recipe (fix the request), a variable the controller does not know or
+// An RTDE client (protocol version 2; recipes and data need it) over a byte stream: version
+// negotiation, the controller's version, output and input recipes, start / pause, data packages
+// both ways and the controller's text messages. Every failure is an RtdeError whose kind says what
+// to do: a refused version or recipe (fix the request), a variable the controller does not know or
 // another client holds (NOT_FOUND / IN_USE, named), no reply in time, a malformed package or
 // a closed link (reconnect).
 #include <cstdint>
@@ -22,7 +22,8 @@ const char* RtdeErrorKindName(RtdeErrorKind kind);
 
 class RtdeError : public std::runtime_error {
  public:
-  RtdeError(RtdeErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  RtdeError(RtdeErrorKind kind, const std::string& message)
+      : std::runtime_error(message), kind_(kind) {}
   RtdeErrorKind kind() const { return kind_; }
 
  private:
@@ -53,7 +54,8 @@ class RtdeClient {
  public:
   /// Takes the stream (TcpStream::Connect(host, 30004, ...) on a robot). Throws
   /// std::invalid_argument for bad options.
-  explicit RtdeClient(std::unique_ptr<drivers::ByteStream> stream, const RtdeClientOptions& options = {});
+  explicit RtdeClient(std::unique_ptr<drivers::ByteStream> stream,
+                      const RtdeClientOptions& options = {});
 
   /// Asks for `version`; kRefused if the controller does not speak it.
   void NegotiateProtocolVersion(std::uint16_t version = 2);
@@ -88,6 +90,8 @@ class RtdeClient {
   void Send(RtdePackageType type, const std::vector<std::uint8_t>& payload);
   void Keep(const RtdePackage& text);
   void RequireVersion2(const char* what);
+  RtdeRecipe ReadRecipeReply(RtdePackageType type, const std::vector<std::string>& names,
+                             const char* what);
   [[noreturn]] void Fail(RtdeErrorKind kind, const std::string& message);
 
   std::unique_ptr<drivers::ByteStream> stream_;

@@ -113,6 +113,18 @@ bool UrArm::Stop() {
   }
 }
 
+void UrArm::StartMotion(const std::string& script, const char* what) {
+  // Packages buffered since the last motion are stale: check and watch from the newest.
+  Update(options_.reply_timeout_s);
+  CheckReady();
+  try {
+    SendScript(script);
+  } catch (const std::runtime_error& e) {
+    throw UrArmError(UrArmErrorKind::kLinkDown, false,
+                     std::string("UR arm: ") + what + " not sent: " + e.what());
+  }
+}
+
 void UrArm::CheckReady() const {
   if (!SafetyModeAllowsMotion(state_.safety_mode) || state_.robot_mode != kRobotModeRunning)
     throw UrArmError(UrArmErrorKind::kNotReady, false,
@@ -176,16 +188,7 @@ void UrArm::MoveJ(const JointVector& q, double speed, double accel, double deadl
   if (!q.allFinite()) throw std::invalid_argument("UrArm::MoveJ: non-finite target");
   if (!(deadline_s > 0.0)) throw std::invalid_argument("UrArm::MoveJ: deadline_s must be > 0");
   const std::array<double, 6> target{q[0], q[1], q[2], q[3], q[4], q[5]};
-  const std::string script = MoveJScript(target, accel, speed);  // checks the speeds
-  // Packages buffered since the last motion are stale: check and watch from the newest.
-  Update(options_.reply_timeout_s);
-  CheckReady();
-  try {
-    SendScript(script);
-  } catch (const std::runtime_error& e) {
-    throw UrArmError(UrArmErrorKind::kLinkDown, false,
-                     std::string("UR arm: movej not sent: ") + e.what());
-  }
+  StartMotion(MoveJScript(target, accel, speed), "movej");  // the script checks the speeds
   Watch(deadline_s, "movej", [&](const UrArmState& s) {
     return (s.q_rad - q).cwiseAbs().maxCoeff() <= options_.joint_tolerance_rad &&
            s.qd_rad_s.cwiseAbs().maxCoeff() <= options_.settle_speed_rad_s;
@@ -197,15 +200,7 @@ void UrArm::MoveL(const std::array<double, 6>& pose, double speed, double accel,
   for (double x : pose)
     if (!std::isfinite(x)) throw std::invalid_argument("UrArm::MoveL: non-finite target");
   if (!(deadline_s > 0.0)) throw std::invalid_argument("UrArm::MoveL: deadline_s must be > 0");
-  const std::string script = MoveLScript(pose, accel, speed);
-  Update(options_.reply_timeout_s);
-  CheckReady();
-  try {
-    SendScript(script);
-  } catch (const std::runtime_error& e) {
-    throw UrArmError(UrArmErrorKind::kLinkDown, false,
-                     std::string("UR arm: movel not sent: ") + e.what());
-  }
+  StartMotion(MoveLScript(pose, accel, speed), "movel");
   Watch(deadline_s, "movel", [&](const UrArmState& s) {
     const double d =
         std::hypot(s.tcp_pose[0] - pose[0], s.tcp_pose[1] - pose[1], s.tcp_pose[2] - pose[2]);

@@ -121,6 +121,7 @@ class UrArm {
  private:
   void SendScript(const std::string& line);
   void CheckReady() const;
+  void StartMotion(const std::string& script, const char* what);
   void Watch(double deadline_s, const char* what,
              const std::function<bool(const UrArmState&)>& done);
   [[noreturn]] void StopAndThrow(UrArmErrorKind kind, const std::string& message);
