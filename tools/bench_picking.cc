@@ -20,7 +20,7 @@ seen by an SR300-like camera with depth noise and dropout. The first --train-fra
 scenes train the identifier (a random forest over colour and size features of the segments,
 labelled by the scenes' ground truth); the rest are held out and scored. Per item category:
 
-  items        visible items in the held-out scenes (at least 150 pixels); every one counts
+  items        visible items in the held-out scenes (at least 20 pixels); every one counts
   segmented    found as a segment of its own (most of a segment's pixels are the item's)
   top-1 %      identified correctly, of all visible items (the seed: 98.5 %)
   pos cm       centre-of-mass error of the identified items (the seed: 0.7 cm)

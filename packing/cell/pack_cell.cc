@@ -121,12 +121,16 @@ PackCellOrder PackCell::Run(int order, const std::vector<PackItem>& items,
     home << M_PI, -1.5708, 1.5708, -1.5708, -1.5708, 0.0;
     const robot::motion::SceneBox tool = robot::motion::VacuumTool();
     const double tool_m = tool.size_m.z();
-    // The arm alone (before a grip: the item on the table is what the cup goes down to).
-    const robot::motion::CollisionChecker bare(arm, [&] {
-      robot::motion::CellScene c = robot::motion::DemoPackingCell();
-      c.held = {tool};
-      return c;
-    }());
+    // The arm and its tool alone, before a grip: the cup goes down onto the item, so a flat
+    // item brings the tool within a few millimetres of the table (2 mm clearance here).
+    const robot::motion::CollisionChecker bare(
+        arm,
+        [&] {
+          robot::motion::CellScene c = robot::motion::DemoPackingCell();
+          c.held = {tool};
+          return c;
+        }(),
+        robot::motion::CollisionOptions{0.002, 2});
     const std::uint64_t order_seed =
         options_.seed * 7919ULL + static_cast<std::uint64_t>(order) + 1;
     std::vector<Eigen::Vector3d> shifts;

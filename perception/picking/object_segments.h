@@ -10,10 +10,13 @@
 namespace packbot::perception {
 
 struct SegmentOptions {
-  double min_height_m = 0.006;   // above the plane
+  /// Above the plane: about three times the depth noise at the picking camera's 0.75 m, low
+  /// enough for a fork lying flat.
+  double min_height_m = 0.004;
   double max_height_m = 0.4;
   double tolerance_m = 0.008;    // neighbours closer than this grow a region
-  int min_points = 60;
+  /// A 16 mm die at 320 x 240 gives about 40 points.
+  int min_points = 20;
   /// Only points within this distance of the world origin (the picking area's centre).
   double max_radius_m = 0.4;
 };

@@ -20,8 +20,9 @@ struct PickingStudyOptions {
   int scenes = 100;
   std::uint64_t seed = 1;
   double train_fraction = 0.7;
-  /// An item with fewer pixels than this in its scene is not scored (hidden).
-  int min_visible_pixels = 150;
+  /// An item with fewer pixels than this in its scene is not scored (hidden); the same as
+  /// the segments' least size, so that a small item counts when it is missed.
+  int min_visible_pixels = 20;
   PickingPerceptionOptions perception;
   IdentifierOptions identifier;
   PoseEstimatorOptions pose;
